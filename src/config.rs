@@ -1,0 +1,269 @@
+//! The one configuration of a learning run: plant, delay, memory, readout, protocol
+//! and seed. Every field has a documented default; [`RunConfig::validate`] checks
+//! every range in one place, and unknown keys are rejected when parsing.
+//!
+//! ```toml
+//! seed = 0
+//! delay = 10
+//! episodes = 120
+//!
+//! [plant]
+//! kind = "cartpole"
+//!
+//! [memory]
+//! kind = "reservoir"
+//! size = 20
+//! spectral_radius = 0.4
+//!
+//! [readout]
+//! kind = "mlp"
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::memory::MemoryConfig;
+use crate::plant::{Costs, Plant};
+use crate::readout::ReadoutConfig;
+
+/// The fixed test set and how often it is run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TestConfig {
+    /// Number of test start states, ≥ 1. Default 100 (thesis).
+    pub size: usize,
+    /// Seed of the test set: shared by every run, independent of the run's seed. Default 2015.
+    pub seed: u64,
+}
+
+impl Default for TestConfig {
+    fn default() -> Self {
+        TestConfig { size: 100, seed: 2015 }
+    }
+}
+
+/// One learning run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// The plant and its parameters.
+    pub plant: Plant,
+    /// Action delay d in cycles. Default 0.
+    #[serde(default)]
+    pub delay: usize,
+    /// The force that fills the delay queue at every episode start [N]. Default 0.
+    #[serde(default)]
+    pub null_action: f64,
+    /// The run's seed: draws the reservoir, the MLP's initial weights, the training
+    /// starts and the exploration. Default 0.
+    #[serde(default)]
+    pub seed: u64,
+    /// Training episodes (one Q iteration after each), ≥ 1. Default 120.
+    #[serde(default = "default_episodes")]
+    pub episodes: usize,
+    /// Cycles per episode (training and test), ≥ 1. Default: the plant's (cart-pole 200,
+    /// mountain car 300).
+    #[serde(default)]
+    pub cycles: Option<usize>,
+    /// Discount γ in [0, 1). Default 0.98.
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    /// Probability of a uniformly random action while training, in [0, 1]. Default 0.
+    #[serde(default)]
+    pub epsilon: f64,
+    /// Transition costs.
+    #[serde(default)]
+    pub costs: Costs,
+    /// What the learner remembers. Default: a reservoir.
+    #[serde(default)]
+    pub memory: MemoryConfig,
+    /// The trained part of the Q-function. Default: MLP.
+    #[serde(default)]
+    pub readout: ReadoutConfig,
+    /// The test set.
+    #[serde(default)]
+    pub test: TestConfig,
+}
+
+fn default_episodes() -> usize {
+    120
+}
+
+fn default_gamma() -> f64 {
+    0.98
+}
+
+impl RunConfig {
+    /// A run with every default on `plant`.
+    pub fn new(plant: Plant) -> Self {
+        RunConfig {
+            plant,
+            delay: 0,
+            null_action: 0.0,
+            seed: 0,
+            episodes: default_episodes(),
+            cycles: None,
+            gamma: default_gamma(),
+            epsilon: 0.0,
+            costs: Costs::default(),
+            memory: MemoryConfig::default(),
+            readout: ReadoutConfig::default(),
+            test: TestConfig::default(),
+        }
+    }
+
+    /// Parse TOML and validate. Syntax errors, unknown keys and wrong types come back
+    /// with line and column; range errors name the field.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        let config: RunConfig = toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The TOML form of this config.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("a run config always serialises")
+    }
+
+    /// Cycles per episode.
+    pub fn cycles(&self) -> usize {
+        self.cycles.unwrap_or_else(|| self.plant.default_cycles())
+    }
+
+    /// The learner's conventional name (`esfq`, `nfq-delay-line`, …).
+    pub fn learner_name(&self) -> String {
+        self.memory.learner_name(matches!(self.readout, ReadoutConfig::Mlp(_)))
+    }
+
+    /// Check every range; the error names the field and the allowed values.
+    pub fn validate(&self) -> Result<()> {
+        self.plant.validate()?;
+        self.costs.validate()?;
+        self.memory.validate()?;
+        self.readout.validate()?;
+        if self.delay > 10_000 {
+            return Err(Error::invalid("delay", self.delay, "0 … 10000 cycles"));
+        }
+        if !self.null_action.is_finite() {
+            return Err(Error::invalid("null_action", self.null_action, "a finite force [N]"));
+        }
+        if self.episodes == 0 {
+            return Err(Error::invalid("episodes", 0, "an integer ≥ 1"));
+        }
+        if self.cycles == Some(0) {
+            return Err(Error::invalid("cycles", 0, "an integer ≥ 1"));
+        }
+        if !(0.0..1.0).contains(&self.gamma) {
+            return Err(Error::invalid("gamma", self.gamma, "[0, 1)"));
+        }
+        if !(0.0..=1.0).contains(&self.epsilon) {
+            return Err(Error::invalid("epsilon", self.epsilon, "[0, 1]"));
+        }
+        if self.test.size == 0 {
+            return Err(Error::invalid("test.size", 0, "an integer ≥ 1"));
+        }
+        if let MemoryConfig::Reservoir(reservoir) = &self.memory
+            && reservoir.washout >= self.cycles()
+        {
+            return Err(Error::invalid(
+                "memory.washout",
+                reservoir.washout,
+                &format!("fewer than the {} cycles of an episode", self.cycles()),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::esn::Activation;
+
+    #[test]
+    fn minimal_config_takes_every_default() {
+        let c = RunConfig::from_toml("[plant]\nkind = \"cartpole\"\n").unwrap();
+        assert_eq!(c, RunConfig::new(Plant::by_name("cartpole").unwrap()));
+        assert_eq!(c.cycles(), 200);
+        assert_eq!(c.learner_name(), "esfq");
+    }
+
+    #[test]
+    fn nested_fields_parse() {
+        let c = RunConfig::from_toml(
+            "delay = 2\nepsilon = 0.1\n[plant]\nkind = \"mountain-car\"\nstart_position = [-0.6, -0.4]\n\
+             [memory]\nkind = \"reservoir\"\nsize = 20\nactivation = \"tanh\"\nwashout = 30\n\
+             [readout]\nkind = \"ridge\"\nregularization = 10.0\n",
+        )
+        .unwrap();
+        assert_eq!(c.cycles(), 300);
+        assert_eq!(c.learner_name(), "esfq-ridge");
+        match &c.memory {
+            MemoryConfig::Reservoir(reservoir) => {
+                assert_eq!(reservoir.activation, Activation::Tanh);
+                assert_eq!(reservoir.washout, 30);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_line() {
+        let e = RunConfig::from_toml(
+            "[plant]\nkind = \"cartpole\"\n\n[memory]\nkind = \"reservoir\"\nspectral_raduis = 0.5\n",
+        )
+        .unwrap_err()
+        .to_string();
+        // The table is located, and the message lists the keys it accepts.
+        assert!(
+            e.contains("spectral_raduis") && e.contains("line 4") && e.contains("`spectral_radius`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn unknown_plant_kind_lists_the_allowed_kinds() {
+        let e = RunConfig::from_toml("[plant]\nkind = \"acrobot\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("acrobot") && e.contains("cartpole") && e.contains("mountain-car"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn gamma_must_be_below_one() {
+        let e = RunConfig::from_toml("gamma = 1.0\n[plant]\nkind = \"cartpole\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("gamma") && e.contains("[0, 1)"), "{e}");
+    }
+
+    #[test]
+    fn sparsity_of_one_is_rejected() {
+        let e = RunConfig::from_toml(
+            "[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"reservoir\"\nreservoir_sparsity = 1.0\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("memory.reservoir_sparsity") && e.contains("[0, 1)"), "{e}");
+    }
+
+    #[test]
+    fn washout_must_leave_patterns() {
+        let e = RunConfig::from_toml(
+            "cycles = 20\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"reservoir\"\nwashout = 20\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("memory.washout"), "{e}");
+    }
+
+    #[test]
+    fn config_round_trips_through_toml() {
+        let mut c = RunConfig::new(Plant::by_name("mountain-car").unwrap());
+        c.memory = MemoryConfig::DelayLine { length: Some(3) };
+        assert_eq!(RunConfig::from_toml(&c.to_toml()).unwrap(), c);
+    }
+}

@@ -1,0 +1,480 @@
+//! The echo state network that gives the Q-function its memory (thesis §4.2, §5.3.1,
+//! Table 5.1; spec §3).
+//!
+//! With input u(t) (the scaled plant state), state x(t) of N units, leaking rate a
+//! and activation f:
+//!
+//! ```text
+//! x̃(t+1) = f(W_in·u(t+1) + W·x(t))
+//! x(t+1) = (1 − a)·x(t) + a·x̃(t+1),      x(0) = 0 at every episode start
+//! ```
+//!
+//! W_in and W are drawn once per run and never trained. W has N(0, 1) entries
+//! (optionally orthogonalised first), a fraction `reservoir_sparsity` of them zeroed,
+//! and is rescaled so that its largest |eigenvalue| equals `spectral_radius`: below 1
+//! the state forgets its start and the input history fades at a rate set by it. The
+//! action never enters the reservoir; it goes to the readout only.
+
+use nalgebra::DMatrix;
+use rand::Rng;
+use rand::seq::index;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::linalg::{View, gemm};
+use crate::rng::{Stream, stream};
+
+/// Unit non-linearity of the reservoir (Table 5.1: logistic, tanh, rectifier).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Activation {
+    /// 1 / (1 + e^(−z)).
+    Logistic,
+    /// tanh z.
+    Tanh,
+    /// max(0, z).
+    Relu,
+}
+
+impl Activation {
+    /// The names accepted in configs.
+    pub const NAMES: &'static str = "logistic, tanh, relu";
+
+    /// f(z).
+    #[inline]
+    pub fn apply(self, z: f64) -> f64 {
+        match self {
+            Activation::Logistic => 1.0 / (1.0 + (-z).exp()),
+            Activation::Tanh => z.tanh(),
+            Activation::Relu => z.max(0.0),
+        }
+    }
+}
+
+/// How W is drawn before masking and rescaling (Fig 5.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ReservoirInit {
+    /// Entries i.i.d. N(0, 1) (Fig 5.3 left).
+    #[default]
+    Normal,
+    /// The orthogonal factor Q of the real Schur decomposition of a N(0, 1) matrix
+    /// (Fig 5.3 right): all singular values 1 before masking.
+    Orthogonal,
+}
+
+/// Hyper-parameters of the reservoir (Table 5.1). Defaults: the thesis' §5.5.1
+/// spectral radius and size, the middle of the successful sparsity range of Fig 5.5,
+/// the activation that won 1514 of 1561 successful configurations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ReservoirParams {
+    /// Number of reservoir units N, ≥ 1. Default 20.
+    pub size: usize,
+    /// Target largest |eigenvalue| of W, ≥ 0. Default 0.4.
+    pub spectral_radius: f64,
+    /// Leaking rate a in (0, 1]: the share of the new activation mixed in per step. Default 0.5.
+    pub leaking_rate: f64,
+    /// Unit non-linearity. Default logistic.
+    pub activation: Activation,
+    /// Factor on the U[−1, 1] entries of W_in, > 0. Default 1.
+    pub input_scaling: f64,
+    /// Fraction of W_in entries set to zero, in [0, 1). Default 0.5.
+    pub input_sparsity: f64,
+    /// Fraction of W entries set to zero, in [0, 1). Default 0.5.
+    pub reservoir_sparsity: f64,
+    /// How W is drawn. Default normal.
+    pub init: ReservoirInit,
+    /// Washout ("transition steps", Table 5.1): the first `washout` states of every
+    /// trajectory drive the reservoir but give no training pattern, so the readout never
+    /// learns from a state that still remembers x(0) = 0. Default 10 (5 % of 200 cycles).
+    pub washout: usize,
+}
+
+impl Default for ReservoirParams {
+    fn default() -> Self {
+        ReservoirParams {
+            size: 20,
+            spectral_radius: 0.4,
+            leaking_rate: 0.5,
+            activation: Activation::Logistic,
+            input_scaling: 1.0,
+            input_sparsity: 0.5,
+            reservoir_sparsity: 0.5,
+            init: ReservoirInit::Normal,
+            washout: 10,
+        }
+    }
+}
+
+impl ReservoirParams {
+    /// Check every range; the error names the field (under `memory.`) and what it accepts.
+    pub fn validate(&self) -> Result<()> {
+        self.validate_at("memory")
+    }
+
+    /// [`validate`](Self::validate) with the fields named under `table.`.
+    pub fn validate_at(&self, table: &str) -> Result<()> {
+        let field = |name: &str| format!("{table}.{name}");
+        if self.size == 0 {
+            return Err(Error::invalid(&field("size"), self.size, "an integer ≥ 1"));
+        }
+        if !(self.spectral_radius.is_finite() && self.spectral_radius >= 0.0) {
+            return Err(Error::invalid(
+                &field("spectral_radius"),
+                self.spectral_radius,
+                "a finite number ≥ 0",
+            ));
+        }
+        if !(self.leaking_rate > 0.0 && self.leaking_rate <= 1.0) {
+            return Err(Error::invalid(&field("leaking_rate"), self.leaking_rate, "(0, 1]"));
+        }
+        if !(self.input_scaling.is_finite() && self.input_scaling > 0.0) {
+            return Err(Error::invalid(
+                &field("input_scaling"),
+                self.input_scaling,
+                "a finite number > 0",
+            ));
+        }
+        for (name, v) in [
+            ("input_sparsity", self.input_sparsity),
+            ("reservoir_sparsity", self.reservoir_sparsity),
+        ] {
+            if !(0.0..1.0).contains(&v) {
+                return Err(Error::invalid(&field(name), v, "[0, 1)"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A drawn reservoir: the fixed weights and the update rule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reservoir {
+    w_in: DMatrix<f64>,
+    w: DMatrix<f64>,
+    leaking_rate: f64,
+    activation: Activation,
+}
+
+/// The weights of a reservoir in a plain, language-neutral form (row-major nested
+/// lists), so that another implementation can reproduce the states exactly.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReservoirWeights {
+    /// W_in, N rows of M entries.
+    pub w_in: Vec<Vec<f64>>,
+    /// W, N rows of N entries.
+    pub w: Vec<Vec<f64>>,
+    /// Leaking rate a.
+    pub leaking_rate: f64,
+    /// Unit non-linearity.
+    pub activation: Activation,
+}
+
+impl Reservoir {
+    /// Draw a reservoir for `inputs` input dimensions from the run's `seed`.
+    pub fn generate(params: &ReservoirParams, inputs: usize, seed: u64) -> Result<Self> {
+        params.validate()?;
+        if inputs == 0 {
+            return Err(Error::invalid("inputs", 0, "at least one input dimension"));
+        }
+        let n = params.size;
+        let mut rng_w = stream(seed, Stream::Reservoir);
+        let mut w = DMatrix::from_fn(n, n, |_, _| StandardNormal.sample(&mut rng_w));
+        if params.init == ReservoirInit::Orthogonal {
+            w = orthogonal_factor(w)?;
+        }
+        zero_fraction(w.as_mut_slice(), params.reservoir_sparsity, &mut rng_w);
+        let w = scale_to_spectral_radius(w, params.spectral_radius)?;
+
+        let mut rng_in = stream(seed, Stream::ReservoirInput);
+        let mut w_in = DMatrix::from_fn(n, inputs, |_, _| params.input_scaling * rng_in.random_range(-1.0..=1.0));
+        zero_fraction(w_in.as_mut_slice(), params.input_sparsity, &mut rng_in);
+        Ok(Reservoir {
+            w_in,
+            w,
+            leaking_rate: params.leaking_rate,
+            activation: params.activation,
+        })
+    }
+
+    /// A reservoir from given weights (e.g. loaded from JSON).
+    pub fn from_weights(weights: &ReservoirWeights) -> Result<Self> {
+        let n = weights.w.len();
+        if n == 0 {
+            return Err(Error::invalid("w", "[]", "a non-empty N×N matrix"));
+        }
+        let m = weights.w_in.first().map_or(0, Vec::len);
+        if m == 0 {
+            return Err(Error::invalid("w_in", "[]", "a non-empty N×M matrix"));
+        }
+        check_rows("w", &weights.w, n, n)?;
+        check_rows("w_in", &weights.w_in, n, m)?;
+        if !(weights.leaking_rate > 0.0 && weights.leaking_rate <= 1.0) {
+            return Err(Error::invalid("leaking_rate", weights.leaking_rate, "(0, 1]"));
+        }
+        Ok(Reservoir {
+            w_in: DMatrix::from_fn(n, m, |i, j| weights.w_in[i][j]),
+            w: DMatrix::from_fn(n, n, |i, j| weights.w[i][j]),
+            leaking_rate: weights.leaking_rate,
+            activation: weights.activation,
+        })
+    }
+
+    /// The weights as nested row-major lists.
+    pub fn weights(&self) -> ReservoirWeights {
+        let rows = |m: &DMatrix<f64>| (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect();
+        ReservoirWeights {
+            w_in: rows(&self.w_in),
+            w: rows(&self.w),
+            leaking_rate: self.leaking_rate,
+            activation: self.activation,
+        }
+    }
+
+    /// N, the number of units.
+    pub fn size(&self) -> usize {
+        self.w.nrows()
+    }
+
+    /// M, the number of inputs.
+    pub fn input_dim(&self) -> usize {
+        self.w_in.ncols()
+    }
+
+    /// The recurrent matrix W.
+    pub fn w(&self) -> &DMatrix<f64> {
+        &self.w
+    }
+
+    /// The input matrix W_in.
+    pub fn w_in(&self) -> &DMatrix<f64> {
+        &self.w_in
+    }
+
+    /// Advance `batch` independent reservoir states by one step.
+    ///
+    /// `states` is row-major `batch × N` and is updated in place; `inputs` is
+    /// row-major `batch × M`; `scratch` must hold `batch × N` values. One product
+    /// per matrix for the whole batch, no allocation.
+    pub fn step_batch(&self, states: &mut [f64], inputs: &[f64], scratch: &mut [f64]) {
+        let (n, m) = (self.size(), self.input_dim());
+        let batch = states.len() / n;
+        assert_eq!(states.len(), batch * n, "states are not a whole number of rows");
+        assert_eq!(inputs.len(), batch * m, "inputs: expected {batch}×{m} values");
+        let pre = &mut scratch[..batch * n];
+        // pre = U·W_inᵀ + X·Wᵀ  (batch × N)
+        let w_in_t = View::col_major(self.w_in.as_slice(), n, m).t();
+        let w_t = View::col_major(self.w.as_slice(), n, n).t();
+        gemm(1.0, View::row_major(inputs, batch, m), w_in_t, 0.0, pre);
+        gemm(1.0, View::row_major(states, batch, n), w_t, 1.0, pre);
+        let a = self.leaking_rate;
+        for (x, &z) in states.iter_mut().zip(pre.iter()) {
+            *x = (1.0 - a) * *x + a * self.activation.apply(z);
+        }
+    }
+
+    /// Run from x(0) = 0 over a whole input sequence (row-major `T × M`) and return
+    /// the T states after each input (row-major `T × N`).
+    pub fn run(&self, inputs: &[f64]) -> Vec<f64> {
+        let (n, m) = (self.size(), self.input_dim());
+        let steps = inputs.len() / m;
+        let mut x = vec![0.0; n];
+        let mut scratch = vec![0.0; n];
+        let mut out = Vec::with_capacity(steps * n);
+        for u in inputs.chunks_exact(m) {
+            self.step_batch(&mut x, u, &mut scratch);
+            out.extend_from_slice(&x);
+        }
+        out
+    }
+}
+
+fn check_rows(field: &str, rows: &[Vec<f64>], n: usize, m: usize) -> Result<()> {
+    if rows.len() != n {
+        return Err(Error::Dimension {
+            what: format!("{field} rows"),
+            expected: n,
+            actual: rows.len(),
+        });
+    }
+    for r in rows {
+        if r.len() != m {
+            return Err(Error::Dimension {
+                what: format!("{field} columns"),
+                expected: m,
+                actual: r.len(),
+            });
+        }
+        if r.iter().any(|v| !v.is_finite()) {
+            return Err(Error::invalid(field, "a non-finite entry", "finite numbers"));
+        }
+    }
+    Ok(())
+}
+
+/// Set exactly round(fraction · len) entries, chosen uniformly, to zero.
+fn zero_fraction<R: Rng + ?Sized>(entries: &mut [f64], fraction: f64, rng: &mut R) {
+    let count = (fraction * entries.len() as f64).round() as usize;
+    for i in index::sample(rng, entries.len(), count.min(entries.len())) {
+        entries[i] = 0.0;
+    }
+}
+
+/// The largest |eigenvalue| of a square matrix, from its real Schur form.
+pub fn spectral_radius(m: &DMatrix<f64>) -> Result<f64> {
+    if m.iter().all(|v| *v == 0.0) {
+        return Ok(0.0);
+    }
+    let schur = schur(m.clone())?;
+    Ok(schur.complex_eigenvalues().iter().map(|z| z.norm()).fold(0.0, f64::max))
+}
+
+/// Real Schur decomposition; if QR iteration stalls at machine precision, retry with
+/// a tolerance of 1e-13 relative to the largest entry.
+fn schur(m: DMatrix<f64>) -> Result<nalgebra::linalg::Schur<f64, nalgebra::Dyn>> {
+    use nalgebra::linalg::Schur;
+    let scale = m.amax();
+    Schur::try_new(m.clone(), f64::EPSILON, 100_000)
+        .or_else(|| Schur::try_new(m, 1e-13 * scale.max(1.0), 100_000))
+        .ok_or_else(|| Error::LinearAlgebra("Schur decomposition did not converge".into()))
+}
+
+/// Rescale `w` so that its spectral radius equals `target`.
+pub fn scale_to_spectral_radius(w: DMatrix<f64>, target: f64) -> Result<DMatrix<f64>> {
+    if target == 0.0 {
+        return Ok(w * 0.0);
+    }
+    let rho = spectral_radius(&w)?;
+    if rho <= f64::MIN_POSITIVE {
+        return Err(Error::DegenerateReservoir { target });
+    }
+    Ok(w * (target / rho))
+}
+
+fn orthogonal_factor(w: DMatrix<f64>) -> Result<DMatrix<f64>> {
+    Ok(schur(w)?.unpack().0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spectral_radius_after_scaling_is_within_1e9_of_target() {
+        for (init, size, rho) in [
+            (ReservoirInit::Normal, 20, 0.54),
+            (ReservoirInit::Orthogonal, 20, 0.54),
+            (ReservoirInit::Normal, 200, 0.9),
+            (ReservoirInit::Normal, 7, 0.01),
+        ] {
+            let p = ReservoirParams {
+                size,
+                spectral_radius: rho,
+                init,
+                reservoir_sparsity: 0.4,
+                ..Default::default()
+            };
+            let r = Reservoir::generate(&p, 4, 3).unwrap();
+            let got = spectral_radius(r.w()).unwrap();
+            assert!((got - rho).abs() < 1e-9, "{init:?} N={size}: {got} vs {rho}");
+        }
+    }
+
+    #[test]
+    fn spectral_radius_of_a_known_matrix() {
+        // Rotation by 90° scaled by 2: eigenvalues ±2i.
+        let m = DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 2.0, 0.0]);
+        assert!((spectral_radius(&m).unwrap() - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sparsity_zeroes_the_declared_fraction() {
+        let p = ReservoirParams {
+            size: 20,
+            reservoir_sparsity: 0.4,
+            input_sparsity: 0.25,
+            ..Default::default()
+        };
+        let r = Reservoir::generate(&p, 4, 11).unwrap();
+        assert_eq!(r.w().iter().filter(|v| **v == 0.0).count(), 160);
+        assert_eq!(r.w_in().iter().filter(|v| **v == 0.0).count(), 20);
+    }
+
+    #[test]
+    fn orthogonal_init_is_orthogonal_before_masking() {
+        let w = DMatrix::from_fn(10, 10, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
+        let q = orthogonal_factor(w).unwrap();
+        let eye = &q.transpose() * &q;
+        assert!((eye - DMatrix::identity(10, 10)).abs().max() < 1e-10);
+    }
+
+    #[test]
+    fn same_seed_same_reservoir_other_seed_other_reservoir() {
+        let p = ReservoirParams::default();
+        let a = Reservoir::generate(&p, 4, 5).unwrap();
+        assert_eq!(a, Reservoir::generate(&p, 4, 5).unwrap());
+        assert_ne!(a, Reservoir::generate(&p, 4, 6).unwrap());
+    }
+
+    #[test]
+    fn step_matches_the_update_equation() {
+        let weights = ReservoirWeights {
+            w_in: vec![vec![0.5, -1.0], vec![0.0, 2.0]],
+            w: vec![vec![0.1, 0.2], vec![-0.3, 0.4]],
+            leaking_rate: 0.3,
+            activation: Activation::Tanh,
+        };
+        let r = Reservoir::from_weights(&weights).unwrap();
+        let states = r.run(&[1.0, 2.0, -1.0, 0.5]);
+        // by hand: x1 = 0.3·tanh(W_in·u1), x2 = 0.7·x1 + 0.3·tanh(W_in·u2 + W·x1)
+        let x1 = [0.3 * (0.5f64 - 2.0).tanh(), 0.3 * 4.0f64.tanh()];
+        let z2 = [-0.5 - 0.5 + 0.1 * x1[0] + 0.2 * x1[1], 1.0 - 0.3 * x1[0] + 0.4 * x1[1]];
+        let x2 = [0.7 * x1[0] + 0.3 * z2[0].tanh(), 0.7 * x1[1] + 0.3 * z2[1].tanh()];
+        for (got, want) in states.iter().zip(x1.iter().chain(x2.iter())) {
+            assert!((got - want).abs() < 1e-15, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn batch_step_equals_single_steps() {
+        let r = Reservoir::generate(&ReservoirParams::default(), 2, 1).unwrap();
+        let inputs = [0.1, -0.2, 0.7, 0.3, -0.5, 0.9];
+        let mut batch = vec![0.0; 3 * 20];
+        let mut scratch = vec![0.0; 3 * 20];
+        r.step_batch(&mut batch, &inputs, &mut scratch);
+        for b in 0..3 {
+            let single = r.run(&inputs[2 * b..2 * b + 2]);
+            for (x, y) in single.iter().zip(&batch[20 * b..20 * b + 20]) {
+                assert!((x - y).abs() < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn weights_round_trip_through_the_plain_form() {
+        let r = Reservoir::generate(&ReservoirParams::default(), 3, 2).unwrap();
+        assert_eq!(Reservoir::from_weights(&r.weights()).unwrap(), r);
+    }
+
+    #[test]
+    fn leaking_rate_out_of_range_is_named() {
+        let p = ReservoirParams {
+            leaking_rate: 1.5,
+            ..Default::default()
+        };
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("memory.leaking_rate") && e.contains("(0, 1]"), "{e}");
+    }
+
+    #[test]
+    fn everything_masked_cannot_be_rescaled() {
+        let w = DMatrix::zeros(3, 3);
+        assert_eq!(
+            scale_to_spectral_radius(w, 0.5),
+            Err(Error::DegenerateReservoir { target: 0.5 })
+        );
+    }
+}

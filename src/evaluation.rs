@@ -1,0 +1,165 @@
+//! Evaluation (spec §6): the fixed test set, greedy test rollouts, goal-reach %.
+//!
+//! The test set is drawn once from the training start distribution with its own
+//! seed, so every run of an experiment faces the same 100 starts; a draw already in
+//! the goal or outside the working region is redrawn. After each training episode the
+//! greedy policy runs from every test start for the episode's number of cycles, with
+//! no exploration and no learning.
+
+use serde::{Deserialize, Serialize};
+
+use crate::memory::Memory;
+use crate::plant::{Costs, Delayed, Dynamics, Plant, Region};
+use crate::readout::QReadout;
+use crate::rng::{Stream, stream};
+
+/// Start states, row-major `size × state_dim`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TestSet {
+    /// One start state per entry.
+    pub starts: Vec<Vec<f64>>,
+}
+
+impl TestSet {
+    /// Draw `size` working-region starts from `plant`'s training distribution.
+    pub fn draw(plant: &Plant, size: usize, seed: u64) -> Self {
+        let mut rng = stream(seed, Stream::TestSet);
+        let n = plant.state_dim();
+        let starts = (0..size)
+            .map(|_| {
+                let mut s = vec![0.0; n];
+                plant.sample_working_start(&mut rng, &mut s);
+                s
+            })
+            .collect();
+        TestSet { starts }
+    }
+}
+
+/// The greedy action: the first one of least Q (ties go to the lower index, so the
+/// choice is deterministic).
+#[inline]
+pub fn greedy(q: &[f64]) -> usize {
+    let mut best = 0;
+    for (a, &v) in q.iter().enumerate().skip(1) {
+        if v < q[best] {
+            best = a;
+        }
+    }
+    best
+}
+
+/// Scale a state for a learner.
+#[inline]
+pub(crate) fn scale_into(state: &[f64], scale: &[f64], out: &mut [f64]) {
+    for ((o, s), k) in out.iter_mut().zip(state).zip(scale) {
+        *o = s * k;
+    }
+}
+
+/// Outcome of the greedy policy over the whole test set.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TestResult {
+    /// Share of test episodes that ended in the goal [%].
+    pub goal_reach_pct: f64,
+    /// Share that ended outside the working region [%].
+    pub failure_pct: f64,
+    /// Mean summed transition cost per test episode.
+    pub mean_cost: f64,
+    /// Mean number of cycles per test episode.
+    pub mean_length: f64,
+}
+
+/// Everything the greedy policy needs to act: plant, delay, memory, readout.
+pub struct Policy<'a> {
+    /// The plant.
+    pub plant: &'a Plant,
+    /// Action delay in cycles.
+    pub delay: usize,
+    /// Force in the delay queue at the start [N].
+    pub null_action: f64,
+    /// The learner's memory.
+    pub memory: &'a Memory,
+    /// The learner's readout.
+    pub readout: &'a mut QReadout,
+}
+
+/// Run the greedy policy from every start of `tests` for `cycles` cycles, all
+/// episodes in lockstep (one readout evaluation per cycle for the whole batch).
+pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Costs) -> TestResult {
+    let plant = policy.plant;
+    let (n, b) = (plant.state_dim(), tests.starts.len());
+    let actions = plant.actions();
+    let max_force = actions
+        .iter()
+        .fold(0.0f64, |m, a| m.max(a.abs()))
+        .max(f64::MIN_POSITIVE);
+    let scale = plant.input_scale();
+    let mut envs: Vec<Delayed<Plant>> = tests
+        .starts
+        .iter()
+        .map(|s| {
+            let mut e = Delayed::new(plant.clone(), policy.delay, policy.null_action);
+            e.reset(s);
+            e
+        })
+        .collect();
+    let mut scaled = vec![0.0; b * n];
+    for (e, out) in envs.iter().zip(scaled.chunks_exact_mut(n)) {
+        scale_into(e.state(), scale, out);
+    }
+    let mut tracker = policy.memory.start(&scaled);
+    let mut q = vec![0.0; b * actions.len()];
+    let mut chosen = vec![0.0; b];
+    let mut done: Vec<Option<Region>> = vec![None; b];
+    let mut cost = vec![0.0; b];
+    let mut length = vec![0usize; b];
+    for _ in 0..cycles {
+        policy.readout.q_values(tracker.features(), &mut q);
+        for i in 0..b {
+            if done[i].is_some() {
+                continue;
+            }
+            let a = greedy(&q[i * actions.len()..(i + 1) * actions.len()]);
+            let tr = envs[i].step(actions[a]);
+            chosen[i] = actions[a] / max_force;
+            cost[i] += costs.of(tr.region);
+            length[i] += 1;
+            if tr.region.is_terminal() {
+                done[i] = Some(tr.region);
+            }
+            scale_into(envs[i].state(), scale, &mut scaled[i * n..(i + 1) * n]);
+        }
+        if done.iter().all(Option::is_some) {
+            break;
+        }
+        policy.memory.observe(&mut tracker, &scaled, &chosen);
+    }
+    let pct = |r: Region| 100.0 * done.iter().filter(|d| **d == Some(r)).count() as f64 / b as f64;
+    TestResult {
+        goal_reach_pct: pct(Region::Goal),
+        failure_pct: pct(Region::Failure),
+        mean_cost: cost.iter().sum::<f64>() / b as f64,
+        mean_length: length.iter().sum::<usize>() as f64 / b as f64,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn greedy_takes_the_least_q_and_the_first_on_ties() {
+        assert_eq!(greedy(&[0.3, 0.1, 0.2]), 1);
+        assert_eq!(greedy(&[0.5, 0.5]), 0);
+    }
+
+    #[test]
+    fn test_set_is_fixed_by_its_seed_and_lies_in_the_working_region() {
+        let plant = Plant::by_name("cartpole").unwrap();
+        let a = TestSet::draw(&plant, 100, 2015);
+        assert_eq!(a, TestSet::draw(&plant, 100, 2015));
+        assert_ne!(a, TestSet::draw(&plant, 100, 2016));
+        assert!(a.starts.iter().all(|s| plant.region(s) == Region::Working));
+    }
+}

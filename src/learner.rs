@@ -1,0 +1,303 @@
+//! Growing-batch fitted-Q iteration (thesis Alg. 1 and 3; spec §5): one executor for
+//! every learner. Each training episode adds its transitions to the batch; then one Q
+//! iteration recomputes every target from the current Q-function and refits the
+//! readout; then the greedy policy is tested. What differs between ESFQ and the NFQ
+//! baselines is only the [`Memory`] that turns the history into features.
+//!
+//! Targets: c + γ·min_a′ Q_k(z′, a′) for a transition that stays in the working
+//! region or runs out of time (a horizon is not a terminal state), c alone for one
+//! that ends in the goal or in failure.
+
+use std::time::Instant;
+
+use rand::Rng;
+use rand_pcg::Pcg64;
+use serde::{Deserialize, Serialize};
+
+use crate::config::RunConfig;
+use crate::error::Result;
+use crate::evaluation::{Policy, TestResult, TestSet, evaluate, greedy, scale_into};
+use crate::memory::Memory;
+use crate::plant::{Delayed, Dynamics, MAX_STATE_DIM, Plant, Region};
+use crate::readout::{FitReport, QReadout};
+use crate::rng::{Stream, stream};
+
+/// How a training episode ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// Entered the goal.
+    Goal,
+    /// Left the working region.
+    Failure,
+    /// Ran out of cycles.
+    Timeout,
+}
+
+/// Wall time of the phases of one episode [s]. Not part of the results: it is the
+/// only thing that differs between two runs of one config.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct Timing {
+    /// The training episode.
+    pub interaction_s: f64,
+    /// The Q iteration (targets and fit).
+    pub q_iteration_s: f64,
+    /// The test rollouts.
+    pub test_s: f64,
+}
+
+/// Everything recorded after one training episode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRecord {
+    /// 1-based episode number.
+    pub episode: usize,
+    /// Cycles of the training episode.
+    pub train_length: usize,
+    /// How the training episode ended.
+    pub train_outcome: Outcome,
+    /// Summed cost of the training episode.
+    pub train_cost: f64,
+    /// Patterns this episode added (its length minus the washout, at least 0): an
+    /// episode that fails before the washout is over teaches nothing.
+    pub patterns_added: usize,
+    /// Patterns in the batch after this episode.
+    pub batch_size: usize,
+    /// Readout fit quality of this Q iteration (MLP only; 0 for ridge).
+    pub fit: FitReport,
+    /// Greedy test result after the Q iteration.
+    pub test: TestResult,
+    /// Wall time.
+    pub timing: Timing,
+}
+
+/// The full record of one run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Learner name (`esfq`, `nfq-delay-line`, …).
+    pub learner: String,
+    /// The test starts used after every episode.
+    pub test_set: TestSet,
+    /// One record per training episode.
+    pub episodes: Vec<EpisodeRecord>,
+}
+
+impl RunRecord {
+    /// The record without wall times: what must be bitwise identical between runs.
+    pub fn without_timing(&self) -> RunRecord {
+        let mut r = self.clone();
+        r.episodes.iter_mut().for_each(|e| e.timing = Timing::default());
+        r
+    }
+
+    /// Largest goal-reach % over episodes.
+    pub fn max_goal_reach(&self) -> f64 {
+        self.episodes.iter().map(|e| e.test.goal_reach_pct).fold(0.0, f64::max)
+    }
+}
+
+/// Receives progress from a run, without touching it (argmin-style observers).
+pub trait Observer {
+    /// Called after every episode.
+    fn episode(&mut self, _record: &EpisodeRecord, _of: usize) {}
+}
+
+/// An observer that does nothing.
+impl Observer for () {}
+
+/// A learner in the middle of a run: plant, memory, readout and the growing batch.
+pub struct Learner {
+    config: RunConfig,
+    plant: Plant,
+    memory: Memory,
+    readout: QReadout,
+    test_set: TestSet,
+    /// Every feature row of every trajectory, row-major `rows × feature_dim`.
+    rows: Vec<f64>,
+    /// (row of z_t, action index); z_{t+1} is the next row.
+    patterns: Vec<(usize, usize)>,
+    costs: Vec<f64>,
+    terminal: Vec<bool>,
+    starts_rng: Pcg64,
+    explore_rng: Pcg64,
+    max_force: f64,
+}
+
+struct Interaction {
+    length: usize,
+    outcome: Outcome,
+    cost: f64,
+    patterns: usize,
+}
+
+impl Learner {
+    /// Build everything a run needs from its config.
+    pub fn new(config: &RunConfig) -> Result<Self> {
+        config.validate()?;
+        let plant = config.plant.clone();
+        let actions = plant.actions();
+        let max_force = actions
+            .iter()
+            .fold(0.0f64, |m, a| m.max(a.abs()))
+            .max(f64::MIN_POSITIVE);
+        let memory = Memory::new(
+            &config.memory,
+            plant.state_dim(),
+            config.delay,
+            config.null_action / max_force,
+            config.seed,
+        )?;
+        let q_bound = config.costs.q_bound(config.gamma);
+        let readout = QReadout::new(&config.readout, memory.feature_dim(), actions, q_bound, config.seed);
+        Ok(Learner {
+            test_set: TestSet::draw(&plant, config.test.size, config.test.seed),
+            config: config.clone(),
+            plant,
+            memory,
+            readout,
+            rows: Vec::new(),
+            patterns: Vec::new(),
+            costs: Vec::new(),
+            terminal: Vec::new(),
+            starts_rng: stream(config.seed, Stream::TrainingStarts),
+            explore_rng: stream(config.seed, Stream::Exploration),
+            max_force,
+        })
+    }
+
+    /// Run the whole protocol: `episodes` × (interaction, Q iteration, test).
+    pub fn run(config: &RunConfig, observer: &mut dyn Observer) -> Result<RunRecord> {
+        let mut learner = Learner::new(config)?;
+        let mut episodes = Vec::with_capacity(config.episodes);
+        for episode in 1..=config.episodes {
+            let t0 = Instant::now();
+            let it = learner.interact();
+            let t1 = Instant::now();
+            let fit = learner.q_iteration()?;
+            let t2 = Instant::now();
+            let test = learner.test();
+            let t3 = Instant::now();
+            let record = EpisodeRecord {
+                episode,
+                train_length: it.length,
+                train_outcome: it.outcome,
+                train_cost: it.cost,
+                patterns_added: it.patterns,
+                batch_size: learner.patterns.len(),
+                fit,
+                test,
+                timing: Timing {
+                    interaction_s: (t1 - t0).as_secs_f64(),
+                    q_iteration_s: (t2 - t1).as_secs_f64(),
+                    test_s: (t3 - t2).as_secs_f64(),
+                },
+            };
+            observer.episode(&record, config.episodes);
+            episodes.push(record);
+        }
+        Ok(RunRecord {
+            learner: config.learner_name(),
+            test_set: learner.test_set.clone(),
+            episodes,
+        })
+    }
+
+    /// Number of patterns in the batch.
+    pub fn batch_size(&self) -> usize {
+        self.patterns.len()
+    }
+
+    /// One training episode with the current Q-function (greedy, or ε-greedy),
+    /// appending its transitions to the batch.
+    fn interact(&mut self) -> Interaction {
+        let plant = &self.plant;
+        let (n, f) = (plant.state_dim(), self.memory.feature_dim());
+        let actions = plant.actions().to_vec();
+        let mut start = [0.0; MAX_STATE_DIM];
+        plant.sample_working_start(&mut self.starts_rng, &mut start[..n]);
+        let mut env = Delayed::new(plant.clone(), self.config.delay, self.config.null_action);
+        env.reset(&start[..n]);
+        let mut scaled = [0.0; MAX_STATE_DIM];
+        scale_into(env.state(), plant.input_scale(), &mut scaled[..n]);
+        let mut tracker = self.memory.start(&scaled[..n]);
+        let row0 = self.rows.len() / f;
+        self.rows.extend_from_slice(tracker.features());
+        let mut q = vec![0.0; actions.len()];
+        let (washout, before) = (self.memory.washout(), self.patterns.len());
+        let mut cost = 0.0;
+        let mut outcome = Outcome::Timeout;
+        let mut length = 0;
+        for t in 0..self.config.cycles() {
+            self.readout.q_values(tracker.features(), &mut q);
+            let mut a = greedy(&q);
+            if self.config.epsilon > 0.0 && self.explore_rng.random::<f64>() < self.config.epsilon {
+                a = self.explore_rng.random_range(0..actions.len());
+            }
+            let tr = env.step(actions[a]);
+            let c = self.config.costs.of(tr.region);
+            cost += c;
+            length += 1;
+            scale_into(env.state(), plant.input_scale(), &mut scaled[..n]);
+            self.memory
+                .observe(&mut tracker, &scaled[..n], &[actions[a] / self.max_force]);
+            self.rows.extend_from_slice(tracker.features());
+            if t >= washout {
+                self.patterns.push((row0 + t, a));
+                self.costs.push(c);
+                self.terminal.push(tr.region.is_terminal());
+            }
+            match tr.region {
+                Region::Goal => outcome = Outcome::Goal,
+                Region::Failure => outcome = Outcome::Failure,
+                Region::Working => continue,
+            }
+            break;
+        }
+        Interaction {
+            length,
+            outcome,
+            cost,
+            patterns: self.patterns.len() - before,
+        }
+    }
+
+    /// One Q iteration over the whole batch: targets from the current Q, then a fit.
+    fn q_iteration(&mut self) -> Result<FitReport> {
+        if self.patterns.is_empty() {
+            return Ok(FitReport::default());
+        }
+        let f = self.memory.feature_dim();
+        let na = self.plant.actions().len();
+        let total_rows = self.rows.len() / f;
+        // min_a′ Q(z, a′) for every row, in chunks to bound the scratch size.
+        const CHUNK: usize = 4096;
+        let mut min_q = vec![0.0; total_rows];
+        let mut q = vec![0.0; CHUNK * na];
+        for (c, rows) in self.rows.chunks(CHUNK * f).enumerate() {
+            let m = rows.len() / f;
+            self.readout.q_values(rows, &mut q[..m * na]);
+            for (i, qa) in q[..m * na].chunks_exact(na).enumerate() {
+                min_q[c * CHUNK + i] = qa.iter().copied().fold(f64::INFINITY, f64::min);
+            }
+        }
+        let gamma = self.config.gamma;
+        let targets: Vec<f64> = self
+            .patterns
+            .iter()
+            .zip(self.costs.iter().zip(&self.terminal))
+            .map(|(&(row, _), (&c, &term))| if term { c } else { c + gamma * min_q[row + 1] })
+            .collect();
+        self.readout.fit(&self.rows, &self.patterns, &targets)
+    }
+
+    /// The greedy policy on the fixed test set.
+    fn test(&mut self) -> TestResult {
+        let mut policy = Policy {
+            plant: &self.plant,
+            delay: self.config.delay,
+            null_action: self.config.null_action,
+            memory: &self.memory,
+            readout: &mut self.readout,
+        };
+        evaluate(&mut policy, &self.test_set, self.config.cycles(), &self.config.costs)
+    }
+}

@@ -1,0 +1,27 @@
+//! # esfq
+//!
+//! A replication of *Echo State Fitted-Q Iteration Approach To Learn Delayed Control
+//! Systems* (Zohouri, MSc thesis, Freiburg 2015). The modules follow the thesis:
+//!
+//! - [`plant`]: the CLSquare cart-pole and mountain car, costs, and the action delay;
+//! - [`esn`]: the echo state network that gives the Q-function a memory;
+//! - [`readout`]: ridge regression and the MLP trained with Rprop;
+//! - [`memory`]: what a learner sees of the past (reservoir, delay line, augmented state);
+//! - [`learner`]: growing-batch fitted-Q iteration (ESFQ and the NFQ baselines);
+//! - [`evaluation`]: the fixed test set and greedy test rollouts;
+//! - [`config`]: the one validated configuration of a learning run.
+//!
+//! The library does no file I/O; the `esfq` binary and `xtask` do.
+
+pub mod config;
+pub mod error;
+pub mod esn;
+pub mod evaluation;
+pub mod learner;
+mod linalg;
+pub mod memory;
+pub mod plant;
+pub mod readout;
+pub mod rng;
+
+pub use error::{Error, Result};

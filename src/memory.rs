@@ -1,0 +1,249 @@
+//! What a learner sees of the past (spec §3, §5). The action delay makes the plant
+//! state alone non-Markovian; each memory turns the observed history into a feature
+//! vector for the readout:
+//!
+//! - [`MemoryConfig::Reservoir`]: the echo state network's state (ESFQ);
+//! - [`MemoryConfig::DelayLine`]: s_t, s_{t−1}, …, s_{t−L} (delay-line NFQ; L = 0 is
+//!   memoryless NFQ). Before the episode start the history repeats the first state;
+//! - [`MemoryConfig::AugmentedState`]: s_t ⊕ a_{t−1} … a_{t−L}, the chosen actions
+//!   still in flight (Katsikopoulos & Engelbrecht 2003); before the start, the null action.
+//!
+//! States enter scaled by the plant's `input_scale`, actions scaled by the largest
+//! |force|. A memory tracks a batch of independent episodes at once, so the 100 test
+//! rollouts advance together with one matrix product per step.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::esn::{Reservoir, ReservoirParams};
+
+/// Which memory, with its parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum MemoryConfig {
+    /// An echo state network.
+    Reservoir(ReservoirParams),
+    /// A tapped delay line of plant states.
+    DelayLine {
+        /// Number of past states L beside the current one; absent: the run's delay d
+        /// (the delay is known to the learner).
+        #[serde(default)]
+        length: Option<usize>,
+    },
+    /// The current state and the last L chosen actions.
+    AugmentedState {
+        /// Number of past actions L; absent: the run's delay d.
+        #[serde(default)]
+        length: Option<usize>,
+    },
+}
+
+impl Default for MemoryConfig {
+    fn default() -> Self {
+        MemoryConfig::Reservoir(ReservoirParams::default())
+    }
+}
+
+impl MemoryConfig {
+    /// Check every range.
+    pub fn validate(&self) -> Result<()> {
+        match self {
+            MemoryConfig::Reservoir(reservoir) => reservoir.validate(),
+            MemoryConfig::DelayLine { length } | MemoryConfig::AugmentedState { length } => match length {
+                Some(l) if *l > 10_000 => Err(Error::invalid("memory.length", l, "0 … 10000")),
+                _ => Ok(()),
+            },
+        }
+    }
+
+    /// The learner's conventional name, as used in tables and figures.
+    pub fn learner_name(&self, readout_is_mlp: bool) -> String {
+        match (self, readout_is_mlp) {
+            (MemoryConfig::Reservoir(_), true) => "esfq".into(),
+            (MemoryConfig::Reservoir(_), false) => "esfq-ridge".into(),
+            (MemoryConfig::DelayLine { length: Some(0) }, _) => "nfq-memoryless".into(),
+            (MemoryConfig::DelayLine { .. }, _) => "nfq-delay-line".into(),
+            (MemoryConfig::AugmentedState { .. }, _) => "nfq-augmented".into(),
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Kind {
+    Reservoir(Reservoir),
+    DelayLine(usize),
+    Augmented(usize),
+}
+
+/// A built memory: fixed for the run.
+#[derive(Debug, Clone)]
+pub struct Memory {
+    kind: Kind,
+    state_dim: usize,
+    washout: usize,
+    null_action: f64,
+}
+
+/// The features of a batch of episodes, row-major `batch × feature_dim`.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    features: Vec<f64>,
+    scratch: Vec<f64>,
+    batch: usize,
+}
+
+impl Tracker {
+    /// Row-major `batch × feature_dim`.
+    pub fn features(&self) -> &[f64] {
+        &self.features
+    }
+
+    /// Number of episodes tracked.
+    pub fn batch(&self) -> usize {
+        self.batch
+    }
+}
+
+impl Memory {
+    /// Build for a plant with `state_dim` variables behind a delay of `delay` cycles;
+    /// `null_action` is the scaled null action; `seed` draws the reservoir.
+    pub fn new(config: &MemoryConfig, state_dim: usize, delay: usize, null_action: f64, seed: u64) -> Result<Self> {
+        config.validate()?;
+        let (kind, washout) = match config {
+            MemoryConfig::Reservoir(reservoir) => (
+                Kind::Reservoir(Reservoir::generate(reservoir, state_dim, seed)?),
+                reservoir.washout,
+            ),
+            MemoryConfig::DelayLine { length } => (Kind::DelayLine(length.unwrap_or(delay)), 0),
+            MemoryConfig::AugmentedState { length } => (Kind::Augmented(length.unwrap_or(delay)), 0),
+        };
+        Ok(Memory {
+            kind,
+            state_dim,
+            washout,
+            null_action,
+        })
+    }
+
+    /// Width of a feature vector.
+    pub fn feature_dim(&self) -> usize {
+        match &self.kind {
+            Kind::Reservoir(r) => r.size(),
+            Kind::DelayLine(l) => (l + 1) * self.state_dim,
+            Kind::Augmented(l) => self.state_dim + l,
+        }
+    }
+
+    /// Leading states of a trajectory that give no pattern.
+    pub fn washout(&self) -> usize {
+        self.washout
+    }
+
+    /// The reservoir, if this memory is one.
+    pub fn reservoir(&self) -> Option<&Reservoir> {
+        match &self.kind {
+            Kind::Reservoir(r) => Some(r),
+            _ => None,
+        }
+    }
+
+    /// Start `starts.len() / state_dim` episodes from their scaled first states.
+    pub fn start(&self, starts: &[f64]) -> Tracker {
+        let m = self.state_dim;
+        let batch = starts.len() / m;
+        let f = self.feature_dim();
+        let mut t = Tracker {
+            features: vec![0.0; batch * f],
+            scratch: vec![0.0; batch * f],
+            batch,
+        };
+        match &self.kind {
+            Kind::Reservoir(r) => r.step_batch(&mut t.features, starts, &mut t.scratch),
+            Kind::DelayLine(l) => {
+                for (row, s) in t.features.chunks_exact_mut(f).zip(starts.chunks_exact(m)) {
+                    for k in 0..=*l {
+                        row[k * m..(k + 1) * m].copy_from_slice(s);
+                    }
+                }
+            }
+            Kind::Augmented(_) => {
+                for (row, s) in t.features.chunks_exact_mut(f).zip(starts.chunks_exact(m)) {
+                    row[..m].copy_from_slice(s);
+                    row[m..].fill(self.null_action);
+                }
+            }
+        }
+        t
+    }
+
+    /// Advance every episode by one cycle: `states` are the new scaled plant states,
+    /// `actions` the scaled actions chosen in the cycle that led to them.
+    pub fn observe(&self, t: &mut Tracker, states: &[f64], actions: &[f64]) {
+        let (m, f) = (self.state_dim, self.feature_dim());
+        match &self.kind {
+            Kind::Reservoir(r) => r.step_batch(&mut t.features, states, &mut t.scratch),
+            Kind::DelayLine(_) => {
+                for (row, s) in t.features.chunks_exact_mut(f).zip(states.chunks_exact(m)) {
+                    row.copy_within(0..f - m, m);
+                    row[..m].copy_from_slice(s);
+                }
+            }
+            Kind::Augmented(l) => {
+                for ((row, s), &a) in t.features.chunks_exact_mut(f).zip(states.chunks_exact(m)).zip(actions) {
+                    if *l > 0 {
+                        row.copy_within(m..f - 1, m + 1);
+                        row[m] = a;
+                    }
+                    row[..m].copy_from_slice(s);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn delay_line_holds_current_then_past_states_and_repeats_the_first() {
+        let mem = Memory::new(&MemoryConfig::DelayLine { length: Some(2) }, 1, 5, 0.0, 0).unwrap();
+        let mut t = mem.start(&[1.0]);
+        assert_eq!(t.features(), &[1.0, 1.0, 1.0]);
+        mem.observe(&mut t, &[2.0], &[0.0]);
+        mem.observe(&mut t, &[3.0], &[0.0]);
+        assert_eq!(t.features(), &[3.0, 2.0, 1.0]);
+        mem.observe(&mut t, &[4.0], &[0.0]);
+        assert_eq!(t.features(), &[4.0, 3.0, 2.0]);
+    }
+
+    #[test]
+    fn delay_line_length_defaults_to_the_delay() {
+        let mem = Memory::new(&MemoryConfig::DelayLine { length: None }, 4, 3, 0.0, 0).unwrap();
+        assert_eq!(mem.feature_dim(), 16);
+    }
+
+    #[test]
+    fn augmented_state_holds_the_actions_in_flight_most_recent_first() {
+        let mem = Memory::new(&MemoryConfig::AugmentedState { length: None }, 1, 2, -0.5, 0).unwrap();
+        let mut t = mem.start(&[1.0]);
+        assert_eq!(t.features(), &[1.0, -0.5, -0.5]);
+        mem.observe(&mut t, &[2.0], &[1.0]);
+        assert_eq!(t.features(), &[2.0, 1.0, -0.5]);
+        mem.observe(&mut t, &[3.0], &[-1.0]);
+        assert_eq!(t.features(), &[3.0, -1.0, 1.0]);
+    }
+
+    #[test]
+    fn reservoir_memory_tracks_a_batch_like_single_runs() {
+        let cfg = MemoryConfig::default();
+        let mem = Memory::new(&cfg, 2, 0, 0.0, 4).unwrap();
+        let mut t = mem.start(&[0.1, 0.2, -0.3, 0.4]);
+        mem.observe(&mut t, &[0.5, 0.6, 0.7, -0.8], &[0.0, 0.0]);
+        let r = mem.reservoir().unwrap();
+        let single = r.run(&[0.1, 0.2, 0.5, 0.6]);
+        for (a, b) in single[20..].iter().zip(&t.features()[..20]) {
+            assert!((a - b).abs() < 1e-14);
+        }
+    }
+}

@@ -1,0 +1,236 @@
+//! Readouts: the trained part of a Q-function, mapping a feature vector (reservoir
+//! state, delay line, …) and a discrete action to Q (thesis §4.4).
+//!
+//! - [`Ridge`]: one linear model per action, closed form (§4.4.1);
+//! - [`MlpQ`]: an MLP over features ⊕ action, trained with Rprop (§4.4.2).
+
+mod mlp;
+mod ridge;
+mod rprop;
+
+pub use mlp::{FitReport, Mlp, MlpParams, OutputUnit, Workspace, train};
+pub use ridge::{Ridge, RidgeParams};
+pub use rprop::{Rprop, RpropParams, RpropVariant};
+
+use rand_pcg::Pcg64;
+use serde::{Deserialize, Serialize};
+
+use crate::error::Result;
+use crate::rng::{Stream, stream};
+
+/// Which readout, with its parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ReadoutConfig {
+    /// Ridge regression, one output per action.
+    Ridge(RidgeParams),
+    /// MLP with Rprop.
+    Mlp(MlpParams),
+}
+
+impl Default for ReadoutConfig {
+    fn default() -> Self {
+        ReadoutConfig::Mlp(MlpParams::default())
+    }
+}
+
+impl ReadoutConfig {
+    /// Check every range.
+    pub fn validate(&self) -> Result<()> {
+        match self {
+            ReadoutConfig::Ridge(p) => p.validate(),
+            ReadoutConfig::Mlp(p) => p.validate(),
+        }
+    }
+}
+
+/// A Q-function readout over `features` inputs and a fixed list of actions.
+#[derive(Debug, Clone)]
+pub enum QReadout {
+    /// Linear per action.
+    Ridge(Ridge),
+    /// MLP over features ⊕ action.
+    Mlp(Box<MlpQ>),
+}
+
+impl QReadout {
+    /// Build the readout for `features` inputs and the plant's `actions` [N];
+    /// `q_bound` bounds every Q-value (it sets the MLP's target scaling).
+    pub fn new(config: &ReadoutConfig, features: usize, actions: &[f64], q_bound: f64, seed: u64) -> Self {
+        match config {
+            ReadoutConfig::Ridge(p) => QReadout::Ridge(Ridge::new(p.clone(), features, actions.len())),
+            ReadoutConfig::Mlp(p) => QReadout::Mlp(Box::new(MlpQ::new(p.clone(), features, actions, q_bound, seed))),
+        }
+    }
+
+    /// Q-values of row-major `batch × features` into row-major `batch × actions`.
+    pub fn q_values(&mut self, features: &[f64], out: &mut [f64]) {
+        match self {
+            QReadout::Ridge(r) => r.q_values(features, out),
+            QReadout::Mlp(m) => m.q_values(features, out),
+        }
+    }
+
+    /// Fit to `targets`: pattern i is feature row `patterns[i].0` of `rows` (row-major,
+    /// `features` wide) with action index `patterns[i].1`.
+    pub fn fit(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> Result<FitReport> {
+        match self {
+            QReadout::Ridge(r) => {
+                r.fit(rows, patterns, targets)?;
+                Ok(FitReport::default())
+            }
+            QReadout::Mlp(m) => Ok(m.fit(rows, patterns, targets)),
+        }
+    }
+}
+
+/// The MLP readout as a Q-function: input = features ⊕ (force / max |force|).
+#[derive(Debug, Clone)]
+pub struct MlpQ {
+    params: MlpParams,
+    mlp: Mlp,
+    rprop: Rprop,
+    rng: Pcg64,
+    features: usize,
+    /// The action input of each action, scaled to [−1, 1].
+    action_inputs: Vec<f64>,
+    q_bound: f64,
+    train_inputs: Vec<f64>,
+    train_targets: Vec<f64>,
+    train_ws: Workspace,
+    grad: Vec<f64>,
+    infer_inputs: Vec<f64>,
+    infer_ws: Workspace,
+}
+
+impl MlpQ {
+    fn new(params: MlpParams, features: usize, actions: &[f64], q_bound: f64, seed: u64) -> Self {
+        let mut sizes = vec![features + 1];
+        sizes.extend(&params.hidden);
+        sizes.push(1);
+        let mut mlp = Mlp::new(&sizes, params.activation, params.output);
+        let mut rng = stream(seed, Stream::ReadoutInit);
+        mlp.init(&mut rng, params.init_range);
+        let max_force = actions
+            .iter()
+            .fold(0.0f64, |m, a| m.max(a.abs()))
+            .max(f64::MIN_POSITIVE);
+        MlpQ {
+            rprop: Rprop::new(params.rprop.clone(), mlp.num_weights()),
+            action_inputs: actions.iter().map(|a| a / max_force).collect(),
+            params,
+            mlp,
+            rng,
+            features,
+            q_bound,
+            train_inputs: Vec::new(),
+            train_targets: Vec::new(),
+            train_ws: Workspace::default(),
+            grad: Vec::new(),
+            infer_inputs: Vec::new(),
+            infer_ws: Workspace::default(),
+        }
+    }
+
+    /// The network.
+    pub fn mlp(&self) -> &Mlp {
+        &self.mlp
+    }
+
+    fn q_to_output(&self, q: f64) -> f64 {
+        match self.params.output {
+            OutputUnit::Linear => q,
+            OutputUnit::Logistic => {
+                let [lo, hi] = self.params.target_range;
+                lo + (hi - lo) * q / self.q_bound
+            }
+        }
+    }
+
+    fn output_to_q(&self, o: f64) -> f64 {
+        match self.params.output {
+            OutputUnit::Linear => o,
+            OutputUnit::Logistic => {
+                let [lo, hi] = self.params.target_range;
+                (o - lo) / (hi - lo) * self.q_bound
+            }
+        }
+    }
+
+    fn q_values(&mut self, features: &[f64], out: &mut [f64]) {
+        let (f, na) = (self.features, self.action_inputs.len());
+        let batch = features.len() / f;
+        self.infer_inputs.clear();
+        for row in features.chunks_exact(f) {
+            for &a in &self.action_inputs {
+                self.infer_inputs.extend_from_slice(row);
+                self.infer_inputs.push(a);
+            }
+        }
+        let o = self.mlp.forward(&self.infer_inputs, &mut self.infer_ws);
+        for (q, &o) in out[..batch * na].iter_mut().zip(o) {
+            *q = o;
+        }
+        for q in &mut out[..batch * na] {
+            *q = self.output_to_q(*q);
+        }
+    }
+
+    fn fit(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> FitReport {
+        let f = self.features;
+        self.train_inputs.clear();
+        self.train_targets.clear();
+        for (&(r, a), &t) in patterns.iter().zip(targets) {
+            self.train_inputs.extend_from_slice(&rows[r * f..(r + 1) * f]);
+            self.train_inputs.push(self.action_inputs[a]);
+            self.train_targets.push(self.q_to_output(t));
+        }
+        if self.params.reinit_each_iteration {
+            self.mlp.init(&mut self.rng, self.params.init_range);
+        }
+        self.rprop.reset();
+        train(
+            &mut self.mlp,
+            &mut self.rprop,
+            &self.train_inputs,
+            &self.train_targets,
+            self.params.epochs,
+            &mut self.train_ws,
+            &mut self.grad,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mlp_q_round_trips_targets_through_the_output_scaling() {
+        let q = MlpQ::new(MlpParams::default(), 3, &[-10.0, 10.0], 1.01, 0);
+        for v in [0.0, 0.3, 1.01] {
+            assert!((q.output_to_q(q.q_to_output(v)) - v).abs() < 1e-14);
+        }
+        assert!((q.q_to_output(0.0) - 0.05).abs() < 1e-15 && (q.q_to_output(1.01) - 0.95).abs() < 1e-15);
+    }
+
+    #[test]
+    fn mlp_q_learns_action_dependent_targets() {
+        // Q(z, a) = 0.2 + 0.5·z for the first action, 0.8 − 0.5·z for the second.
+        let rows: Vec<f64> = (0..40).map(|i| i as f64 / 40.0).collect();
+        let mut patterns = Vec::new();
+        let mut targets = Vec::new();
+        for (r, z) in rows.iter().enumerate() {
+            patterns.push((r, 0));
+            targets.push(0.2 + 0.5 * z);
+            patterns.push((r, 1));
+            targets.push(0.8 - 0.5 * z);
+        }
+        let mut q = QReadout::new(&ReadoutConfig::default(), 1, &[-10.0, 10.0], 1.01, 3);
+        q.fit(&rows, &patterns, &targets).unwrap();
+        let mut out = [0.0; 4];
+        q.q_values(&[0.1, 0.9], &mut out);
+        assert!(out[0] < out[1] && out[2] > out[3], "{out:?}");
+        assert!((out[0] - 0.25).abs() < 0.05 && (out[3] - 0.35).abs() < 0.05, "{out:?}");
+    }
+}
