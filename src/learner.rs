@@ -169,28 +169,7 @@ impl Learner {
         let mut learner = Learner::new(config)?;
         let mut episodes = Vec::with_capacity(config.episodes);
         for episode in 1..=config.episodes {
-            let t0 = Instant::now();
-            let it = learner.interact();
-            let t1 = Instant::now();
-            let fit = learner.q_iteration()?;
-            let t2 = Instant::now();
-            let test = learner.test();
-            let t3 = Instant::now();
-            let record = EpisodeRecord {
-                episode,
-                train_length: it.length,
-                train_outcome: it.outcome,
-                train_cost: it.cost,
-                patterns_added: it.patterns,
-                batch_size: learner.patterns.len(),
-                fit,
-                test,
-                timing: Timing {
-                    interaction_s: (t1 - t0).as_secs_f64(),
-                    q_iteration_s: (t2 - t1).as_secs_f64(),
-                    test_s: (t3 - t2).as_secs_f64(),
-                },
-            };
+            let record = learner.episode(episode)?;
             observer.episode(&record, config.episodes);
             episodes.push(record);
         }
@@ -198,6 +177,33 @@ impl Learner {
             learner: config.learner_name(),
             test_set: learner.test_set.clone(),
             episodes,
+        })
+    }
+
+    /// One step of the protocol: a training episode, one Q iteration over the whole
+    /// batch, and the greedy test. `episode` is only the number written in the record.
+    pub fn episode(&mut self, episode: usize) -> Result<EpisodeRecord> {
+        let t0 = Instant::now();
+        let it = self.interact();
+        let t1 = Instant::now();
+        let fit = self.q_iteration()?;
+        let t2 = Instant::now();
+        let test = self.test();
+        let t3 = Instant::now();
+        Ok(EpisodeRecord {
+            episode,
+            train_length: it.length,
+            train_outcome: it.outcome,
+            train_cost: it.cost,
+            patterns_added: it.patterns,
+            batch_size: self.patterns.len(),
+            fit,
+            test,
+            timing: Timing {
+                interaction_s: (t1 - t0).as_secs_f64(),
+                q_iteration_s: (t2 - t1).as_secs_f64(),
+                test_s: (t3 - t2).as_secs_f64(),
+            },
         })
     }
 

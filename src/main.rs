@@ -90,13 +90,31 @@ enum Command {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
-        Command::Simulate { plant, start, actions, delay, null_action } => {
-            simulate(&plant, &start, &actions, delay, null_action)
-        }
-        Command::Reservoir { config, inputs, save_weights, load_weights } => {
-            reservoir(config.as_deref(), &inputs, save_weights.as_deref(), load_weights.as_deref())
-        }
-        Command::Train { config, out, seed, delay, episodes } => train(&config, &out, seed, delay, episodes),
+        Command::Simulate {
+            plant,
+            start,
+            actions,
+            delay,
+            null_action,
+        } => simulate(&plant, &start, &actions, delay, null_action),
+        Command::Reservoir {
+            config,
+            inputs,
+            save_weights,
+            load_weights,
+        } => reservoir(
+            config.as_deref(),
+            &inputs,
+            save_weights.as_deref(),
+            load_weights.as_deref(),
+        ),
+        Command::Train {
+            config,
+            out,
+            seed,
+            delay,
+            episodes,
+        } => train(&config, &out, seed, delay, episodes),
     }
 }
 
@@ -125,7 +143,12 @@ fn read_actions(arg: &str) -> Result<Vec<f64>> {
         .filter(|(_, l)| !l.trim().is_empty())
         .map(|(i, l)| match l.trim().parse::<f64>() {
             Ok(x) if x.is_finite() => Ok(x),
-            _ => bail!("{}: line {} is `{}`, expected one finite force [N] per line", path.display(), i + 1, l.trim()),
+            _ => bail!(
+                "{}: line {} is `{}`, expected one finite force [N] per line",
+                path.display(),
+                i + 1,
+                l.trim()
+            ),
         })
         .collect()
 }
@@ -164,7 +187,11 @@ fn simulate(plant: &str, start: &str, actions: &str, delay: usize, null_action: 
     }
     for (t, &force) in forces.iter().enumerate() {
         let tr = env.step(force);
-        let fields = [format!("{:e}", tr.applied_force), format!("{:e}", costs.of(tr.region)), tr.region.as_str().into()];
+        let fields = [
+            format!("{:e}", tr.applied_force),
+            format!("{:e}", costs.of(tr.region)),
+            tr.region.as_str().into(),
+        ];
         out.write_record(row(t + 1, env.state(), fields))?;
         if tr.region.is_terminal() {
             break;
@@ -197,7 +224,11 @@ fn reservoir_from_config(path: &Path, inputs: usize) -> Result<Reservoir> {
         other => bail!(
             "{}: memory.kind is `{}`, this command needs `reservoir`",
             path.display(),
-            toml::to_string(&other).unwrap_or_default().lines().next().unwrap_or("?")
+            toml::to_string(&other)
+                .unwrap_or_default()
+                .lines()
+                .next()
+                .unwrap_or("?")
         ),
     };
     Reservoir::generate(&params, inputs, seed).with_context(|| format!("{}", path.display()))
@@ -206,6 +237,7 @@ fn reservoir_from_config(path: &Path, inputs: usize) -> Result<Reservoir> {
 fn read_inputs(path: &Path) -> Result<(Vec<f64>, usize)> {
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
+        .flexible(true)
         .trim(csv::Trim::All)
         .from_path(path)
         .with_context(|| format!("reading {}", path.display()))?;
@@ -222,7 +254,12 @@ fn read_inputs(path: &Path) -> Result<(Vec<f64>, usize)> {
         match width {
             None => width = Some(values.len()),
             Some(w) if w != values.len() => {
-                bail!("{}: line {} has {} columns, earlier lines {w}", path.display(), i + 1, values.len())
+                bail!(
+                    "{}: line {} has {} columns, earlier lines {w}",
+                    path.display(),
+                    i + 1,
+                    values.len()
+                )
             }
             _ => {}
         }
@@ -247,7 +284,11 @@ fn reservoir(config: Option<&Path>, inputs: &Path, save: Option<&Path>, load: Op
         (None, None) => bail!("give --config (to draw a reservoir) or --load-weights"),
     };
     if res.input_dim() != width {
-        bail!("{}: rows have {width} columns, the reservoir takes {} inputs", inputs.display(), res.input_dim());
+        bail!(
+            "{}: rows have {width} columns, the reservoir takes {} inputs",
+            inputs.display(),
+            res.input_dim()
+        );
     }
     if let Some(path) = save {
         fs::write(path, serde_json::to_string_pretty(&res.weights())?)
@@ -270,7 +311,10 @@ struct Progress(ProgressBar);
 
 impl Observer for Progress {
     fn episode(&mut self, r: &EpisodeRecord, _of: usize) {
-        self.0.set_message(format!("goal reach {:>5.1} %  batch {}", r.test.goal_reach_pct, r.batch_size));
+        self.0.set_message(format!(
+            "goal reach {:>5.1} %  batch {}",
+            r.test.goal_reach_pct, r.batch_size
+        ));
         self.0.inc(1);
     }
 }
@@ -281,10 +325,19 @@ fn train(path: &Path, out: &Path, seed: Option<u64>, delay: Option<usize>, episo
     config.seed = seed.unwrap_or(config.seed);
     config.delay = delay.unwrap_or(config.delay);
     config.episodes = episodes.unwrap_or(config.episodes);
-    config.validate().with_context(|| format!("{} with the command-line overrides", path.display()))?;
+    config
+        .validate()
+        .with_context(|| format!("{} with the command-line overrides", path.display()))?;
     let bar = ProgressBar::new(config.episodes as u64);
-    bar.set_style(ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} episodes, eta {eta}  {msg}")?);
-    bar.set_prefix(format!("{} d={} seed={}", config.learner_name(), config.delay, config.seed));
+    bar.set_style(ProgressStyle::with_template(
+        "{prefix} [{bar:30}] {pos}/{len} episodes, eta {eta}  {msg}",
+    )?);
+    bar.set_prefix(format!(
+        "{} d={} seed={}",
+        config.learner_name(),
+        config.delay,
+        config.seed
+    ));
     let record = Learner::run(&config, &mut Progress(bar.clone()))?;
     bar.finish();
     fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
@@ -327,7 +380,10 @@ fn write_record_csv(path: &Path, record: &RunRecord) -> Result<()> {
         w.write_record([
             e.episode.to_string(),
             e.train_length.to_string(),
-            serde_json::to_value(e.train_outcome)?.as_str().unwrap_or_default().to_string(),
+            serde_json::to_value(e.train_outcome)?
+                .as_str()
+                .unwrap_or_default()
+                .to_string(),
             e.train_cost.to_string(),
             e.patterns_added.to_string(),
             e.batch_size.to_string(),

@@ -45,9 +45,17 @@ fn on_pool(threads: usize, configs: &[RunConfig], reverse: bool) -> Vec<String> 
 fn same_config_and_seed_give_bitwise_identical_records_for_any_thread_count_and_order() {
     let configs = configs();
     let sequential: Vec<String> = configs.iter().map(fingerprint).collect();
-    assert_eq!(sequential, configs.iter().map(fingerprint).collect::<Vec<_>>(), "second sequential run differs");
+    assert_eq!(
+        sequential,
+        configs.iter().map(fingerprint).collect::<Vec<_>>(),
+        "second sequential run differs"
+    );
     assert_eq!(sequential, on_pool(1, &configs, false), "1 thread differs");
-    assert_eq!(sequential, on_pool(2, &configs, true), "2 threads, reversed order, differ");
+    assert_eq!(
+        sequential,
+        on_pool(2, &configs, true),
+        "2 threads, reversed order, differ"
+    );
 }
 
 #[test]

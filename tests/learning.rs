@@ -21,7 +21,10 @@ fn best_constant_policy(config: &RunConfig) -> f64 {
                 .filter(|s| {
                     let mut env = Delayed::new(plant.clone(), config.delay, config.null_action);
                     env.reset(s);
-                    (0..config.cycles()).map(|_| env.step(force).region).find(|r| r.is_terminal()) == Some(Region::Goal)
+                    (0..config.cycles())
+                        .map(|_| env.step(force).region)
+                        .find(|r| r.is_terminal())
+                        == Some(Region::Goal)
                 })
                 .count();
             100.0 * goals as f64 / tests.starts.len() as f64
@@ -45,7 +48,10 @@ fn esfq_with_ridge_readout_learns_mountain_car_with_delay_2() {
         })
         .fold(0.0, f64::max);
     // Measured at this commit: baseline 12 %, best seed of 0..5 39 % (seed 3).
-    assert!(best >= 25.0 && best >= baseline + 10.0, "best {best} %, constant-force baseline {baseline} %");
+    assert!(
+        best >= 25.0 && best >= baseline + 10.0,
+        "best {best} %, constant-force baseline {baseline} %"
+    );
 }
 
 #[test]
@@ -60,5 +66,8 @@ fn memoryless_nfq_learns_cartpole_without_delay() {
     // Measured at this commit: 48 % at episode 35. A constant force reaches 7 %: the
     // goal ignores velocities, so a pole swinging through it counts.
     let best = record.max_goal_reach();
-    assert!(best >= 25.0 && best >= baseline + 15.0, "best {best} %, constant-force baseline {baseline} %");
+    assert!(
+        best >= 25.0 && best >= baseline + 15.0,
+        "best {best} %, constant-force baseline {baseline} %"
+    );
 }
