@@ -9,7 +9,7 @@
 
 use esfq::config::TestConfig;
 use esfq::evaluation::TestSet;
-use esfq::plant::{Delayed, Dynamics, Plant, Region};
+use esfq::plant::{Delayed, Plant, Region};
 
 fn main() {
     let test = TestConfig::default();
