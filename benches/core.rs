@@ -119,21 +119,21 @@ fn rprop_epoch_20000x41(bencher: divan::Bencher) {
 }
 
 /// One full protocol step of ESFQ (training episode, Q iteration with 300 Rprop
-/// epochs, 100 greedy test rollouts) on the delayed cart-pole, after 15 episodes
-/// of batch.
+/// epochs, 100 greedy test rollouts) on the cart-pole with delay 2, after 30
+/// episodes of batch (delay 10 starves the batch: most poles fall within the washout).
 #[divan::bench(sample_count = 5, sample_size = 1)]
 fn esfq_episode_update(bencher: divan::Bencher) {
     let config = RunConfig::from_toml(
-        "delay = 10\nseed = 0\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"reservoir\"\nsize = 20\n[readout]\nkind = \"mlp\"\n",
+        "delay = 2\nseed = 0\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"reservoir\"\nsize = 20\n[readout]\nkind = \"mlp\"\n",
     )
     .unwrap();
     bencher
         .with_inputs(|| {
             let mut learner = Learner::new(&config).unwrap();
-            for e in 1..=15 {
+            for e in 1..=30 {
                 learner.episode(e).unwrap();
             }
             learner
         })
-        .bench_local_values(|mut learner| learner.episode(16).unwrap());
+        .bench_local_values(|mut learner| learner.episode(31).unwrap());
 }

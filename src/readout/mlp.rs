@@ -120,7 +120,6 @@ pub struct Mlp {
 /// Buffers for one batch size: activations and errors per layer.
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
-    rows: usize,
     acts: Vec<Vec<f64>>,
     deltas: Vec<Vec<f64>>,
 }
@@ -183,7 +182,6 @@ impl Mlp {
             ws.acts = vec![Vec::new(); self.layers()];
             ws.deltas = vec![Vec::new(); self.layers()];
         }
-        ws.rows = rows;
         for (l, &s) in self.sizes[1..].iter().enumerate() {
             ws.acts[l].resize(rows * s, 0.0);
             ws.deltas[l].resize(rows * s, 0.0);

@@ -167,10 +167,7 @@ impl MlpQ {
                 self.infer_inputs.push(a);
             }
         }
-        let o = self.mlp.forward(&self.infer_inputs, &mut self.infer_ws);
-        for (q, &o) in out[..batch * na].iter_mut().zip(o) {
-            *q = o;
-        }
+        out[..batch * na].copy_from_slice(self.mlp.forward(&self.infer_inputs, &mut self.infer_ws));
         for q in &mut out[..batch * na] {
             *q = self.output_to_q(*q);
         }
