@@ -25,3 +25,8 @@ pub mod readout;
 pub mod rng;
 
 pub use error::{Error, Result};
+
+/// Version of the algorithms' numerical behaviour. Cached results are keyed by it:
+/// bump it in any change that alters a single number of any run (a new default, a
+/// reordered floating-point sum, a different random draw), and only then.
+pub const ALGORITHM_VERSION: u32 = 1;

@@ -1,37 +1,295 @@
-//! `cargo xtask`: the reproduction pipeline (declared experiments → cells → cached
-//! results → tables → figures). This is the orchestrator's skeleton: it parses its
-//! subcommands and says plainly which ones exist yet.
+//! `cargo xtask`: the reproduction pipeline. Data flows one way: declared experiments
+//! (`experiments/*.toml`) → cells → cached cell results (`results/cells/`) →
+//! aggregated tables (`results/<target>/<profile>/`).
+//!
+//! - `reproduce <target>`: compute the missing cells a target needs, then aggregate;
+//! - `list`: every target, with its cell count per profile;
+//! - `plan <target>` / `run-cell --plan F --index I`: the same work split for any
+//!   scheduler (a Slurm job array, GNU parallel, …); `reproduce` then finds it cached.
 
-use std::process::ExitCode;
+mod aggregate;
+mod cache;
+mod experiment;
+mod run;
+mod targets;
 
-const USAGE: &str = "\
-usage: cargo xtask <command>
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
 
-commands:
-  reproduce <target>   run every cell a thesis figure needs, aggregate, draw (not yet built)
-  list                 list the targets (not yet built)
-  help                 this text
+use anyhow::{Context, Result, anyhow, bail};
+use clap::{Parser, Subcommand};
+use serde::{Deserialize, Serialize};
 
-Until the pipeline exists, single runs are made with the library's binary:
-  cargo run --release -- train --config FILE --out DIR";
+use cache::{Cache, Lookup, Provenance};
+use experiment::{Cell, Experiment, PROFILES};
+use targets::Target;
 
-fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        None | Some("help") | Some("--help") | Some("-h") => {
-            println!("{USAGE}");
-            ExitCode::SUCCESS
+#[derive(Parser)]
+#[command(
+    name = "cargo xtask",
+    about = "Reproduce the thesis' experiments, tables and figures"
+)]
+struct Cli {
+    /// Folder of declared experiments.
+    #[arg(long, global = true, default_value_os_t = repo().join("experiments"))]
+    experiments: PathBuf,
+    /// Folder of results (cell cache and tables).
+    #[arg(long, global = true, default_value_os_t = repo().join("results"))]
+    results: PathBuf,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Compute what a target needs (only what is not cached) and aggregate it.
+    Reproduce {
+        /// A figure or table (`cargo xtask list`), or `all`.
+        target: String,
+        /// quick (CI), default (the README's main job) or full (the thesis' protocol).
+        #[arg(long, default_value = "default", value_parser = PROFILES)]
+        profile: String,
+        /// Parallel cells (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Recompute cached cells.
+        #[arg(long)]
+        force: bool,
+    },
+    /// List the targets with a description and their cells per profile.
+    List,
+    /// Write the missing cells of a target as a JSON plan for an external scheduler.
+    Plan {
+        /// A target or `all`.
+        target: String,
+        #[arg(long, default_value = "default", value_parser = PROFILES)]
+        profile: String,
+        /// Where to write the plan (default: results/plans/<target>-<profile>.json).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Compute one cell of a plan (a no-op if it is cached already).
+    RunCell {
+        /// The plan file.
+        #[arg(long)]
+        plan: PathBuf,
+        /// Index of the cell in the plan (0-based; e.g. $SLURM_ARRAY_TASK_ID).
+        #[arg(long)]
+        index: usize,
+    },
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
+}
+
+/// A plan: the missing cells of a target and profile.
+#[derive(Serialize, Deserialize)]
+struct Plan {
+    target: String,
+    profile: String,
+    algorithm_version: u32,
+    cells: Vec<Cell>,
+}
+
+fn main() -> Result<()> {
+    // SAFETY: no other thread exists yet. One polars thread keeps every aggregation
+    // in row order (bitwise-stable tables); the tables are small.
+    unsafe { std::env::set_var("POLARS_MAX_THREADS", "1") };
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Reproduce {
+            target,
+            profile,
+            jobs,
+            force,
+        } => {
+            let jobs = jobs
+                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+                .max(1);
+            reproduce(&cli.experiments, &cli.results, &target, &profile, jobs, force)
         }
-        Some(cmd @ ("reproduce" | "list" | "plan" | "run-cell" | "bench" | "paper")) => {
-            eprintln!(
-                "xtask {cmd}: the reproduction pipeline is not built yet (declared experiments, \
-                 the cell cache and aggregation come next); see README.md for what works today"
-            );
-            ExitCode::from(2)
-        }
-        Some(other) => {
-            eprintln!("xtask: unknown command `{other}`\n\n{USAGE}");
-            ExitCode::from(2)
+        Command::List => list(&cli.experiments),
+        Command::Plan { target, profile, out } => plan(&cli.experiments, &cli.results, &target, &profile, out),
+        Command::RunCell { plan, index } => run_cell(&cli.results, &plan, index),
+    }
+}
+
+/// The experiments of `target`, or why it cannot be made yet.
+fn experiments_of<'a>(target: &Target, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<&'a Experiment>> {
+    target
+        .experiments
+        .iter()
+        .map(|name| {
+            all.get(*name).ok_or_else(|| {
+                if *name == "hpo" {
+                    anyhow!(
+                        "{} needs the hyper-parameter search (experiments/hpo.toml), which is not built yet",
+                        target.name
+                    )
+                } else {
+                    anyhow!("{} needs experiments/{name}.toml, which does not exist", target.name)
+                }
+            })
+        })
+        .collect()
+}
+
+fn cells_of(experiments: &[&Experiment], profile: &str) -> Result<Vec<Cell>> {
+    let mut cells = Vec::new();
+    for e in experiments {
+        cells.extend(e.cells(profile)?);
+    }
+    Ok(cells)
+}
+
+/// Targets that can be made, and the reasons for those that cannot (only `all` may skip).
+fn buildable<'a>(name: &str, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<(Target, Vec<&'a Experiment>)>> {
+    let mut out = Vec::new();
+    for t in targets::resolve(name)? {
+        match experiments_of(&t, all) {
+            Ok(e) => out.push((t, e)),
+            Err(why) if name == "all" => eprintln!("skipping {}: {why}", t.name),
+            Err(why) => return Err(why),
         }
     }
+    Ok(out)
+}
+
+fn reproduce(exp_dir: &Path, results: &Path, name: &str, profile: &str, jobs: usize, force: bool) -> Result<()> {
+    let all = experiment::load_all(exp_dir)?;
+    let targets = buildable(name, &all)?;
+    let cache = Cache::new(results);
+    let mut seen = BTreeSet::new();
+    let mut cells = Vec::new();
+    for (_, exps) in &targets {
+        for c in cells_of(exps, profile)? {
+            if seen.insert(c.key.clone()) {
+                cells.push(c);
+            }
+        }
+    }
+    let provenance = Provenance::gather(&repo());
+    run::ensure(&cells, &cache, &provenance, jobs, force)?;
+    for (target, exps) in &targets {
+        let mut loaded = Vec::new();
+        for cell in cells_of(exps, profile)? {
+            match cache.lookup(&cell) {
+                Lookup::Hit(file) => loaded.push((cell, file.record)),
+                Lookup::Missing => bail!("cell {} vanished from the cache", cell.identity.label()),
+                Lookup::Corrupt(why) => bail!("{}: {why}", cache.path(&cell.key).display()),
+            }
+        }
+        let matrices: Vec<_> = exps.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
+        let dir = results.join(target.name).join(profile);
+        let written = aggregate::write_tables(&dir, target.tables, &loaded, &matrices)
+            .with_context(|| format!("aggregating {}", target.name))?;
+        eprintln!(
+            "{} ({profile}): {} cells → {} tables in {}",
+            target.name,
+            loaded.len(),
+            written.len() / 2,
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+fn list(exp_dir: &Path) -> Result<()> {
+    let all = experiment::load_all(exp_dir)?;
+    println!(
+        "{:<16} {:>7} {:>7} {:>7}  description",
+        "target", "quick", "default", "full"
+    );
+    for t in targets::TARGETS {
+        let counts: Vec<String> = match experiments_of(t, &all) {
+            Ok(exps) => PROFILES
+                .iter()
+                .map(|p| cells_of(&exps, p).map(|c| c.len().to_string()))
+                .collect::<Result<_>>()?,
+            Err(_) => vec!["-".into(); 3],
+        };
+        // PROFILES is quick, default, full.
+        println!(
+            "{:<16} {:>7} {:>7} {:>7}  {}",
+            t.name, counts[0], counts[1], counts[2], t.description
+        );
+    }
+    println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
+    println!("\n(cells: learning runs; '-': needs the hyper-parameter search, not built yet)\n\nexperiments:");
+    for e in all.values() {
+        println!("  {:<20} {}", e.name, e.description);
+    }
+    Ok(())
+}
+
+fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<PathBuf>) -> Result<()> {
+    let all = experiment::load_all(exp_dir)?;
+    let cache = Cache::new(results);
+    let mut seen = BTreeSet::new();
+    let mut missing = Vec::new();
+    for (_, exps) in buildable(name, &all)? {
+        for c in cells_of(&exps, profile)? {
+            if seen.insert(c.key.clone()) && !matches!(cache.lookup(&c), Lookup::Hit(_)) {
+                missing.push(c);
+            }
+        }
+    }
+    let path = out.unwrap_or_else(|| results.join("plans").join(format!("{name}-{profile}.json")));
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let n = missing.len();
+    let plan = Plan {
+        target: name.into(),
+        profile: profile.into(),
+        algorithm_version: esfq::ALGORITHM_VERSION,
+        cells: missing,
+    };
+    std::fs::write(&path, serde_json::to_string_pretty(&plan)?)
+        .with_context(|| format!("writing {}", path.display()))?;
+    println!("{}", path.display());
+    eprintln!(
+        "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",
+        path.display(),
+        n.saturating_sub(1)
+    );
+    Ok(())
+}
+
+fn run_cell(results: &Path, plan_path: &Path, index: usize) -> Result<()> {
+    let text = std::fs::read_to_string(plan_path).with_context(|| format!("reading {}", plan_path.display()))?;
+    let plan: Plan =
+        serde_json::from_str(&text).with_context(|| format!("{}: not a plan file", plan_path.display()))?;
+    if plan.algorithm_version != esfq::ALGORITHM_VERSION {
+        bail!(
+            "{}: planned for algorithm version {}, this build is {}; write a new plan",
+            plan_path.display(),
+            plan.algorithm_version,
+            esfq::ALGORITHM_VERSION
+        );
+    }
+    let cell = plan.cells.get(index).ok_or_else(|| {
+        anyhow!(
+            "{}: index {index} out of range (the plan has {} cells: 0 … {})",
+            plan_path.display(),
+            plan.cells.len(),
+            plan.cells.len().saturating_sub(1)
+        )
+    })?;
+    let cache = Cache::new(results);
+    if let Lookup::Hit(_) = cache.lookup(cell) {
+        eprintln!("{}: cached", cell.identity.label());
+        return Ok(());
+    }
+    let secs = run::compute(cell, &cache, &Provenance::gather(&repo()))?;
+    eprintln!(
+        "{}: done in {secs:.1} s → {}",
+        cell.identity.label(),
+        cache.path(&cell.key).display()
+    );
+    Ok(())
 }

@@ -1,0 +1,245 @@
+//! Aggregation with polars: cached cell records → tidy tables per target, written as
+//! CSV and Parquet under `results/<target>/<profile>/`, rows in a stable order.
+//!
+//! polars runs on one thread (`POLARS_MAX_THREADS=1`, set in `main`), so every
+//! floating-point reduction happens in row order and the tables are bitwise the same
+//! on any machine and for any `--jobs`.
+
+use std::fs::{self, File};
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use polars::prelude::*;
+
+use esfq::esn::{Reservoir, spectral_radius};
+use esfq::learner::RunRecord;
+
+use crate::experiment::{Cell, MatrixDecl};
+use crate::targets::Table;
+
+/// The episode number by which fig 5.10 asks for 80 % (thesis: 120 episodes).
+pub const EPISODES_TO_80_WITHIN: i64 = 120;
+/// The goal-reach threshold of fig 5.10 [%].
+pub const SUCCESS_PCT: f64 = 80.0;
+
+/// One row per (cell, episode).
+pub fn episodes_frame(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    let rows: usize = cells.iter().map(|(_, r)| r.episodes.len()).sum();
+    let mut experiment = Vec::with_capacity(rows);
+    let mut learner = Vec::with_capacity(rows);
+    let mut delay = Vec::with_capacity(rows);
+    let mut seed = Vec::with_capacity(rows);
+    let mut key = Vec::with_capacity(rows);
+    let mut episode = Vec::with_capacity(rows);
+    let mut goal = Vec::with_capacity(rows);
+    let mut failure = Vec::with_capacity(rows);
+    let mut test_cost = Vec::with_capacity(rows);
+    let mut test_length = Vec::with_capacity(rows);
+    let mut train_length = Vec::with_capacity(rows);
+    let mut train_outcome = Vec::with_capacity(rows);
+    let mut patterns_added = Vec::with_capacity(rows);
+    let mut batch_size = Vec::with_capacity(rows);
+    for (cell, record) in cells {
+        let id = &cell.identity;
+        for e in &record.episodes {
+            experiment.push(id.experiment.clone());
+            learner.push(id.learner.clone());
+            delay.push(id.delay as i64);
+            seed.push(id.seed as i64);
+            key.push(cell.key.clone());
+            episode.push(e.episode as i64);
+            goal.push(e.test.goal_reach_pct);
+            failure.push(e.test.failure_pct);
+            test_cost.push(e.test.mean_cost);
+            test_length.push(e.test.mean_length);
+            train_length.push(e.train_length as i64);
+            train_outcome.push(
+                serde_json::to_value(e.train_outcome)?
+                    .as_str()
+                    .unwrap_or_default()
+                    .to_string(),
+            );
+            patterns_added.push(e.patterns_added as i64);
+            batch_size.push(e.batch_size as i64);
+        }
+    }
+    let df = df!(
+        "experiment" => experiment,
+        "learner" => learner,
+        "delay" => delay,
+        "seed" => seed,
+        "cell_key" => key,
+        "episode" => episode,
+        "goal_reach_pct" => goal,
+        "failure_pct" => failure,
+        "mean_test_cost" => test_cost,
+        "mean_test_length" => test_length,
+        "train_length" => train_length,
+        "train_outcome" => train_outcome,
+        "patterns_added" => patterns_added,
+        "batch_size" => batch_size,
+    )?;
+    Ok(sorted(df.lazy(), &["experiment", "learner", "delay", "seed", "episode"]).collect()?)
+}
+
+fn sorted(lf: LazyFrame, by: &[&str]) -> LazyFrame {
+    let by: Vec<PlSmallStr> = by.iter().map(|s| PlSmallStr::from(*s)).collect();
+    lf.sort(
+        by,
+        SortMultipleOptions::default()
+            .with_maintain_order(true)
+            .with_multithreaded(false),
+    )
+}
+
+/// Per (learner, delay, seed): the statistics of one run.
+pub fn per_seed(episodes: &DataFrame) -> Result<DataFrame> {
+    let keys = ["experiment", "learner", "delay", "seed"];
+    let goal = col("goal_reach_pct");
+    let reached = goal
+        .clone()
+        .gt_eq(lit(SUCCESS_PCT))
+        .and(col("episode").lt_eq(lit(EPISODES_TO_80_WITHIN)));
+    let lf = episodes.clone().lazy().group_by_stable(keys.map(col)).agg([
+        goal.clone().max().alias("max_goal_reach_pct"),
+        col("episode")
+            .filter(goal.clone().eq(goal.clone().max()))
+            .min()
+            .alias("first_episode_at_max"),
+        goal.clone()
+            .sort_by([col("episode")], SortMultipleOptions::default())
+            .last()
+            .alias("final_goal_reach_pct"),
+        col("episode").filter(reached).min().alias("first_episode_80"),
+        col("episode").max().alias("episodes"),
+        col("batch_size").max().alias("final_batch_size"),
+        col("cell_key").first().alias("cell_key"),
+    ]);
+    Ok(sorted(lf, &keys).collect()?)
+}
+
+/// Per (learner, delay): max, mean and std (ddof 1) over seeds of the max goal reach
+/// (fig 5.7 and 5.8).
+pub fn max_goal_reach(per_seed: &DataFrame) -> Result<DataFrame> {
+    let keys = ["experiment", "learner", "delay"];
+    let m = col("max_goal_reach_pct");
+    let lf = per_seed.clone().lazy().group_by_stable(keys.map(col)).agg([
+        len().alias("seeds"),
+        m.clone().max().alias("max_over_seeds"),
+        m.clone().mean().alias("mean_over_seeds"),
+        m.clone().std(1).alias("std_over_seeds"),
+        m.min().alias("min_over_seeds"),
+    ]);
+    Ok(sorted(lf, &keys).collect()?)
+}
+
+/// Per (learner, delay, episode): mean and std (ddof 1) over seeds (fig 5.9).
+pub fn learning_curves(episodes: &DataFrame) -> Result<DataFrame> {
+    let keys = ["experiment", "learner", "delay", "episode"];
+    let g = col("goal_reach_pct");
+    let lf = episodes.clone().lazy().group_by_stable(keys.map(col)).agg([
+        len().alias("seeds"),
+        g.clone().mean().alias("mean_goal_reach_pct"),
+        g.std(1).alias("std_goal_reach_pct"),
+        col("batch_size").mean().alias("mean_batch_size"),
+    ]);
+    Ok(sorted(lf, &keys).collect()?)
+}
+
+/// Per (learner, delay): how many seeds reach 80 % within 120 episodes, and when
+/// (fig 5.10). Seeds that never do are counted, not dropped.
+pub fn episodes_to_80(per_seed: &DataFrame) -> Result<DataFrame> {
+    let keys = ["experiment", "learner", "delay"];
+    let f = col("first_episode_80");
+    let lf = per_seed.clone().lazy().group_by_stable(keys.map(col)).agg([
+        len().alias("seeds"),
+        f.clone().count().alias("seeds_reached"),
+        f.clone().cast(DataType::Float64).mean().alias("mean_first_episode_80"),
+        f.clone().min().alias("min_first_episode_80"),
+        f.max().alias("max_first_episode_80"),
+    ]);
+    Ok(sorted(lf, &keys).collect()?)
+}
+
+/// Reservoir matrices drawn by the library, long form, and their measured spectra.
+pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
+    let (mut panel, mut row, mut column, mut weight) = (vec![], vec![], vec![], vec![]);
+    let (mut names, mut sizes, mut radii, mut zeros) = (vec![], vec![], vec![], vec![]);
+    for d in decls {
+        // The input dimension does not affect W; 4 is the cart-pole's.
+        let r = Reservoir::generate(&d.reservoir, 4, d.seed)?;
+        let w = r.w();
+        for i in 0..w.nrows() {
+            for j in 0..w.ncols() {
+                panel.push(d.name.clone());
+                row.push(i as i64);
+                column.push(j as i64);
+                weight.push(w[(i, j)]);
+            }
+        }
+        names.push(d.name.clone());
+        sizes.push(w.nrows() as i64);
+        radii.push(spectral_radius(w)?);
+        zeros.push(w.iter().filter(|v| **v == 0.0).count() as f64 / w.len() as f64);
+    }
+    let long = df!("panel" => panel, "row" => row, "col" => column, "weight" => weight)?;
+    let summary = df!("panel" => names, "size" => sizes, "spectral_radius" => radii, "zero_fraction" => zeros)?;
+    Ok((long, summary))
+}
+
+/// Write a frame as `<dir>/<name>.csv` and `.parquet`.
+pub fn write(dir: &Path, name: &str, df: &mut DataFrame) -> Result<Vec<PathBuf>> {
+    fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let csv = dir.join(format!("{name}.csv"));
+    let mut f = File::create(&csv).with_context(|| format!("writing {}", csv.display()))?;
+    CsvWriter::new(&mut f).finish(df)?;
+    let pq = dir.join(format!("{name}.parquet"));
+    let f = File::create(&pq).with_context(|| format!("writing {}", pq.display()))?;
+    ParquetWriter::new(f).finish(df)?;
+    Ok(vec![csv, pq])
+}
+
+/// Build and write every table `tables` asks for.
+pub fn write_tables(
+    dir: &Path,
+    tables: &[Table],
+    cells: &[(Cell, RunRecord)],
+    matrix_decls: &[MatrixDecl],
+) -> Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    let needs_cells = tables.iter().any(|t| *t != Table::Matrices);
+    let (episodes, seeds) = if needs_cells {
+        let e = episodes_frame(cells)?;
+        let s = per_seed(&e)?;
+        (Some(e), Some(s))
+    } else {
+        (None, None)
+    };
+    for t in tables {
+        match t {
+            Table::Episodes => written.extend(write(dir, "episodes", &mut episodes.clone().expect("built"))?),
+            Table::PerSeed => written.extend(write(dir, "per_seed", &mut seeds.clone().expect("built"))?),
+            Table::MaxGoalReach => written.extend(write(
+                dir,
+                "max_goal_reach",
+                &mut max_goal_reach(seeds.as_ref().expect("built"))?,
+            )?),
+            Table::LearningCurves => written.extend(write(
+                dir,
+                "learning_curves",
+                &mut learning_curves(episodes.as_ref().expect("built"))?,
+            )?),
+            Table::EpisodesTo80 => written.extend(write(
+                dir,
+                "episodes_to_80",
+                &mut episodes_to_80(seeds.as_ref().expect("built"))?,
+            )?),
+            Table::Matrices => {
+                let (mut long, mut summary) = matrices(matrix_decls)?;
+                written.extend(write(dir, "matrices", &mut long)?);
+                written.extend(write(dir, "matrix_spectra", &mut summary)?);
+            }
+        }
+    }
+    Ok(written)
+}

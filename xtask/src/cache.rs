@@ -1,0 +1,228 @@
+//! The cell cache: one JSON file per finished cell under `results/cells/`, named by
+//! its key, written atomically (temporary file, fsync, rename, fsync of the folder).
+//! A file that does not parse, names another key or fails its checksum is reported
+//! and recomputed; nothing else is ever overwritten.
+
+use std::fs::{self, File};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+
+use esfq::config::RunConfig;
+use esfq::learner::RunRecord;
+
+use crate::experiment::{Cell, Identity};
+
+/// Version of the cell file layout.
+const FORMAT: u32 = 1;
+
+/// Where and how a cell was computed.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Manifest {
+    /// `esfq` crate version.
+    pub esfq_version: String,
+    /// `esfq::ALGORITHM_VERSION`.
+    pub algorithm_version: u32,
+    /// `git rev-parse HEAD` of the checkout, if any.
+    pub git_commit: Option<String>,
+    /// Whether tracked files had uncommitted changes.
+    pub git_dirty: Option<bool>,
+    /// `rustc --version`.
+    pub rustc: Option<String>,
+    /// Host name.
+    pub host: String,
+    /// Wall time of the run [s].
+    pub wall_time_s: f64,
+    /// When it finished, seconds since the Unix epoch.
+    pub finished_unix_s: u64,
+}
+
+/// The facts about this process that go into every manifest.
+#[derive(Debug, Clone)]
+pub struct Provenance {
+    git_commit: Option<String>,
+    git_dirty: Option<bool>,
+    rustc: Option<String>,
+    host: String,
+}
+
+/// This machine's name (for manifests and temporary-file names).
+pub fn host_name() -> String {
+    fs::read_to_string("/etc/hostname")
+        .ok()
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .or_else(|| std::env::var("HOSTNAME").ok())
+        .unwrap_or_else(|| "unknown".into())
+}
+
+fn command_output(cmd: &str, args: &[&str], dir: &Path) -> Option<String> {
+    let out = Command::new(cmd).args(args).current_dir(dir).output().ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+}
+
+impl Provenance {
+    /// Read git, rustc and host once.
+    pub fn gather(repo: &Path) -> Self {
+        let git_commit = command_output("git", &["rev-parse", "HEAD"], repo);
+        let git_dirty =
+            command_output("git", &["status", "--porcelain", "--untracked-files=no"], repo).map(|s| !s.is_empty());
+        let rustc = command_output(
+            &std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()),
+            &["--version"],
+            repo,
+        );
+        Provenance {
+            git_commit,
+            git_dirty,
+            rustc,
+            host: host_name(),
+        }
+    }
+
+    /// The manifest of a cell that took `wall_time_s`.
+    pub fn manifest(&self, wall_time_s: f64) -> Manifest {
+        Manifest {
+            esfq_version: env!("CARGO_PKG_VERSION").to_string(),
+            algorithm_version: esfq::ALGORITHM_VERSION,
+            git_commit: self.git_commit.clone(),
+            git_dirty: self.git_dirty,
+            rustc: self.rustc.clone(),
+            host: self.host.clone(),
+            wall_time_s,
+            finished_unix_s: std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_secs()),
+        }
+    }
+}
+
+/// One cell file.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CellFile {
+    /// Layout version.
+    pub format: u32,
+    /// The cache key (also the file name).
+    pub key: String,
+    /// Who the cell is.
+    pub identity: Identity,
+    /// The run config it ran.
+    pub config: RunConfig,
+    /// Where and how.
+    pub manifest: Manifest,
+    /// BLAKE3 of the record's JSON: detects a file damaged in a way that still parses.
+    pub checksum: String,
+    /// The result.
+    pub record: RunRecord,
+}
+
+/// What the cache holds for a cell.
+pub enum Lookup {
+    /// A valid result.
+    Hit(Box<CellFile>),
+    /// Nothing.
+    Missing,
+    /// A damaged file, with the reason.
+    Corrupt(String),
+}
+
+/// The folder of cell files.
+#[derive(Debug, Clone)]
+pub struct Cache {
+    dir: PathBuf,
+}
+
+fn checksum(record: &RunRecord) -> String {
+    blake3::hash(serde_json::to_string(record).expect("json").as_bytes())
+        .to_hex()
+        .to_string()
+}
+
+impl Cache {
+    /// The cache under `results/cells`.
+    pub fn new(results: &Path) -> Self {
+        Cache {
+            dir: results.join("cells"),
+        }
+    }
+
+    /// Path of a cell's file.
+    pub fn path(&self, key: &str) -> PathBuf {
+        self.dir.join(format!("{key}.json"))
+    }
+
+    /// Look a cell up and check it.
+    pub fn lookup(&self, cell: &Cell) -> Lookup {
+        let path = self.path(&cell.key);
+        let text = match fs::read_to_string(&path) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Lookup::Missing,
+            Err(e) => return Lookup::Corrupt(format!("unreadable: {e}")),
+        };
+        let file: CellFile = match serde_json::from_str(&text) {
+            Ok(f) => f,
+            Err(e) => return Lookup::Corrupt(format!("not a cell file ({e})")),
+        };
+        if file.format != FORMAT || file.key != cell.key || file.identity != cell.identity {
+            return Lookup::Corrupt("names another cell or layout".into());
+        }
+        if checksum(&file.record) != file.checksum {
+            return Lookup::Corrupt("checksum mismatch".into());
+        }
+        Lookup::Hit(Box::new(file))
+    }
+
+    /// Store a finished cell atomically.
+    pub fn store(&self, cell: &Cell, record: RunRecord, manifest: Manifest) -> Result<()> {
+        fs::create_dir_all(&self.dir).with_context(|| format!("creating {}", self.dir.display()))?;
+        let file = CellFile {
+            format: FORMAT,
+            key: cell.key.clone(),
+            identity: cell.identity.clone(),
+            config: cell.config.clone(),
+            manifest,
+            checksum: checksum(&record),
+            record,
+        };
+        let text = serde_json::to_string(&file)?;
+        let tmp = self
+            .dir
+            .join(format!(".tmp-{}-{}-{}", cell.key, host_name(), std::process::id()));
+        {
+            let mut f = File::create(&tmp).with_context(|| format!("writing {}", tmp.display()))?;
+            f.write_all(text.as_bytes())?;
+            f.sync_all()?;
+        }
+        let dest = self.path(&cell.key);
+        fs::rename(&tmp, &dest).with_context(|| format!("renaming to {}", dest.display()))?;
+        File::open(&self.dir).and_then(|d| d.sync_all()).ok();
+        Ok(())
+    }
+
+    /// Remove temporary files left by killed runs of this host. A file of a process
+    /// that still runs (here, or on another host sharing the folder) is left alone.
+    pub fn sweep_temporaries(&self) {
+        let host = host_name();
+        let Ok(entries) = fs::read_dir(&self.dir) else { return };
+        for e in entries.flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let Some(rest) = name.strip_prefix(".tmp-") else {
+                continue;
+            };
+            // .tmp-<key>-<host>-<pid>
+            let mut parts = rest.rsplitn(2, '-');
+            let (Some(pid), Some(key_host)) = (parts.next(), parts.next()) else {
+                continue;
+            };
+            let alive = Path::new("/proc").join(pid).exists();
+            if key_host.ends_with(&format!("-{host}")) && !alive {
+                fs::remove_file(e.path()).ok();
+            }
+        }
+    }
+}

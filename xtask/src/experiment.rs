@@ -1,0 +1,552 @@
+//! Declared experiments (`experiments/*.toml`) and the cells they expand to.
+//!
+//! A learning experiment has a `[base]` run config shared by all cells, one
+//! `[[learner]]` table per learner (run-config keys that differ between learners) and
+//! three profiles, `quick`, `default` and `full`, each naming the delays, the number
+//! of seeds, optionally a subset of the learners, `set` (run-config keys for every
+//! learner) and `override.<learner>` (keys for one learner). A cell's declared config
+//! is base ← learner ← profile.set ← profile.override.<learner> ← {delay, seed},
+//! merged table by table.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, anyhow, bail};
+use serde::{Deserialize, Serialize};
+use toml::{Spanned, Table, Value};
+
+use esfq::config::RunConfig;
+use esfq::esn::ReservoirParams;
+
+/// The profiles every learning experiment declares.
+pub const PROFILES: [&str; 3] = ["quick", "default", "full"];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileDecl {
+    description: String,
+    base: Option<Spanned<Table>>,
+    #[serde(default)]
+    learner: Vec<Spanned<Table>>,
+    #[serde(default)]
+    matrix: Vec<MatrixDecl>,
+    #[serde(default)]
+    profile: BTreeMap<String, Spanned<ProfileDecl>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ProfileDecl {
+    delays: Vec<usize>,
+    seeds: u64,
+    learners: Option<Vec<String>>,
+    #[serde(default)]
+    set: Table,
+    #[serde(default, rename = "override")]
+    overrides: BTreeMap<String, Table>,
+}
+
+/// One reservoir matrix to draw (figure 5.3).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct MatrixDecl {
+    /// Panel name.
+    pub name: String,
+    /// Seed of the draw.
+    pub seed: u64,
+    /// Reservoir parameters.
+    pub reservoir: ReservoirParams,
+}
+
+/// A validated experiment file.
+#[derive(Debug, Clone)]
+pub struct Experiment {
+    /// The file stem, e.g. `esfq-vs-nfq`.
+    pub name: String,
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// One line for listings.
+    pub description: String,
+    /// What it declares.
+    pub body: Body,
+}
+
+/// The two kinds of experiment.
+#[derive(Debug, Clone)]
+pub enum Body {
+    /// Learning runs over learners × delays × seeds.
+    Learning(Learning),
+    /// Reservoir matrices drawn directly (no learning).
+    Matrices(Vec<MatrixDecl>),
+}
+
+/// A learning experiment.
+#[derive(Debug, Clone)]
+pub struct Learning {
+    base: Table,
+    /// (name, declared keys, line) in declaration order.
+    learners: Vec<(String, Table, usize)>,
+    profiles: BTreeMap<String, Profile>,
+}
+
+#[derive(Debug, Clone)]
+struct Profile {
+    delays: Vec<usize>,
+    seeds: u64,
+    learners: Vec<String>,
+    set: Table,
+    overrides: BTreeMap<String, Table>,
+    line: usize,
+}
+
+/// Who a cell is: hashed into its seed and, with its declared config, its cache key.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, Hash)]
+pub struct Identity {
+    /// Experiment name.
+    pub experiment: String,
+    /// Learner name.
+    pub learner: String,
+    /// Action delay.
+    pub delay: usize,
+    /// Seed index (0 … seeds − 1).
+    pub seed: u64,
+}
+
+/// One learning run of an experiment.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Cell {
+    /// Who it is.
+    pub identity: Identity,
+    /// Its cache key.
+    pub key: String,
+    /// The resolved run config, with the derived seed.
+    pub config: RunConfig,
+}
+
+impl Identity {
+    /// The run seed: the first 8 bytes of BLAKE3 over the identity, cut to 63 bits so
+    /// that it is a valid TOML integer in configs.
+    pub fn run_seed(&self) -> u64 {
+        let mut h = blake3::Hasher::new();
+        h.update(b"esfq cell seed v1\0");
+        for part in [self.experiment.as_bytes(), self.learner.as_bytes()] {
+            h.update(part);
+            h.update(b"\0");
+        }
+        h.update(&(self.delay as u64).to_le_bytes());
+        h.update(&self.seed.to_le_bytes());
+        let bytes: [u8; 8] = h.finalize().as_bytes()[..8].try_into().expect("8 bytes");
+        u64::from_le_bytes(bytes) >> 1
+    }
+
+    /// A short label for progress lines.
+    pub fn label(&self) -> String {
+        format!(
+            "{}/{} d={} seed={}",
+            self.experiment, self.learner, self.delay, self.seed
+        )
+    }
+}
+
+/// The cache key: BLAKE3 over the algorithm version, the identity and the declared
+/// config (keys sorted), as 32 hex digits. Defaults are not part of it: a change of
+/// a default must bump `esfq::ALGORITHM_VERSION`.
+pub fn cache_key(identity: &Identity, declared: &Table) -> String {
+    let canonical = serde_json::json!({
+        "algorithm_version": esfq::ALGORITHM_VERSION,
+        "identity": identity,
+        "declared": declared,
+    });
+    let text = serde_json::to_string(&canonical).expect("json");
+    blake3::hash(text.as_bytes()).to_hex()[..32].to_string()
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// Merge `from` into `into`, table by table; a dotted key `a.b` is the nested key.
+pub fn merge(into: &mut Table, from: &Table) {
+    for (k, v) in from {
+        if let Some((head, rest)) = k.split_once('.') {
+            let mut nested = Table::new();
+            nested.insert(rest.to_string(), v.clone());
+            let mut outer = Table::new();
+            outer.insert(head.to_string(), Value::Table(nested));
+            merge(into, &outer);
+            continue;
+        }
+        match (into.get_mut(k), v) {
+            (Some(Value::Table(a)), Value::Table(b)) => merge(a, b),
+            _ => {
+                into.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
+impl Experiment {
+    /// Read and validate one file: every cell of every profile must build.
+    pub fn load(path: &Path) -> Result<Experiment> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let name = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default()
+            .to_string();
+        let decl: FileDecl = toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let description = decl.description.clone();
+        let body = if !decl.matrix.is_empty() {
+            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() {
+                bail!(
+                    "{}: a file declares either [[matrix]] or [base]/[[learner]]/[profile.*], not both",
+                    path.display()
+                );
+            }
+            for m in &decl.matrix {
+                m.reservoir
+                    .validate_at("matrix.reservoir")
+                    .map_err(|e| anyhow!("{}: matrix `{}`: {e}", path.display(), m.name))?;
+            }
+            Body::Matrices(decl.matrix)
+        } else {
+            Body::Learning(Self::learning(path, &text, decl)?)
+        };
+        let experiment = Experiment {
+            name,
+            path: path.to_path_buf(),
+            description,
+            body,
+        };
+        for p in PROFILES {
+            experiment.cells(p)?;
+        }
+        Ok(experiment)
+    }
+
+    fn learning(path: &Path, text: &str, decl: FileDecl) -> Result<Learning> {
+        let file = path.display();
+        let base = decl
+            .base
+            .map(Spanned::into_inner)
+            .ok_or_else(|| anyhow!("{file}: missing [base] (the shared run config)"))?;
+        if decl.learner.is_empty() {
+            bail!("{file}: no [[learner]] declared");
+        }
+        let mut learners: Vec<(String, Table, usize)> = Vec::new();
+        for l in decl.learner {
+            let line = line_of(text, l.span().start);
+            let mut table = l.into_inner();
+            let name = match table.remove("name") {
+                Some(Value::String(s)) => s,
+                Some(other) => bail!("{file}:{line}: learner `name` must be a string, got {other}"),
+                None => bail!("{file}:{line}: [[learner]] without a `name`"),
+            };
+            if learners.iter().any(|(n, _, _)| *n == name) {
+                bail!("{file}:{line}: learner `{name}` is declared twice");
+            }
+            learners.push((name, table, line));
+        }
+        let names: Vec<&str> = learners.iter().map(|(n, _, _)| n.as_str()).collect();
+        let mut profiles = BTreeMap::new();
+        for (pname, p) in decl.profile {
+            let line = line_of(text, p.span().start);
+            if !PROFILES.contains(&pname.as_str()) {
+                bail!(
+                    "{file}:{line}: unknown profile `{pname}` (allowed: {})",
+                    PROFILES.join(", ")
+                );
+            }
+            let p = p.into_inner();
+            if p.delays.is_empty() || p.seeds == 0 {
+                bail!(
+                    "{file}:{line}: profile `{pname}`: `delays` and `seeds` must be non-empty (seeds is a count ≥ 1)"
+                );
+            }
+            let chosen = p
+                .learners
+                .unwrap_or_else(|| names.iter().map(|s| s.to_string()).collect());
+            for l in chosen.iter().chain(p.overrides.keys()) {
+                if !names.contains(&l.as_str()) {
+                    bail!(
+                        "{file}:{line}: profile `{pname}` names unknown learner `{l}` (declared: {})",
+                        names.join(", ")
+                    );
+                }
+            }
+            profiles.insert(
+                pname,
+                Profile {
+                    delays: p.delays,
+                    seeds: p.seeds,
+                    learners: chosen,
+                    set: p.set,
+                    overrides: p.overrides,
+                    line,
+                },
+            );
+        }
+        for p in PROFILES {
+            if !profiles.contains_key(p) {
+                bail!(
+                    "{file}: missing [profile.{p}] (every experiment declares {})",
+                    PROFILES.join(", ")
+                );
+            }
+        }
+        Ok(Learning {
+            base,
+            learners,
+            profiles,
+        })
+    }
+
+    /// The cells of `profile`, in a stable order (learner as declared, delay, seed).
+    pub fn cells(&self, profile: &str) -> Result<Vec<Cell>> {
+        let Body::Learning(l) = &self.body else {
+            return Ok(Vec::new());
+        };
+        let file = self.path.display();
+        let p = l
+            .profiles
+            .get(profile)
+            .ok_or_else(|| anyhow!("{file}: no profile `{profile}`"))?;
+        let mut cells = Vec::new();
+        for (name, table, line) in l.learners.iter().filter(|(n, _, _)| p.learners.contains(n)) {
+            for &delay in &p.delays {
+                for seed in 0..p.seeds {
+                    let identity = Identity {
+                        experiment: self.name.clone(),
+                        learner: name.clone(),
+                        delay,
+                        seed,
+                    };
+                    let mut declared = l.base.clone();
+                    merge(&mut declared, table);
+                    merge(&mut declared, &p.set);
+                    if let Some(o) = p.overrides.get(name) {
+                        merge(&mut declared, o);
+                    }
+                    declared.insert("delay".into(), Value::Integer(delay as i64));
+                    declared.insert("seed".into(), Value::Integer(identity.run_seed() as i64));
+                    let config = RunConfig::from_toml(&toml::to_string(&declared)?).map_err(|e| {
+                        anyhow!(
+                            "{file}:{line}: learner `{name}` in profile `{profile}` (line {}): {e}",
+                            p.line
+                        )
+                    })?;
+                    let key = cache_key(&identity, &declared);
+                    cells.push(Cell { identity, key, config });
+                }
+            }
+        }
+        Ok(cells)
+    }
+
+    /// The reservoir matrices, for a matrices experiment.
+    pub fn matrices(&self) -> &[MatrixDecl] {
+        match &self.body {
+            Body::Matrices(m) => m,
+            Body::Learning(_) => &[],
+        }
+    }
+}
+
+/// Every experiment in `dir`, by name.
+pub fn load_all(dir: &Path) -> Result<BTreeMap<String, Experiment>> {
+    let mut out = BTreeMap::new();
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("reading {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    for p in paths {
+        let e = Experiment::load(&p)?;
+        out.insert(e.name.clone(), e);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Write `text` as `<name>.toml` in a folder of its own per `tag`: the experiment
+    /// name is the file stem, and tests run in parallel.
+    fn write_in(tag: &str, name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("xtask-exp-{}-{tag}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(format!("{name}.toml"));
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    fn write(name: &str, text: &str) -> PathBuf {
+        write_in(name, name, text)
+    }
+
+    const GOOD: &str = r#"description = "t"
+[base]
+episodes = 3
+[base.plant]
+kind = "cartpole"
+
+[[learner]]
+name = "esfq"
+memory = { kind = "reservoir", size = 5 }
+readout = { kind = "mlp", epochs = 5 }
+
+[[learner]]
+name = "nfq"
+memory = { kind = "delay_line" }
+readout = { kind = "mlp", epochs = 5 }
+
+[profile.full]
+delays = [1, 2]
+seeds = 2
+[profile.default]
+delays = [1]
+seeds = 1
+learners = ["esfq"]
+[profile.quick]
+delays = [1]
+seeds = 1
+set = { episodes = 2, readout = { epochs = 3 } }
+[profile.quick.override.esfq]
+memory = { size = 4 }
+"#;
+
+    #[test]
+    fn cells_expand_learners_delays_and_seeds_with_merged_overrides() {
+        let e = Experiment::load(&write("good", GOOD)).unwrap();
+        assert_eq!(e.cells("full").unwrap().len(), 8);
+        assert_eq!(e.cells("default").unwrap().len(), 1);
+        let quick = e.cells("quick").unwrap();
+        assert_eq!(quick.len(), 2);
+        let esfq = &quick[0].config;
+        assert_eq!(esfq.episodes, 2);
+        match (&esfq.memory, &esfq.readout) {
+            (esfq::memory::MemoryConfig::Reservoir(r), esfq::readout::ReadoutConfig::Mlp(m)) => {
+                assert_eq!((r.size, m.epochs), (4, 3));
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(quick[1].identity.learner, "nfq");
+    }
+
+    #[test]
+    fn cache_keys_are_stable_and_change_with_any_parameter() {
+        let e = Experiment::load(&write_in("keys", "good", GOOD)).unwrap();
+        let full = e.cells("full").unwrap();
+        // Golden value: this key must not change unless the identity, the declared
+        // config or esfq::ALGORITHM_VERSION does.
+        assert_eq!(full[0].key, "e01f57c1fc2325522e497d41c26b9690");
+        let again = Experiment::load(&write_in("keys-again", "good", GOOD))
+            .unwrap()
+            .cells("full")
+            .unwrap();
+        assert_eq!(
+            full.iter().map(|c| &c.key).collect::<Vec<_>>(),
+            again.iter().map(|c| &c.key).collect::<Vec<_>>()
+        );
+        let changed = GOOD.replace("size = 5", "size = 6");
+        let other = Experiment::load(&write_in("keys-changed", "good", &changed))
+            .unwrap()
+            .cells("full")
+            .unwrap();
+        assert_ne!(full[0].key, other[0].key, "a reservoir parameter must change the key");
+        assert_eq!(
+            full[4].key, other[4].key,
+            "the other learner's cells must keep their keys"
+        );
+        let mut keys: Vec<&String> = full.iter().map(|c| &c.key).collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), 8, "every cell has its own key");
+    }
+
+    #[test]
+    fn run_seed_is_a_pure_function_of_the_identity() {
+        let id = Identity {
+            experiment: "e".into(),
+            learner: "l".into(),
+            delay: 3,
+            seed: 1,
+        };
+        assert_eq!(id.run_seed(), id.clone().run_seed());
+        assert_ne!(id.run_seed(), Identity { seed: 2, ..id.clone() }.run_seed());
+        assert_ne!(id.run_seed(), Identity { delay: 4, ..id }.run_seed());
+    }
+
+    #[test]
+    fn unknown_top_level_key_is_named_with_its_line() {
+        let bad = GOOD.replace("description = \"t\"", "description = \"t\"\nepisodez = 4");
+        let e = Experiment::load(&write("unknown-key", &bad)).unwrap_err().to_string();
+        assert!(
+            e.contains("unknown-key.toml") && e.contains("line 2") && e.contains("episodez"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn unknown_run_config_key_in_a_learner_is_named_with_file_and_line() {
+        let bad = GOOD.replace(
+            "memory = { kind = \"reservoir\", size = 5 }",
+            "memory = { kind = \"reservoir\", sise = 5 }",
+        );
+        let e = Experiment::load(&write("bad-field", &bad)).unwrap_err().to_string();
+        assert!(
+            e.contains("bad-field.toml:7") && e.contains("learner `esfq`") && e.contains("sise"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn out_of_range_value_is_named() {
+        let bad = GOOD.replace("size = 5 }", "size = 5, leaking_rate = 2.0 }");
+        let e = Experiment::load(&write("range", &bad)).unwrap_err().to_string();
+        assert!(
+            e.contains("memory.leaking_rate") && e.contains("(0, 1]") && e.contains("range.toml"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn unknown_learner_in_a_profile_lists_the_declared_ones() {
+        let bad = GOOD.replace("learners = [\"esfq\"]", "learners = [\"esfk\"]");
+        let e = Experiment::load(&write("unknown-learner", &bad))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("esfk") && e.contains("declared: esfq, nfq") && e.contains("unknown-learner.toml:"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn missing_profile_is_reported() {
+        let bad = GOOD.replace(
+            "[profile.default]\ndelays = [1]\nseeds = 1\nlearners = [\"esfq\"]\n",
+            "",
+        );
+        let e = Experiment::load(&write("no-default", &bad)).unwrap_err().to_string();
+        assert!(e.contains("[profile.default]"), "{e}");
+    }
+
+    #[test]
+    fn dotted_keys_merge_as_nested_tables() {
+        let mut a: Table = toml::from_str("[readout]\nkind = \"mlp\"\nepochs = 300\n").unwrap();
+        let b: Table = toml::from_str("\"readout.epochs\" = 20\n").unwrap();
+        merge(&mut a, &b);
+        assert_eq!(a["readout"]["epochs"].as_integer(), Some(20));
+        assert_eq!(a["readout"]["kind"].as_str(), Some("mlp"));
+    }
+
+    #[test]
+    fn the_repository_experiments_all_validate() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments");
+        let all = load_all(&dir).unwrap();
+        assert!(all.contains_key("esfq-vs-nfq") && all.contains_key("reservoir-matrices"));
+    }
+}

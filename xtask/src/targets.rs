@@ -1,0 +1,141 @@
+//! What `cargo xtask reproduce <target>` can make: every thesis figure and table,
+//! each mapped to the experiments it needs and the tables its figure is drawn from.
+
+/// A reproducible target.
+#[derive(Debug, Clone, Copy)]
+pub struct Target {
+    /// Name on the command line.
+    pub name: &'static str,
+    /// One line for `cargo xtask list`.
+    pub description: &'static str,
+    /// Experiments (file stems in `experiments/`) it needs.
+    pub experiments: &'static [&'static str],
+    /// Tables it writes under `results/<target>/<profile>/`.
+    pub tables: &'static [Table],
+}
+
+/// The aggregated tables a target can ask for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Table {
+    /// Every (learner, delay, seed, episode) row.
+    Episodes,
+    /// Per (learner, delay, seed): max goal reach, first episode ≥ 80 %, final goal reach.
+    PerSeed,
+    /// Per (learner, delay): max, mean and std over seeds of the max goal reach.
+    MaxGoalReach,
+    /// Per (learner, delay, episode): mean and std over seeds of goal reach.
+    LearningCurves,
+    /// Per (learner, delay): how many seeds reach 80 % within 120 episodes, and when.
+    EpisodesTo80,
+    /// Reservoir matrices as (panel, row, col, weight), and their spectra.
+    Matrices,
+}
+
+use Table::*;
+
+/// Every target, in the thesis' order.
+pub const TARGETS: &[Target] = &[
+    Target {
+        name: "fig5.1",
+        description: "mountain car: hill, regions and a learned ridge-ESFQ policy's test run",
+        experiments: &["ridge-mountain-car"],
+        tables: &[Episodes, PerSeed],
+    },
+    Target {
+        name: "fig5.2",
+        description: "cart-pole: regions and a learned ESFQ policy's test run",
+        experiments: &["esfq-vs-nfq"],
+        tables: &[Episodes, PerSeed],
+    },
+    Target {
+        name: "fig5.3",
+        description: "reservoir weight matrices, 20 units: normal vs orthogonalised",
+        experiments: &["reservoir-matrices"],
+        tables: &[Matrices],
+    },
+    Target {
+        name: "fig5.4",
+        description: "correlations of the searched hyper-parameters and the delay",
+        experiments: &["hpo"],
+        tables: &[],
+    },
+    Target {
+        name: "fig5.5",
+        description: "histograms of the searched parameters of successful configurations",
+        experiments: &["hpo"],
+        tables: &[],
+    },
+    Target {
+        name: "fig5.6",
+        description: "goal reach against each searched parameter",
+        experiments: &["hpo"],
+        tables: &[],
+    },
+    Target {
+        name: "tab5.1",
+        description: "the hyper-parameter search space",
+        experiments: &["hpo"],
+        tables: &[],
+    },
+    Target {
+        name: "fig5.7",
+        description: "maximum goal reach against delay: ESFQ vs delay-line NFQ and baselines",
+        experiments: &["esfq-vs-nfq"],
+        tables: &[Episodes, PerSeed, MaxGoalReach],
+    },
+    Target {
+        name: "fig5.8",
+        description: "mean ± std over seeds of the maximum goal reach against delay",
+        experiments: &["esfq-vs-nfq"],
+        tables: &[Episodes, PerSeed, MaxGoalReach],
+    },
+    Target {
+        name: "fig5.9",
+        description: "learning curves at delay 27, mean ± std over seeds",
+        experiments: &["esfq-vs-nfq"],
+        tables: &[Episodes, LearningCurves],
+    },
+    Target {
+        name: "fig5.10",
+        description: "episodes to reach 80 % goal reach against delay",
+        experiments: &["esfq-vs-nfq"],
+        tables: &[Episodes, PerSeed, EpisodesTo80],
+    },
+    Target {
+        name: "fig5.11",
+        description: "ridge ESFQ on the mountain car, delay 2 (thesis 5.5.1)",
+        experiments: &["ridge-mountain-car"],
+        tables: &[Episodes, PerSeed, LearningCurves, EpisodesTo80],
+    },
+    Target {
+        name: "ridge-pendulum",
+        description: "ridge vs MLP readout on the cart-pole (thesis 5.5.2)",
+        experiments: &["ridge-pendulum"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+    },
+    Target {
+        name: "large-reservoir",
+        description: "ridge readout on reservoirs of 20-1000 units (thesis 5.5.3)",
+        experiments: &["large-reservoir"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+    },
+];
+
+/// The target names, for error messages.
+pub fn names() -> String {
+    let mut n: Vec<&str> = TARGETS.iter().map(|t| t.name).collect();
+    n.push("all");
+    n.join(", ")
+}
+
+/// Look a target up; `all` is every target.
+pub fn resolve(name: &str) -> anyhow::Result<Vec<Target>> {
+    if name == "all" {
+        return Ok(TARGETS.to_vec());
+    }
+    TARGETS
+        .iter()
+        .find(|t| t.name == name)
+        .map(|t| vec![*t])
+        .ok_or_else(|| anyhow::anyhow!("unknown target `{name}` (allowed: {})", names()))
+}

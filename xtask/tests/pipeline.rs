@@ -1,0 +1,204 @@
+//! The pipeline end to end on the `quick` profile of fig 5.7, through the real
+//! `xtask` binary and the repository's experiment files, each run in its own
+//! results folder.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn experiments() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments")
+}
+
+fn fresh(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("xtask-pipeline-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn xtask(results: &Path, args: &[&str]) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_xtask"));
+    c.arg("--experiments")
+        .arg(experiments())
+        .arg("--results")
+        .arg(results)
+        .args(args);
+    c
+}
+
+fn run(results: &Path, args: &[&str]) -> Output {
+    let out = xtask(results, args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "xtask {args:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// Every aggregated table of fig5.7/quick, by file name.
+fn tables(results: &Path) -> BTreeMap<String, Vec<u8>> {
+    let dir = results.join("fig5.7").join("quick");
+    std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect()
+}
+
+fn cell_files(results: &Path) -> Vec<PathBuf> {
+    match std::fs::read_dir(results.join("cells")) {
+        Ok(d) => d
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "json"))
+            .collect(),
+        Err(_) => Vec::new(),
+    }
+}
+
+const QUICK_CELLS: usize = 8; // 4 learners × 2 delays × 1 seed
+
+#[test]
+fn quick_fig5_7_gives_identical_tables_for_jobs_1_and_2() {
+    let (a, b) = (fresh("jobs1"), fresh("jobs2"));
+    run(&a, &["reproduce", "fig5.7", "--profile", "quick", "--jobs", "1"]);
+    run(&b, &["reproduce", "fig5.7", "--profile", "quick", "--jobs", "2"]);
+    let (ta, tb) = (tables(&a), tables(&b));
+    for name in [
+        "episodes.csv",
+        "per_seed.csv",
+        "max_goal_reach.csv",
+        "max_goal_reach.parquet",
+    ] {
+        assert!(ta.contains_key(name), "missing {name}");
+    }
+    assert_eq!(ta, tb);
+    assert_eq!(cell_files(&a).len(), QUICK_CELLS);
+    let max = String::from_utf8(ta["max_goal_reach.csv"].clone()).unwrap();
+    assert_eq!(max.lines().count(), 1 + QUICK_CELLS, "{max}");
+    assert!(
+        max.starts_with("experiment,learner,delay,seeds,max_over_seeds,"),
+        "{max}"
+    );
+    // A second run finds everything cached.
+    let again = run(&a, &["reproduce", "fig5.7", "--profile", "quick"]);
+    assert!(String::from_utf8_lossy(&again.stderr).contains("all 8 cells cached"));
+}
+
+#[test]
+fn killed_run_resumes_to_the_identical_result_and_damaged_cells_are_recomputed() {
+    let reference = fresh("reference");
+    run(
+        &reference,
+        &["reproduce", "fig5.7", "--profile", "quick", "--jobs", "1"],
+    );
+
+    let dir = fresh("killed");
+    let mut child = xtask(&dir, &["reproduce", "fig5.7", "--profile", "quick", "--jobs", "1"])
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while cell_files(&dir).is_empty() && start.elapsed() < Duration::from_secs(120) {
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let survived = cell_files(&dir).len();
+    assert!((1..QUICK_CELLS).contains(&survived), "killed after {survived} cells");
+    let resumed = run(&dir, &["reproduce", "fig5.7", "--profile", "quick", "--jobs", "2"]);
+    let msg = String::from_utf8_lossy(&resumed.stderr).into_owned();
+    assert!(
+        msg.contains(&format!("{} of 8 cells to compute", QUICK_CELLS - survived)),
+        "{msg}"
+    );
+    assert_eq!(tables(&dir), tables(&reference));
+
+    // Truncate one cell file and garble another that still parses: both detected.
+    let files = cell_files(&dir);
+    let text = std::fs::read_to_string(&files[0]).unwrap();
+    std::fs::write(&files[0], &text[..text.len() / 2]).unwrap();
+    let text = std::fs::read_to_string(&files[1]).unwrap();
+    let garbled = text.replacen("\"goal_reach_pct\":", "\"goal_reach_pct\":1", 1);
+    assert_ne!(garbled, text);
+    std::fs::write(&files[1], garbled).unwrap();
+    let healed = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let msg = String::from_utf8_lossy(&healed.stderr).into_owned();
+    assert!(
+        msg.contains("not a cell file") && msg.contains("checksum mismatch"),
+        "{msg}"
+    );
+    assert!(msg.contains("2 of 8 cells to compute"), "{msg}");
+    assert_eq!(tables(&dir), tables(&reference));
+}
+
+#[test]
+fn plan_and_run_cell_in_separate_processes_and_shuffled_order_match_reproduce() {
+    let reference = fresh("plan-reference");
+    run(&reference, &["reproduce", "fig5.7", "--profile", "quick"]);
+
+    let dir = fresh("plan");
+    let out = run(&dir, &["plan", "fig5.7", "--profile", "quick"]);
+    let plan_path = String::from_utf8(out.stdout).unwrap().trim().to_string();
+    let plan: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&plan_path).unwrap()).unwrap();
+    let n = plan["cells"].as_array().unwrap().len();
+    assert_eq!(n, QUICK_CELLS);
+    // A fixed shuffle: odd indices backwards, then even ones.
+    let order: Vec<usize> = (0..n)
+        .rev()
+        .filter(|i| i % 2 == 1)
+        .chain((0..n).filter(|i| i % 2 == 0))
+        .collect();
+    for i in order {
+        run(&dir, &["run-cell", "--plan", &plan_path, "--index", &i.to_string()]);
+    }
+    let bad = xtask(&dir, &["run-cell", "--plan", &plan_path, "--index", "99"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("out of range"));
+    let merged = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    assert!(String::from_utf8_lossy(&merged.stderr).contains("all 8 cells cached"));
+    assert_eq!(tables(&dir), tables(&reference));
+}
+
+#[test]
+fn list_counts_cells_per_profile() {
+    let out = run(&fresh("list"), &["list"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    let fig57 = text.lines().find(|l| l.starts_with("fig5.7 ")).expect("fig5.7 listed");
+    let counts: Vec<&str> = fig57.split_whitespace().skip(1).take(3).collect();
+    assert_eq!(counts, ["8", "24", "1200"], "{fig57}");
+    assert!(text.lines().any(|l| l.starts_with("fig5.4 ") && l.contains(" - ")));
+}
+
+#[test]
+fn bad_experiment_file_fails_with_file_line_and_field() {
+    let exp = fresh("bad-experiments");
+    std::fs::write(
+        exp.join("broken.toml"),
+        "description = \"x\"\n[base]\n[base.plant]\nkind = \"cartpole\"\n[[learner]]\nname = \"a\"\nmemory = { kind = \"reservoir\", spectral_radius = -1.0 }\n\
+         [profile.quick]\ndelays = [1]\nseeds = 1\n[profile.default]\ndelays = [1]\nseeds = 1\n[profile.full]\ndelays = [1]\nseeds = 1\n",
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .arg("--experiments")
+        .arg(&exp)
+        .arg("--results")
+        .arg(fresh("bad-results"))
+        .args(["reproduce", "fig5.7", "--profile", "quick"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        e.contains("broken.toml:5") && e.contains("memory.spectral_radius") && e.contains("≥ 0"),
+        "{e}"
+    );
+}
