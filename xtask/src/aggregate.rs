@@ -164,7 +164,7 @@ pub fn episodes_to_80(per_seed: &DataFrame) -> Result<DataFrame> {
 /// Reservoir matrices drawn by the library, long form, and their measured spectra.
 pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
     let (mut panel, mut row, mut column, mut weight) = (vec![], vec![], vec![], vec![]);
-    let (mut names, mut sizes, mut radii, mut zeros) = (vec![], vec![], vec![], vec![]);
+    let (mut names, mut sizes, mut radii, mut zeros, mut norms) = (vec![], vec![], vec![], vec![], vec![]);
     for d in decls {
         // The input dimension does not affect W; 4 is the cart-pole's.
         let r = Reservoir::generate(&d.reservoir, 4, d.seed)?;
@@ -181,9 +181,16 @@ pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
         sizes.push(w.nrows() as i64);
         radii.push(spectral_radius(w)?);
         zeros.push(w.iter().filter(|v| **v == 0.0).count() as f64 / w.len() as f64);
+        norms.push(w.norm());
     }
     let long = df!("panel" => panel, "row" => row, "col" => column, "weight" => weight)?;
-    let summary = df!("panel" => names, "size" => sizes, "spectral_radius" => radii, "zero_fraction" => zeros)?;
+    let summary = df!(
+        "panel" => names,
+        "size" => sizes,
+        "spectral_radius" => radii,
+        "zero_fraction" => zeros,
+        "frobenius_norm" => norms,
+    )?;
     Ok((long, summary))
 }
 

@@ -10,7 +10,9 @@
 mod aggregate;
 mod cache;
 mod experiment;
+mod figures;
 mod run;
+mod summary;
 mod targets;
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -36,6 +38,9 @@ struct Cli {
     /// Folder of results (cell cache and tables).
     #[arg(long, global = true, default_value_os_t = repo().join("results"))]
     results: PathBuf,
+    /// Folder of figures.
+    #[arg(long, global = true, default_value_os_t = repo().join("figures"))]
+    figures: PathBuf,
     #[command(subcommand)]
     command: Command,
 }
@@ -79,7 +84,8 @@ enum Command {
     },
 }
 
-fn repo() -> PathBuf {
+/// The workspace root.
+pub fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .expect("xtask lives in the workspace")
@@ -110,7 +116,15 @@ fn main() -> Result<()> {
             let jobs = jobs
                 .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
                 .max(1);
-            reproduce(&cli.experiments, &cli.results, &target, &profile, jobs, force)
+            reproduce(
+                &cli.experiments,
+                &cli.results,
+                &cli.figures,
+                &target,
+                &profile,
+                jobs,
+                force,
+            )
         }
         Command::List => list(&cli.experiments),
         Command::Plan { target, profile, out } => plan(&cli.experiments, &cli.results, &target, &profile, out),
@@ -159,7 +173,15 @@ fn buildable<'a>(name: &str, all: &'a BTreeMap<String, Experiment>) -> Result<Ve
     Ok(out)
 }
 
-fn reproduce(exp_dir: &Path, results: &Path, name: &str, profile: &str, jobs: usize, force: bool) -> Result<()> {
+fn reproduce(
+    exp_dir: &Path,
+    results: &Path,
+    figures_dir: &Path,
+    name: &str,
+    profile: &str,
+    jobs: usize,
+    force: bool,
+) -> Result<()> {
     let all = experiment::load_all(exp_dir)?;
     let targets = buildable(name, &all)?;
     let cache = Cache::new(results);
@@ -194,6 +216,14 @@ fn reproduce(exp_dir: &Path, results: &Path, name: &str, profile: &str, jobs: us
             written.len() / 2,
             dir.display()
         );
+        std::fs::write(dir.join("summary.yaml"), summary::summarise(target, profile, &dir)?)?;
+        if figures::has_figure(target.name) {
+            let files = figures::draw(target, profile, &dir, figures_dir)
+                .with_context(|| format!("drawing {}", target.name))?;
+            eprintln!("{} ({profile}): drew {}", target.name, files[0].display());
+        } else {
+            eprintln!("{}: no drawing function yet (tables and summary only)", target.name);
+        }
     }
     Ok(())
 }

@@ -1,0 +1,88 @@
+# fig5.10 (default profile): the numbers its figure shows; floats to 2 decimals
+target: fig5.10
+profile: default
+episodes_to_80:
+  - learner: esfq
+    delay: 1
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq
+    delay: 3
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq
+    delay: 5
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq
+    delay: 10
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq
+    delay: 20
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq
+    delay: 27
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null

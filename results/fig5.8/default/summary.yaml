@@ -1,0 +1,76 @@
+# fig5.8 (default profile): the numbers its figure shows; floats to 2 decimals
+target: fig5.8
+profile: default
+max_goal_reach:
+  - learner: esfq
+    delay: 1
+    seeds: 2
+    max_over_seeds: 14.00
+    mean_over_seeds: 11.00
+    std_over_seeds: 4.24
+  - learner: esfq
+    delay: 3
+    seeds: 2
+    max_over_seeds: 5.00
+    mean_over_seeds: 5.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 5
+    seeds: 2
+    max_over_seeds: 4.00
+    mean_over_seeds: 4.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: esfq
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: esfq
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 2
+    max_over_seeds: 11.00
+    mean_over_seeds: 11.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 2
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.00
+    std_over_seeds: 2.83
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 2
+    max_over_seeds: 6.00
+    mean_over_seeds: 5.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 2
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00

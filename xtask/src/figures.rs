@@ -1,0 +1,651 @@
+//! Figures, drawn from the aggregated tables on disk (never from in-memory state the
+//! tables do not hold), as PNG and SVG under `figures/`, each with a sidecar JSON
+//! naming the tables (and their BLAKE3) and the cells it came from. Text is rendered
+//! from the bundled DejaVu Sans, so a PNG looks the same on every machine.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use anyhow::{Context, Result, anyhow};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use polars::prelude::*;
+
+use crate::targets::Target;
+
+/// Pixel size of every figure.
+pub const SIZE: (u32, u32) = (1000, 640);
+
+static FONT: Once = Once::new();
+
+fn register_font() {
+    FONT.call_once(|| {
+        plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("../assets/DejaVuSans.ttf"),
+        )
+        .map_err(|_| ())
+        .expect("the bundled font parses");
+    });
+}
+
+/// Read one aggregated table back from its Parquet file.
+pub fn read_table(dir: &Path, name: &str) -> Result<DataFrame> {
+    let path = dir.join(format!("{name}.parquet"));
+    let f = File::open(&path).with_context(|| format!("reading {}", path.display()))?;
+    Ok(ParquetReader::new(f).finish()?)
+}
+
+fn strings(df: &DataFrame, name: &str) -> Result<Vec<String>> {
+    Ok(df
+        .column(name)?
+        .str()?
+        .iter()
+        .map(|s| s.unwrap_or_default().to_string())
+        .collect())
+}
+
+fn ints(df: &DataFrame, name: &str) -> Result<Vec<Option<i64>>> {
+    Ok(df.column(name)?.cast(&DataType::Int64)?.i64()?.iter().collect())
+}
+
+fn floats(df: &DataFrame, name: &str) -> Result<Vec<Option<f64>>> {
+    Ok(df.column(name)?.cast(&DataType::Float64)?.f64()?.iter().collect())
+}
+
+/// A colour per learner, stable across figures.
+fn colour(i: usize) -> RGBColor {
+    const P: [RGBColor; 8] = [
+        RGBColor(0, 114, 178),
+        RGBColor(213, 94, 0),
+        RGBColor(0, 158, 115),
+        RGBColor(204, 121, 167),
+        RGBColor(230, 159, 0),
+        RGBColor(86, 180, 233),
+        RGBColor(120, 120, 120),
+        RGBColor(240, 228, 66),
+    ];
+    P[i % P.len()]
+}
+
+/// Something that draws itself on any backend.
+trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// `stem` + `.ext` (`with_extension` would eat the `.7` of `fig5.7`).
+fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
+    let mut s = stem.as_os_str().to_owned();
+    s.push(".");
+    s.push(ext);
+    PathBuf::from(s)
+}
+
+fn render(fig: &impl Figure, stem: &Path) -> Result<Vec<PathBuf>> {
+    register_font();
+    if let Some(dir) = stem.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let png = with_suffix(stem, "png");
+    let svg = with_suffix(stem, "svg");
+    {
+        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
+        root.fill(&WHITE)?;
+        fig.draw(&root)?;
+        root.present()?;
+    }
+    {
+        let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        root.fill(&WHITE)?;
+        fig.draw(&root)?;
+        root.present()?;
+    }
+    Ok(vec![png, svg])
+}
+
+/// One line series per learner over delay (fig 5.7, 5.8, 5.5.2, 5.5.3).
+struct ByDelay {
+    title: String,
+    y_desc: String,
+    /// learner → (delay, value, optional ± half-width)
+    series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>>,
+    x_max: f64,
+}
+
+impl Figure for ByDelay {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0f64..self.x_max + 1.0, 0f64..105f64)?;
+        chart
+            .configure_mesh()
+            .x_desc("action delay d [cycles]")
+            .y_desc(self.y_desc.as_str())
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()?;
+        for (i, (learner, points)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            for &(x, y, e) in points {
+                if let Some(e) = e {
+                    chart.draw_series(std::iter::once(PathElement::new(
+                        vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                        c.stroke_width(2),
+                    )))?;
+                }
+            }
+            chart
+                .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+                .label(learner.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// Mean ± std learning curves (fig 5.9, 5.11).
+struct Curves {
+    title: String,
+    /// learner → (episode, mean, std)
+    series: BTreeMap<String, Vec<(f64, f64, f64)>>,
+    episodes: f64,
+}
+
+impl Figure for Curves {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0f64..self.episodes + 1.0, 0f64..105f64)?;
+        chart
+            .configure_mesh()
+            .x_desc("training episode")
+            .y_desc("goal reach on the test starts [%]")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()?;
+        for (i, (learner, pts)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            let upper = pts.iter().map(|p| (p.0, (p.1 + p.2).min(100.0)));
+            let lower = pts.iter().rev().map(|p| (p.0, (p.1 - p.2).max(0.0)));
+            chart.draw_series(std::iter::once(Polygon::new(
+                upper.chain(lower).collect::<Vec<_>>(),
+                c.mix(0.18),
+            )))?;
+            chart
+                .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+                .label(learner.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// Episodes to 80 % per seed; seeds that never get there are drawn on a "never" row.
+struct ToEighty {
+    title: String,
+    /// learner → (delay, first episode or None)
+    series: BTreeMap<String, Vec<(f64, Option<f64>)>>,
+    x_max: f64,
+    within: f64,
+}
+
+impl Figure for ToEighty {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let never = self.within + 10.0;
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0f64..self.x_max + 1.0, 0f64..never + 8.0)?;
+        let within = self.within;
+        chart
+            .configure_mesh()
+            .x_desc("action delay d [cycles]")
+            .y_desc("first episode with goal reach ≥ 80 %")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .y_label_formatter(&move |y| {
+                if (*y - never).abs() < 1e-9 {
+                    "never".into()
+                } else if *y > within {
+                    String::new()
+                } else {
+                    format!("{y:.0}")
+                }
+            })
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, never), (self.x_max + 1.0, never)],
+            BLACK.mix(0.3),
+        )))?;
+        let n = self.series.len().max(1) as f64;
+        for (i, (learner, pts)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            let dx = (i as f64 - (n - 1.0) / 2.0) * 0.18;
+            let shapes: Vec<(f64, f64)> = pts.iter().map(|(d, e)| (d + dx, e.unwrap_or(never))).collect();
+            chart
+                .draw_series(shapes.iter().map(|p| Circle::new(*p, 4, c.filled())))?
+                .label(learner.as_str())
+                .legend(move |(x, y)| Circle::new((x + 12, y), 4, c.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// Two weight-matrix heatmaps with a shared diverging colour scale (fig 5.3).
+struct Matrices {
+    title: String,
+    /// panel → (size, row-major weights, spectral radius, zero fraction)
+    panels: Vec<(String, usize, Vec<f64>, f64, f64)>,
+}
+
+fn diverging(v: f64, max: f64) -> RGBColor {
+    let t = (v / max).clamp(-1.0, 1.0);
+    let mix = |a: f64, b: f64, s: f64| (a + (b - a) * s).round() as u8;
+    if t >= 0.0 {
+        RGBColor(mix(255.0, 178.0, t), mix(255.0, 24.0, t), mix(255.0, 43.0, t))
+    } else {
+        RGBColor(mix(255.0, 33.0, -t), mix(255.0, 102.0, -t), mix(255.0, 172.0, -t))
+    }
+}
+
+impl Figure for Matrices {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let root = root.titled(&self.title, ("sans-serif", 20))?;
+        let (main, bar) = root.split_horizontally(SIZE.0 - 150);
+        let max = self
+            .panels
+            .iter()
+            .flat_map(|p| p.2.iter())
+            .fold(0.0f64, |m, v| m.max(v.abs()))
+            .max(1e-12);
+        let areas = main.split_evenly((1, self.panels.len().max(1)));
+        for (area, (name, n, w, rho, zeros)) in areas.iter().zip(&self.panels) {
+            let n = *n;
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    format!("{name}: ρ = {rho:.2}, {:.0} % zeros", 100.0 * zeros),
+                    ("sans-serif", 17),
+                )
+                .margin(12)
+                .x_label_area_size(36)
+                .y_label_area_size(40)
+                .build_cartesian_2d(0..n as i32, 0..n as i32)?;
+            // Row 0 at the top, as a matrix is read.
+            let top = n as i32 - 1;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .y_label_formatter(&move |y| {
+                    if *y > top {
+                        String::new()
+                    } else {
+                        (top - *y).to_string()
+                    }
+                })
+                .x_desc("column j")
+                .y_desc("row i")
+                .label_style(("sans-serif", 13))
+                .axis_desc_style(("sans-serif", 14))
+                .draw()?;
+            chart.draw_series((0..n).flat_map(|i| (0..n).map(move |j| (i, j))).map(|(i, j)| {
+                let v = w[i * n + j];
+                let y = top - i as i32;
+                Rectangle::new([(j as i32, y), (j as i32 + 1, y + 1)], diverging(v, max).filled())
+            }))?;
+        }
+        let mut cb = ChartBuilder::on(&bar)
+            .margin_top(60)
+            .margin_bottom(60)
+            .margin_right(12)
+            .y_label_area_size(90)
+            .build_cartesian_2d(0f64..1f64, -max..max)?;
+        cb.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_label_formatter(&|v| format!("{:.2}", if v.abs() < 5e-3 { 0.0 } else { *v }))
+            .y_desc("weight W_ij")
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()?;
+        let steps = 100;
+        cb.draw_series((0..steps).map(|k| {
+            let lo = -max + 2.0 * max * k as f64 / steps as f64;
+            let hi = -max + 2.0 * max * (k + 1) as f64 / steps as f64;
+            Rectangle::new([(0.0, lo), (1.0, hi)], diverging((lo + hi) / 2.0, max).filled())
+        }))?;
+        Ok(())
+    }
+}
+
+fn seeds_label(df: &DataFrame) -> Result<String> {
+    let s: Vec<i64> = ints(df, "seeds")?.into_iter().flatten().collect();
+    let (lo, hi) = (
+        s.iter().min().copied().unwrap_or(0),
+        s.iter().max().copied().unwrap_or(0),
+    );
+    Ok(if lo == hi {
+        format!("{lo} seeds per point")
+    } else {
+        format!("{lo}-{hi} seeds per point")
+    })
+}
+
+fn by_delay(df: &DataFrame, value: &str, err: Option<&str>, title: String, y_desc: &str) -> Result<ByDelay> {
+    let (learner, delay, v) = (strings(df, "learner")?, ints(df, "delay")?, floats(df, value)?);
+    let e = match err {
+        Some(c) => floats(df, c)?,
+        None => vec![None; learner.len()],
+    };
+    let mut series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>> = BTreeMap::new();
+    let mut x_max: f64 = 1.0;
+    for i in 0..learner.len() {
+        let d = delay[i].unwrap_or(0) as f64;
+        x_max = x_max.max(d);
+        series
+            .entry(learner[i].clone())
+            .or_default()
+            .push((d, v[i].unwrap_or(0.0), e[i]));
+    }
+    Ok(ByDelay {
+        title,
+        y_desc: y_desc.into(),
+        series,
+        x_max,
+    })
+}
+
+/// The delay fig 5.9 shows: 27 if present, else the largest one run.
+pub fn curve_delay(delays: &[i64]) -> Option<i64> {
+    if delays.contains(&27) {
+        Some(27)
+    } else {
+        delays.iter().copied().max()
+    }
+}
+
+fn curves(df: &DataFrame, delay: Option<i64>, title: String) -> Result<Curves> {
+    let (learner, d, ep, mean, std) = (
+        strings(df, "learner")?,
+        ints(df, "delay")?,
+        ints(df, "episode")?,
+        floats(df, "mean_goal_reach_pct")?,
+        floats(df, "std_goal_reach_pct")?,
+    );
+    let mut series: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    let mut episodes: f64 = 1.0;
+    for i in 0..learner.len() {
+        if delay.is_some() && d[i] != delay {
+            continue;
+        }
+        let e = ep[i].unwrap_or(0) as f64;
+        episodes = episodes.max(e);
+        series
+            .entry(learner[i].clone())
+            .or_default()
+            .push((e, mean[i].unwrap_or(0.0), std[i].unwrap_or(0.0)));
+    }
+    Ok(Curves {
+        title,
+        series,
+        episodes,
+    })
+}
+
+/// Sidecar: the tables a figure was drawn from (with BLAKE3) and the cells behind them.
+fn sidecar(stem: &Path, target: &Target, profile: &str, table_dir: &Path, tables: &[&str]) -> Result<PathBuf> {
+    let mut used = Vec::new();
+    for t in tables {
+        let p = table_dir.join(format!("{t}.parquet"));
+        let bytes = std::fs::read(&p).with_context(|| format!("reading {}", p.display()))?;
+        used.push(serde_json::json!({ "path": p.strip_prefix(crate::repo()).unwrap_or(&p), "blake3": blake3::hash(&bytes).to_hex().to_string() }));
+    }
+    let cells: Vec<String> = match read_table(table_dir, "per_seed") {
+        Ok(df) => strings(&df, "cell_key")?,
+        Err(_) => Vec::new(),
+    };
+    let json = serde_json::json!({ "figure": target.name, "profile": profile, "tables": used, "cells": cells });
+    let path = with_suffix(stem, "json");
+    std::fs::write(&path, serde_json::to_string_pretty(&json)?)?;
+    Ok(path)
+}
+
+/// Whether a target has a drawing function.
+pub fn has_figure(name: &str) -> bool {
+    matches!(
+        name,
+        "fig5.3" | "fig5.7" | "fig5.8" | "fig5.9" | "fig5.10" | "fig5.11" | "ridge-pendulum" | "large-reservoir"
+    )
+}
+
+/// Draw the figure of `target` from the tables in `table_dir` into `out_dir`.
+pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>> {
+    let stem = out_dir.join(format!("{}-{profile}", target.name));
+    let title = |what: &str, seeds: &str| format!("{} · {what} · profile {profile}, {seeds}", target.name);
+    let (files, tables): (Vec<PathBuf>, Vec<&str>) = match target.name {
+        "fig5.7" => {
+            let df = read_table(table_dir, "max_goal_reach")?;
+            let f = by_delay(
+                &df,
+                "max_over_seeds",
+                None,
+                title("best run's max goal reach", &seeds_label(&df)?),
+                "max over seeds and episodes of goal reach [%]",
+            )?;
+            (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "fig5.8" | "ridge-pendulum" | "large-reservoir" => {
+            let df = read_table(table_dir, "max_goal_reach")?;
+            let f = by_delay(
+                &df,
+                "mean_over_seeds",
+                Some("std_over_seeds"),
+                title("max goal reach, mean ± std", &seeds_label(&df)?),
+                "max over episodes of goal reach [%]",
+            )?;
+            (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "fig5.9" | "fig5.11" => {
+            let df = read_table(table_dir, "learning_curves")?;
+            let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+            let d = curve_delay(&delays);
+            let label = format!("learning curves at d = {}", d.map_or("?".into(), |d| d.to_string()));
+            let f = curves(&df, d, title(&label, &seeds_label(&df)?))?;
+            (render(&f, &stem)?, vec!["learning_curves"])
+        }
+        "fig5.10" => {
+            let df = read_table(table_dir, "per_seed")?;
+            let (learner, delay, first) = (
+                strings(&df, "learner")?,
+                ints(&df, "delay")?,
+                floats(&df, "first_episode_80")?,
+            );
+            let mut series: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+            let mut x_max: f64 = 1.0;
+            for i in 0..learner.len() {
+                let d = delay[i].unwrap_or(0) as f64;
+                x_max = x_max.max(d);
+                series.entry(learner[i].clone()).or_default().push((d, first[i]));
+            }
+            let seeds = read_table(table_dir, "episodes_to_80")?;
+            let f = ToEighty {
+                title: title("episodes to 80 % goal reach (each dot a seed)", &seeds_label(&seeds)?),
+                series,
+                x_max,
+                within: crate::aggregate::EPISODES_TO_80_WITHIN as f64,
+            };
+            (render(&f, &stem)?, vec!["per_seed", "episodes_to_80"])
+        }
+        "fig5.3" => {
+            let long = read_table(table_dir, "matrices")?;
+            let spectra = read_table(table_dir, "matrix_spectra")?;
+            let (panel, row, col, w) = (
+                strings(&long, "panel")?,
+                ints(&long, "row")?,
+                ints(&long, "col")?,
+                floats(&long, "weight")?,
+            );
+            let mut panels = Vec::new();
+            let (names, sizes, rhos, zeros) = (
+                strings(&spectra, "panel")?,
+                ints(&spectra, "size")?,
+                floats(&spectra, "spectral_radius")?,
+                floats(&spectra, "zero_fraction")?,
+            );
+            for k in 0..names.len() {
+                let n = sizes[k].unwrap_or(0) as usize;
+                let mut m = vec![0.0; n * n];
+                for i in 0..panel.len() {
+                    if panel[i] == names[k] {
+                        m[row[i].unwrap_or(0) as usize * n + col[i].unwrap_or(0) as usize] = w[i].unwrap_or(0.0);
+                    }
+                }
+                panels.push((names[k].clone(), n, m, rhos[k].unwrap_or(0.0), zeros[k].unwrap_or(0.0)));
+            }
+            let f = Matrices {
+                title: format!("{} · reservoir weight matrices W, 20 units (no learning)", target.name),
+                panels,
+            };
+            (render(&f, &stem)?, vec!["matrices", "matrix_spectra"])
+        }
+        other => return Err(anyhow!("no drawing function for {other} yet")),
+    };
+    let mut all = files;
+    all.push(sidecar(&stem, target, profile, table_dir, &tables)?);
+    Ok(all)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::targets::TARGETS;
+
+    fn png_size(path: &Path) -> (u32, u32) {
+        let b = std::fs::read(path).unwrap();
+        assert_eq!(&b[1..4], b"PNG");
+        let be = |i: usize| u32::from_be_bytes(b[i..i + 4].try_into().unwrap());
+        (be(16), be(20))
+    }
+
+    /// Small hand-made tables in the aggregated layout.
+    fn tables(dir: &Path) {
+        use crate::aggregate::write;
+        let learners = || ["esfq", "esfq", "nfq", "nfq"].map(String::from).to_vec();
+        let mut max = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
+            "seeds" => [2u32, 2, 2, 2], "max_over_seeds" => [90.0, 40.0, 70.0, 10.0],
+            "mean_over_seeds" => [80.0, 30.0, 60.0, 5.0], "std_over_seeds" => [5.0, 10.0, 3.0, 1.0],
+            "min_over_seeds" => [70.0, 20.0, 57.0, 4.0],
+        )
+        .unwrap();
+        write(dir, "max_goal_reach", &mut max).unwrap();
+        let mut curves = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [27i64, 27, 27, 27],
+            "episode" => [1i64, 2, 1, 2], "seeds" => [2u32, 2, 2, 2], "mean_goal_reach_pct" => [10.0, 30.0, 5.0, 8.0],
+            "std_goal_reach_pct" => [2.0, 4.0, 1.0, 1.0], "mean_batch_size" => [10.0, 20.0, 10.0, 20.0],
+        )
+        .unwrap();
+        write(dir, "learning_curves", &mut curves).unwrap();
+        let mut per_seed = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
+            "seed" => [0i64, 0, 0, 0], "max_goal_reach_pct" => [90.0, 40.0, 85.0, 10.0],
+            "first_episode_80" => [Some(12i64), None, Some(40), None], "cell_key" => ["a", "b", "c", "d"].map(String::from).to_vec(),
+        )
+        .unwrap();
+        write(dir, "per_seed", &mut per_seed).unwrap();
+        let mut to80 = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
+            "seeds" => [1u32, 1, 1, 1], "seeds_reached" => [1u32, 0, 1, 0],
+        )
+        .unwrap();
+        write(dir, "episodes_to_80", &mut to80).unwrap();
+        let decl = crate::experiment::MatrixDecl {
+            name: "normal".into(),
+            seed: 0,
+            reservoir: esfq::esn::ReservoirParams {
+                size: 5,
+                ..Default::default()
+            },
+        };
+        let (mut long, mut spectra) = crate::aggregate::matrices(&[decl]).unwrap();
+        write(dir, "matrices", &mut long).unwrap();
+        write(dir, "matrix_spectra", &mut spectra).unwrap();
+    }
+
+    #[test]
+    fn every_listed_figure_draws_from_small_tables_at_the_declared_size() {
+        let dir = std::env::temp_dir().join(format!("xtask-fig-{}", std::process::id()));
+        let (tdir, fdir) = (dir.join("tables"), dir.join("figures"));
+        tables(&tdir);
+        for t in TARGETS.iter().filter(|t| has_figure(t.name)) {
+            let files = draw(t, "test", &tdir, &fdir).unwrap_or_else(|e| panic!("{}: {e:#}", t.name));
+            assert_eq!(png_size(&files[0]), SIZE, "{}", t.name);
+            let svg = std::fs::read_to_string(&files[1]).unwrap();
+            assert!(svg.contains("<svg") && svg.len() > 1000, "{}", t.name);
+            let side: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&files[2]).unwrap()).unwrap();
+            assert_eq!(side["figure"], t.name);
+            assert!(!side["tables"].as_array().unwrap().is_empty());
+        }
+    }
+
+    #[test]
+    fn fig5_9_shows_delay_27_or_else_the_largest() {
+        assert_eq!(curve_delay(&[1, 27, 30]), Some(27));
+        assert_eq!(curve_delay(&[1, 10]), Some(10));
+        assert_eq!(curve_delay(&[]), None);
+    }
+}

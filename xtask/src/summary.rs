@@ -1,0 +1,151 @@
+//! Numeric summaries: the statistics a target's figure shows, as YAML with floats
+//! rounded to two decimals, read back from the aggregated tables. `cargo test`
+//! compares the `quick` profile's summary of every target with its insta snapshot
+//! under `snapshots/`.
+
+use std::fmt::Write;
+use std::path::Path;
+
+use anyhow::Result;
+use polars::prelude::*;
+
+use crate::figures::read_table;
+use crate::targets::Target;
+
+/// Decimal places of every float in a summary.
+pub const DECIMALS: usize = 2;
+
+fn fmt(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.is_finite() => {
+            let s = format!("{x:.DECIMALS$}");
+            if s == "-0.00" { "0.00".into() } else { s }
+        }
+        Some(x) => format!("{x}"),
+        None => "null".into(),
+    }
+}
+
+/// One YAML list: a row per table row, the named columns of each.
+fn rows(out: &mut String, df: &DataFrame, title: &str, columns: &[&str]) -> Result<()> {
+    writeln!(out, "{title}:")?;
+    let cols: Vec<&Column> = columns.iter().map(|c| df.column(c)).collect::<PolarsResult<_>>()?;
+    for i in 0..df.height() {
+        let mut first = true;
+        for (name, col) in columns.iter().zip(&cols) {
+            let v = col.get(i)?;
+            let text = match v {
+                AnyValue::Float64(x) => fmt(Some(x)),
+                AnyValue::Float32(x) => fmt(Some(x as f64)),
+                AnyValue::Null => "null".into(),
+                AnyValue::String(s) => s.to_string(),
+                AnyValue::StringOwned(s) => s.to_string(),
+                other => other.to_string(),
+            };
+            writeln!(out, "  {} {name}: {text}", if first { "-" } else { " " })?;
+            first = false;
+        }
+    }
+    Ok(())
+}
+
+/// The summary of `target` from the tables in `dir`.
+pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
+    let mut out = String::new();
+    writeln!(
+        out,
+        "# {} ({profile} profile): the numbers its figure shows; floats to {DECIMALS} decimals",
+        target.name
+    )?;
+    writeln!(out, "target: {}", target.name)?;
+    writeln!(out, "profile: {profile}")?;
+    match target.name {
+        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" => {
+            let df = read_table(dir, "max_goal_reach")?;
+            rows(
+                &mut out,
+                &df,
+                "max_goal_reach",
+                &[
+                    "learner",
+                    "delay",
+                    "seeds",
+                    "max_over_seeds",
+                    "mean_over_seeds",
+                    "std_over_seeds",
+                ],
+            )?;
+        }
+        "fig5.9" | "fig5.11" => {
+            let df = read_table(dir, "learning_curves")?;
+            let delays: Vec<i64> = df.column("delay")?.i64()?.iter().flatten().collect();
+            let d = crate::figures::curve_delay(&delays).unwrap_or(0);
+            let picked = df.clone().lazy().filter(col("delay").eq(lit(d))).collect()?;
+            rows(
+                &mut out,
+                &picked,
+                "learning_curves",
+                &[
+                    "learner",
+                    "delay",
+                    "episode",
+                    "seeds",
+                    "mean_goal_reach_pct",
+                    "std_goal_reach_pct",
+                ],
+            )?;
+            if target.name == "fig5.11" {
+                let e = read_table(dir, "episodes_to_80")?;
+                rows(
+                    &mut out,
+                    &e,
+                    "episodes_to_80",
+                    &["learner", "delay", "seeds", "seeds_reached", "mean_first_episode_80"],
+                )?;
+            }
+        }
+        "fig5.10" => {
+            let df = read_table(dir, "episodes_to_80")?;
+            rows(
+                &mut out,
+                &df,
+                "episodes_to_80",
+                &[
+                    "learner",
+                    "delay",
+                    "seeds",
+                    "seeds_reached",
+                    "mean_first_episode_80",
+                    "min_first_episode_80",
+                    "max_first_episode_80",
+                ],
+            )?;
+        }
+        "fig5.3" => {
+            let df = read_table(dir, "matrix_spectra")?;
+            rows(
+                &mut out,
+                &df,
+                "matrices",
+                &["panel", "size", "spectral_radius", "zero_fraction", "frobenius_norm"],
+            )?;
+        }
+        _ => {
+            let df = read_table(dir, "per_seed")?;
+            rows(
+                &mut out,
+                &df,
+                "per_seed",
+                &[
+                    "learner",
+                    "delay",
+                    "seed",
+                    "max_goal_reach_pct",
+                    "final_goal_reach_pct",
+                    "first_episode_80",
+                ],
+            )?;
+        }
+    }
+    Ok(out)
+}

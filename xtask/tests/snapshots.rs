@@ -1,0 +1,60 @@
+//! The `quick` profile of every target that can be made, through the real binary,
+//! compared with its numeric summary in `snapshots/` (insta; CI fails on any
+//! difference). A snapshot changes only in a commit that says why the numbers moved.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn quick_summary(target: &str) -> String {
+    let tmp = std::env::temp_dir().join(format!("xtask-snap-{}-{target}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .arg("--experiments")
+        .arg(root().join("experiments"))
+        .arg("--results")
+        .arg(tmp.join("results"))
+        .arg("--figures")
+        .arg(tmp.join("figures"))
+        .args(["reproduce", target, "--profile", "quick", "--jobs", "2"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "reproduce {target}:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let png = tmp.join("figures").join(format!("{target}-quick.png"));
+    assert!(
+        std::fs::metadata(&png).map(|m| m.len() > 1000).unwrap_or(false),
+        "{} not drawn",
+        png.display()
+    );
+    std::fs::read_to_string(tmp.join("results").join(target).join("quick").join("summary.yaml")).unwrap()
+}
+
+macro_rules! snapshot_tests {
+    ($($test:ident => $target:literal),* $(,)?) => {$(
+        #[test]
+        fn $test() {
+            let text = quick_summary($target);
+            insta::with_settings!({ snapshot_path => root().join("snapshots"), prepend_module_to_snapshot => false }, {
+                insta::assert_snapshot!($target, text);
+            });
+        }
+    )*};
+}
+
+snapshot_tests! {
+    fig5_3 => "fig5.3",
+    fig5_7 => "fig5.7",
+    fig5_8 => "fig5.8",
+    fig5_9 => "fig5.9",
+    fig5_10 => "fig5.10",
+    fig5_11 => "fig5.11",
+    ridge_pendulum => "ridge-pendulum",
+    large_reservoir => "large-reservoir",
+}
