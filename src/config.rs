@@ -83,6 +83,11 @@ pub struct RunConfig {
     /// The test set.
     #[serde(default)]
     pub test: TestConfig,
+    /// After the last episode, record the greedy test run from this test start (an
+    /// index into the test set) in the run record, for figures of a learned policy.
+    /// Default: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trace_start: Option<usize>,
 }
 
 fn default_episodes() -> usize {
@@ -109,6 +114,7 @@ impl RunConfig {
             memory: MemoryConfig::default(),
             readout: ReadoutConfig::default(),
             test: TestConfig::default(),
+            trace_start: None,
         }
     }
 
@@ -161,6 +167,11 @@ impl RunConfig {
         }
         if self.test.size == 0 {
             return Err(Error::invalid("test.size", 0, "an integer ≥ 1"));
+        }
+        if let Some(i) = self.trace_start
+            && i >= self.test.size
+        {
+            return Err(Error::invalid("trace_start", i, &format!("an index below test.size = {}", self.test.size)));
         }
         if let MemoryConfig::Reservoir(reservoir) = &self.memory
             && reservoir.washout >= self.cycles()

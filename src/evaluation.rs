@@ -84,19 +84,55 @@ pub struct Policy<'a> {
     pub readout: &'a mut QReadout,
 }
 
+/// One greedy test run, recorded cycle by cycle (for figures of a learned policy).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Trace {
+    /// Index of the test start it ran from.
+    pub start_index: usize,
+    /// Names of the state variables, with units.
+    pub state_names: Vec<String>,
+    /// Plant states s_0 … s_T.
+    pub states: Vec<Vec<f64>>,
+    /// What the learner saw at each of s_0 … s_T (reservoir activations for ESFQ).
+    pub features: Vec<Vec<f64>>,
+    /// Force chosen at each cycle [N].
+    pub chosen_force: Vec<f64>,
+    /// Force that acted on the plant at each cycle, after the delay [N].
+    pub applied_force: Vec<f64>,
+    /// Region after the last cycle.
+    pub end: Region,
+}
+
 /// Run the greedy policy from every start of `tests` for `cycles` cycles, all
 /// episodes in lockstep (one readout evaluation per cycle for the whole batch).
 pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Costs) -> TestResult {
+    rollout(policy, &tests.starts, cycles, costs, None)
+}
+
+/// The greedy run from test start `index`, recorded.
+pub fn trace(policy: &mut Policy, tests: &TestSet, index: usize, cycles: usize, costs: &Costs) -> Trace {
+    let mut trace = Trace {
+        start_index: index,
+        state_names: policy.plant.state_names().iter().map(|s| s.to_string()).collect(),
+        states: Vec::new(),
+        features: Vec::new(),
+        chosen_force: Vec::new(),
+        applied_force: Vec::new(),
+        end: Region::Working,
+    };
+    rollout(policy, std::slice::from_ref(&tests.starts[index]), cycles, costs, Some(&mut trace));
+    trace
+}
+
+/// The lockstep greedy rollout behind [`evaluate`] and [`trace`]; a trace records
+/// the first episode of the batch.
+fn rollout(policy: &mut Policy, starts: &[Vec<f64>], cycles: usize, costs: &Costs, mut trace: Option<&mut Trace>) -> TestResult {
     let plant = policy.plant;
-    let (n, b) = (plant.state_dim(), tests.starts.len());
+    let (n, b) = (plant.state_dim(), starts.len());
     let actions = plant.actions();
-    let max_force = actions
-        .iter()
-        .fold(0.0f64, |m, a| m.max(a.abs()))
-        .max(f64::MIN_POSITIVE);
+    let max_force = actions.iter().fold(0.0f64, |m, a| m.max(a.abs())).max(f64::MIN_POSITIVE);
     let scale = plant.input_scale();
-    let mut envs: Vec<Delayed<Plant>> = tests
-        .starts
+    let mut envs: Vec<Delayed<Plant>> = starts
         .iter()
         .map(|s| {
             let mut e = Delayed::new(plant.clone(), policy.delay, policy.null_action);
@@ -109,6 +145,11 @@ pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Cos
         scale_into(e.state(), scale, out);
     }
     let mut tracker = policy.memory.start(&scaled);
+    let f = policy.memory.feature_dim();
+    if let Some(t) = trace.as_deref_mut() {
+        t.states.push(envs[0].state().to_vec());
+        t.features.push(tracker.features()[..f].to_vec());
+    }
     let mut q = vec![0.0; b * actions.len()];
     let mut chosen = vec![0.0; b];
     let mut done: Vec<Option<Region>> = vec![None; b];
@@ -116,6 +157,7 @@ pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Cos
     let mut length = vec![0usize; b];
     for _ in 0..cycles {
         policy.readout.q_values(tracker.features(), &mut q);
+        let mut first = None;
         for i in 0..b {
             if done[i].is_some() {
                 continue;
@@ -129,11 +171,22 @@ pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Cos
                 done[i] = Some(tr.region);
             }
             scale_into(envs[i].state(), scale, &mut scaled[i * n..(i + 1) * n]);
+            if i == 0 {
+                first = Some((actions[a], tr));
+            }
+        }
+        // Finished episodes keep their last state; their features are not used again.
+        policy.memory.observe(&mut tracker, &scaled, &chosen);
+        if let (Some(t), Some((force, tr))) = (trace.as_deref_mut(), first) {
+            t.states.push(envs[0].state().to_vec());
+            t.features.push(tracker.features()[..f].to_vec());
+            t.chosen_force.push(force);
+            t.applied_force.push(tr.applied_force);
+            t.end = tr.region;
         }
         if done.iter().all(Option::is_some) {
             break;
         }
-        policy.memory.observe(&mut tracker, &scaled, &chosen);
     }
     let pct = |r: Region| 100.0 * done.iter().filter(|d| **d == Some(r)).count() as f64 / b as f64;
     TestResult {
@@ -147,6 +200,35 @@ pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Cos
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn trace_replays_the_test_run_it_records() {
+        use crate::config::RunConfig;
+        use crate::learner::Learner;
+        let mut c = RunConfig::from_toml(
+            "delay = 2\nepisodes = 2\ntrace_start = 3\n[plant]\nkind = \"mountain-car\"\n[memory]\nkind = \"reservoir\"\nwashout = 30\n[readout]\nkind = \"ridge\"\n",
+        )
+        .unwrap();
+        c.test.size = 10;
+        let record = Learner::run(&c, &mut ()).unwrap();
+        let t = record.trace.expect("trace asked for");
+        let cycles = t.chosen_force.len();
+        assert!(cycles >= 1 && cycles <= 300);
+        assert_eq!((t.states.len(), t.features.len(), t.applied_force.len()), (cycles + 1, cycles + 1, cycles));
+        assert_eq!(t.states[0], record.test_set.starts[3]);
+        // Replaying the recorded chosen forces through a delayed plant gives the same states.
+        let plant = Plant::by_name("mountain-car").unwrap();
+        let mut env = Delayed::new(plant.clone(), 2, 0.0);
+        env.reset(&t.states[0]);
+        for (k, &force) in t.chosen_force.iter().enumerate() {
+            let tr = env.step(force);
+            assert_eq!(tr.applied_force, t.applied_force[k]);
+            assert_eq!(env.state(), &t.states[k + 1][..]);
+        }
+        assert_eq!(&t.applied_force[..2], &[0.0, 0.0], "the delay queue starts with the null action");
+        assert_eq!(plant.region(t.states.last().unwrap()), t.end);
+        assert_eq!(t.features[0].len(), 20);
+    }
 
     #[test]
     fn greedy_takes_the_least_q_and_the_first_on_ties() {

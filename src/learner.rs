@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::RunConfig;
 use crate::error::Result;
-use crate::evaluation::{Policy, TestResult, TestSet, evaluate, greedy, scale_into};
+use crate::evaluation::{Policy, TestResult, TestSet, Trace, evaluate, greedy, scale_into, trace};
 use crate::memory::Memory;
 use crate::plant::{Delayed, Dynamics, MAX_STATE_DIM, Plant, Region};
 use crate::readout::{FitReport, QReadout};
@@ -79,6 +79,9 @@ pub struct RunRecord {
     pub test_set: TestSet,
     /// One record per training episode.
     pub episodes: Vec<EpisodeRecord>,
+    /// The final policy's greedy run from `trace_start`, when the config asks for it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trace: Option<Trace>,
 }
 
 impl RunRecord {
@@ -173,11 +176,8 @@ impl Learner {
             observer.episode(&record, config.episodes);
             episodes.push(record);
         }
-        Ok(RunRecord {
-            learner: config.learner_name(),
-            test_set: learner.test_set.clone(),
-            episodes,
-        })
+        let trace = config.trace_start.map(|i| learner.trace(i));
+        Ok(RunRecord { learner: config.learner_name(), test_set: learner.test_set.clone(), episodes, trace })
     }
 
     /// One step of the protocol: a training episode, one Q iteration over the whole
@@ -293,6 +293,18 @@ impl Learner {
             .map(|(&(row, _), (&c, &term))| if term { c } else { c + gamma * min_q[row + 1] })
             .collect();
         self.readout.fit(&self.rows, &self.patterns, &targets)
+    }
+
+    /// The greedy run of the current policy from test start `index`, recorded.
+    pub fn trace(&mut self, index: usize) -> Trace {
+        let mut policy = Policy {
+            plant: &self.plant,
+            delay: self.config.delay,
+            null_action: self.config.null_action,
+            memory: &self.memory,
+            readout: &mut self.readout,
+        };
+        trace(&mut policy, &self.test_set, index, self.config.cycles(), &self.config.costs)
     }
 
     /// The greedy policy on the fixed test set.
