@@ -171,7 +171,11 @@ impl RunConfig {
         if let Some(i) = self.trace_start
             && i >= self.test.size
         {
-            return Err(Error::invalid("trace_start", i, &format!("an index below test.size = {}", self.test.size)));
+            return Err(Error::invalid(
+                "trace_start",
+                i,
+                &format!("an index below test.size = {}", self.test.size),
+            ));
         }
         if let MemoryConfig::Reservoir(reservoir) = &self.memory
             && reservoir.washout >= self.cycles()

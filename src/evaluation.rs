@@ -120,17 +120,32 @@ pub fn trace(policy: &mut Policy, tests: &TestSet, index: usize, cycles: usize, 
         applied_force: Vec::new(),
         end: Region::Working,
     };
-    rollout(policy, std::slice::from_ref(&tests.starts[index]), cycles, costs, Some(&mut trace));
+    rollout(
+        policy,
+        std::slice::from_ref(&tests.starts[index]),
+        cycles,
+        costs,
+        Some(&mut trace),
+    );
     trace
 }
 
 /// The lockstep greedy rollout behind [`evaluate`] and [`trace`]; a trace records
 /// the first episode of the batch.
-fn rollout(policy: &mut Policy, starts: &[Vec<f64>], cycles: usize, costs: &Costs, mut trace: Option<&mut Trace>) -> TestResult {
+fn rollout(
+    policy: &mut Policy,
+    starts: &[Vec<f64>],
+    cycles: usize,
+    costs: &Costs,
+    mut trace: Option<&mut Trace>,
+) -> TestResult {
     let plant = policy.plant;
     let (n, b) = (plant.state_dim(), starts.len());
     let actions = plant.actions();
-    let max_force = actions.iter().fold(0.0f64, |m, a| m.max(a.abs())).max(f64::MIN_POSITIVE);
+    let max_force = actions
+        .iter()
+        .fold(0.0f64, |m, a| m.max(a.abs()))
+        .max(f64::MIN_POSITIVE);
     let scale = plant.input_scale();
     let mut envs: Vec<Delayed<Plant>> = starts
         .iter()
@@ -214,7 +229,10 @@ mod tests {
         let t = record.trace.expect("trace asked for");
         let cycles = t.chosen_force.len();
         assert!(cycles >= 1 && cycles <= 300);
-        assert_eq!((t.states.len(), t.features.len(), t.applied_force.len()), (cycles + 1, cycles + 1, cycles));
+        assert_eq!(
+            (t.states.len(), t.features.len(), t.applied_force.len()),
+            (cycles + 1, cycles + 1, cycles)
+        );
         assert_eq!(t.states[0], record.test_set.starts[3]);
         // Replaying the recorded chosen forces through a delayed plant gives the same states.
         let plant = Plant::by_name("mountain-car").unwrap();
@@ -225,7 +243,11 @@ mod tests {
             assert_eq!(tr.applied_force, t.applied_force[k]);
             assert_eq!(env.state(), &t.states[k + 1][..]);
         }
-        assert_eq!(&t.applied_force[..2], &[0.0, 0.0], "the delay queue starts with the null action");
+        assert_eq!(
+            &t.applied_force[..2],
+            &[0.0, 0.0],
+            "the delay queue starts with the null action"
+        );
         assert_eq!(plant.region(t.states.last().unwrap()), t.end);
         assert_eq!(t.features[0].len(), 20);
     }

@@ -177,7 +177,12 @@ impl Learner {
             episodes.push(record);
         }
         let trace = config.trace_start.map(|i| learner.trace(i));
-        Ok(RunRecord { learner: config.learner_name(), test_set: learner.test_set.clone(), episodes, trace })
+        Ok(RunRecord {
+            learner: config.learner_name(),
+            test_set: learner.test_set.clone(),
+            episodes,
+            trace,
+        })
     }
 
     /// One step of the protocol: a training episode, one Q iteration over the whole
@@ -304,7 +309,13 @@ impl Learner {
             memory: &self.memory,
             readout: &mut self.readout,
         };
-        trace(&mut policy, &self.test_set, index, self.config.cycles(), &self.config.costs)
+        trace(
+            &mut policy,
+            &self.test_set,
+            index,
+            self.config.cycles(),
+            &self.config.costs,
+        )
     }
 
     /// The greedy policy on the fixed test set.

@@ -161,6 +161,45 @@ pub fn episodes_to_80(per_seed: &DataFrame) -> Result<DataFrame> {
     Ok(sorted(lf, &keys).collect()?)
 }
 
+/// Every recorded test run, long form: one row per (cell, cycle, series), the series
+/// being the state variables, `chosen_force_n`, `applied_force_n` (NaN at the last
+/// state, which has no next cycle) and the features `f0`, `f1`, ….
+pub fn traces(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    let (mut experiment, mut learner, mut delay, mut seed, mut t, mut series, mut value) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (cell, record) in cells {
+        let Some(tr) = &record.trace else { continue };
+        let id = &cell.identity;
+        let mut push = |k: usize, name: &str, v: f64| {
+            experiment.push(id.experiment.clone());
+            learner.push(id.learner.clone());
+            delay.push(id.delay as i64);
+            seed.push(id.seed as i64);
+            t.push(k as i64);
+            series.push(name.to_string());
+            value.push(v);
+        };
+        for (k, s) in tr.states.iter().enumerate() {
+            for (name, v) in tr.state_names.iter().zip(s) {
+                push(k, name, *v);
+            }
+            push(k, "chosen_force_n", tr.chosen_force.get(k).copied().unwrap_or(f64::NAN));
+            push(
+                k,
+                "applied_force_n",
+                tr.applied_force.get(k).copied().unwrap_or(f64::NAN),
+            );
+            for (j, v) in tr.features[k].iter().enumerate() {
+                push(k, &format!("f{j}"), *v);
+            }
+        }
+    }
+    Ok(df!(
+        "experiment" => experiment, "learner" => learner, "delay" => delay, "seed" => seed,
+        "t" => t, "series" => series, "value" => value,
+    )?)
+}
+
 /// Reservoir matrices drawn by the library, long form, and their measured spectra.
 pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
     let (mut panel, mut row, mut column, mut weight) = (vec![], vec![], vec![], vec![]);
@@ -241,6 +280,7 @@ pub fn write_tables(
                 "episodes_to_80",
                 &mut episodes_to_80(seeds.as_ref().expect("built"))?,
             )?),
+            Table::Traces => written.extend(write(dir, "traces", &mut traces(cells)?)?),
             Table::Matrices => {
                 let (mut long, mut summary) = matrices(matrix_decls)?;
                 written.extend(write(dir, "matrices", &mut long)?);

@@ -372,6 +372,402 @@ impl Figure for Matrices {
     }
 }
 
+/// A recorded test run: its cell and every series over t.
+struct TraceData {
+    learner: String,
+    delay: i64,
+    seed: i64,
+    series: BTreeMap<String, Vec<f64>>,
+}
+
+impl TraceData {
+    fn get(&self, name: &str) -> &[f64] {
+        self.series.get(name).map_or(&[], Vec::as_slice)
+    }
+
+    fn features(&self) -> Vec<&[f64]> {
+        let mut k: Vec<(usize, &Vec<f64>)> = self
+            .series
+            .iter()
+            .filter_map(|(n, v)| n.strip_prefix('f')?.parse().ok().map(|i| (i, v)))
+            .collect();
+        k.sort_by_key(|(i, _)| *i);
+        k.into_iter().map(|(_, v)| v.as_slice()).collect()
+    }
+}
+
+/// The trace of the seed whose final policy did best (ties: the lowest seed).
+fn best_trace(table_dir: &Path) -> Result<TraceData> {
+    let per_seed = read_table(table_dir, "per_seed")?;
+    let (learner, delay, seed, fin) = (
+        strings(&per_seed, "learner")?,
+        ints(&per_seed, "delay")?,
+        ints(&per_seed, "seed")?,
+        floats(&per_seed, "final_goal_reach_pct")?,
+    );
+    let mut best = 0;
+    for i in 1..learner.len() {
+        if fin[i].unwrap_or(0.0) > fin[best].unwrap_or(0.0) {
+            best = i;
+        }
+    }
+    let traces = read_table(table_dir, "traces")?;
+    let (tl, td, ts, tt, series, value) = (
+        strings(&traces, "learner")?,
+        ints(&traces, "delay")?,
+        ints(&traces, "seed")?,
+        ints(&traces, "t")?,
+        strings(&traces, "series")?,
+        floats(&traces, "value")?,
+    );
+    let mut out: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    for i in 0..tl.len() {
+        if tl[i] == learner[best] && td[i] == delay[best] && ts[i] == seed[best] {
+            let v = out.entry(series[i].clone()).or_default();
+            let t = tt[i].unwrap_or(0) as usize;
+            if v.len() <= t {
+                v.resize(t + 1, f64::NAN);
+            }
+            v[t] = value[i].unwrap_or(f64::NAN);
+        }
+    }
+    if out.is_empty() {
+        return Err(anyhow!(
+            "{}: no recorded test run (set trace_start in the experiment)",
+            table_dir.display()
+        ));
+    }
+    Ok(TraceData {
+        learner: learner[best].clone(),
+        delay: delay[best].unwrap_or(0),
+        seed: seed[best].unwrap_or(0),
+        series: out,
+    })
+}
+
+fn series_range(values: &[&[f64]], pad: f64) -> (f64, f64) {
+    let (lo, hi) = values
+        .iter()
+        .flat_map(|v| v.iter())
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    if lo.is_finite() {
+        (lo - pad, hi + pad)
+    } else {
+        (-1.0, 1.0)
+    }
+}
+
+/// Fig 5.1: the hill with its regions and the test run on it, and position over time.
+struct Hill {
+    title: String,
+    trace: TraceData,
+}
+
+impl Figure for Hill {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        use esfq::plant::MountainCar;
+        let plant = MountainCar::default();
+        let root = root.titled(&self.title, ("sans-serif", 19))?;
+        let (left, right) = root.split_horizontally(SIZE.0 / 2);
+        let s = self.trace.get("s_m");
+        let (lo, hi) = (-1.5f64, 1.0f64);
+        let mut c = ChartBuilder::on(&left)
+            .caption("hill H(s), regions, and the test run", ("sans-serif", 16))
+            .margin(14)
+            .x_label_area_size(44)
+            .y_label_area_size(56)
+            .build_cartesian_2d(lo..hi, -0.4f64..1.0f64)?;
+        c.configure_mesh()
+            .x_desc("position s [m]")
+            .y_desc("height H(s) [m]")
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()?;
+        c.draw_series(std::iter::once(Rectangle::new(
+            [(lo, -0.4), (plant.failure_position, 1.0)],
+            RGBColor(213, 94, 0).mix(0.15).filled(),
+        )))?
+        .label("failure (s < −1.2)")
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], RGBColor(213, 94, 0).mix(0.3).filled()));
+        c.draw_series(std::iter::once(Rectangle::new(
+            [(plant.goal_position, -0.4), (hi, 1.0)],
+            RGBColor(0, 158, 115).mix(0.15).filled(),
+        )))?
+        .label("goal (s > 0.7)")
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], RGBColor(0, 158, 115).mix(0.3).filled()));
+        let steps = 400;
+        c.draw_series(LineSeries::new(
+            (0..=steps).map(|k| {
+                let x = lo + (hi - lo) * k as f64 / steps as f64;
+                (x, MountainCar::height(x))
+            }),
+            BLACK.stroke_width(2),
+        ))?
+        .label("hill")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLACK.stroke_width(2)));
+        let n = s.len().max(2) as f64;
+        c.draw_series(s.iter().enumerate().filter(|(_, v)| v.is_finite()).map(|(k, &x)| {
+            let shade = (230.0 * (1.0 - k as f64 / (n - 1.0))) as u8;
+            Circle::new(
+                (x.clamp(lo, hi), MountainCar::height(x.clamp(lo, hi))),
+                3,
+                RGBColor(shade, shade, 255).filled(),
+            )
+        }))?
+        .label("test run (light → dark: time)")
+        .legend(|(x, y)| Circle::new((x + 8, y), 4, RGBColor(60, 60, 255).filled()));
+        c.configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .label_font(("sans-serif", 13))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+
+        let mut r = ChartBuilder::on(&right)
+            .caption("position over the test run", ("sans-serif", 16))
+            .margin(14)
+            .x_label_area_size(44)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0f64..n, lo..hi)?;
+        r.configure_mesh()
+            .x_desc("cycle (0.05 s each)")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc("position s [m]")
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()?;
+        for (y, col) in [
+            (plant.failure_position, RGBColor(213, 94, 0)),
+            (plant.goal_position, RGBColor(0, 158, 115)),
+        ] {
+            r.draw_series(std::iter::once(PathElement::new(
+                vec![(0.0, y), (n, y)],
+                col.stroke_width(2),
+            )))?;
+        }
+        r.draw_series(LineSeries::new(
+            s.iter().enumerate().map(|(k, v)| (k as f64, *v)),
+            RGBColor(0, 114, 178).stroke_width(2),
+        ))?;
+        Ok(())
+    }
+}
+
+/// Fig 5.2: θ and x over the test run with the working and goal regions, and frames.
+struct Pendulum {
+    title: String,
+    trace: TraceData,
+}
+
+impl Figure for Pendulum {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        use esfq::plant::CartPole;
+        let p = CartPole::default();
+        let root = root.titled(&self.title, ("sans-serif", 19))?;
+        let (top, bottom) = root.split_vertically(SIZE.1 * 11 / 20);
+        let (tl, tr) = top.split_horizontally(SIZE.0 / 2);
+        let theta = self.trace.get("theta_rad");
+        let x = self.trace.get("x_m");
+        let n = theta.len().max(2) as f64;
+        for (area, v, limit, goal, name, unit) in [
+            (&tl, theta, p.theta_limit, p.goal_theta, "pole angle θ", "rad"),
+            (&tr, x, p.x_limit, p.goal_x, "cart position x", "m"),
+        ] {
+            let mut c = ChartBuilder::on(area)
+                .caption(
+                    format!("{name}: working |·| ≤ {limit}, goal |·| < {goal}"),
+                    ("sans-serif", 15),
+                )
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(56)
+                .build_cartesian_2d(0f64..n, -limit * 1.15..limit * 1.15)?;
+            c.configure_mesh()
+                .x_desc("cycle (0.05 s each)")
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .y_desc(format!("{name} [{unit}]"))
+                .light_line_style(WHITE.mix(0.0))
+                .label_style(("sans-serif", 12))
+                .axis_desc_style(("sans-serif", 14))
+                .draw()?;
+            c.draw_series(std::iter::once(Rectangle::new(
+                [(0.0, -goal), (n, goal)],
+                RGBColor(0, 158, 115).mix(0.3).filled(),
+            )))?;
+            for y in [-limit, limit] {
+                c.draw_series(std::iter::once(PathElement::new(
+                    vec![(0.0, y), (n, y)],
+                    RGBColor(213, 94, 0).stroke_width(2),
+                )))?;
+            }
+            c.draw_series(LineSeries::new(
+                v.iter().enumerate().map(|(k, v)| (k as f64, *v)),
+                RGBColor(0, 114, 178).stroke_width(2),
+            ))?;
+        }
+        // Frames: cart and pole at six moments of the run.
+        let mut f = ChartBuilder::on(&bottom)
+            .caption(
+                "frames of the run (cart, pole of length 2l = 1 m; green: goal box, red: x limits)",
+                ("sans-serif", 15),
+            )
+            .margin(12)
+            .x_label_area_size(36)
+            .build_cartesian_2d(-p.x_limit * 1.05..p.x_limit * 1.05, -0.3f64..1.2f64)?;
+        f.configure_mesh()
+            .disable_y_axis()
+            .disable_mesh()
+            .x_desc("x [m]")
+            .label_style(("sans-serif", 12))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()?;
+        f.draw_series(std::iter::once(Rectangle::new(
+            [(-p.goal_x, -0.3), (p.goal_x, 1.2)],
+            RGBColor(0, 158, 115).mix(0.25).filled(),
+        )))?;
+        for xl in [-p.x_limit, p.x_limit] {
+            f.draw_series(std::iter::once(PathElement::new(
+                vec![(xl, -0.3), (xl, 1.2)],
+                RGBColor(213, 94, 0).stroke_width(2),
+            )))?;
+        }
+        let frames = 6usize;
+        let len = theta.len();
+        for k in 0..frames {
+            let i = if frames > 1 {
+                k * (len.saturating_sub(1)) / (frames - 1)
+            } else {
+                0
+            };
+            let (th, cx) = (theta.get(i).copied().unwrap_or(0.0), x.get(i).copied().unwrap_or(0.0));
+            let shade = 40 + (160.0 * (1.0 - k as f64 / (frames - 1) as f64)) as u8;
+            let col = RGBColor(shade, shade, shade);
+            f.draw_series(std::iter::once(Rectangle::new(
+                [(cx - 0.12, -0.08), (cx + 0.12, 0.0)],
+                col.filled(),
+            )))?;
+            let tip = (cx + 2.0 * p.half_length * th.sin(), 2.0 * p.half_length * th.cos());
+            f.draw_series(std::iter::once(PathElement::new(
+                vec![(cx, 0.0), tip],
+                col.stroke_width(3),
+            )))?;
+            if k == 0 || k + 1 == frames {
+                let label = if k == 0 {
+                    format!("start, t = {i}")
+                } else {
+                    format!("end, t = {i}")
+                };
+                f.draw_series(std::iter::once(Text::new(
+                    label,
+                    (tip.0, tip.1 + 0.08),
+                    ("sans-serif", 12),
+                )))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Fig 5.11: reservoir activations over the test run, the plant and the action, and the learning curve.
+struct MountainCarRun {
+    title: String,
+    trace: TraceData,
+    curve: Curves,
+}
+
+impl Figure for MountainCarRun {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let root = root.titled(&self.title, ("sans-serif", 19))?;
+        let (left, right) = root.split_horizontally(SIZE.0 * 3 / 5);
+        let rows = left.split_evenly((2, 1));
+        let feats = self.trace.features();
+        let n = feats.first().map_or(2, |f| f.len()).max(2) as f64;
+        let (lo, hi) = series_range(&feats, 0.02);
+        let mut a = ChartBuilder::on(&rows[0])
+            .caption(
+                format!("{} reservoir units over the test run", feats.len()),
+                ("sans-serif", 15),
+            )
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0f64..n, lo..hi)?;
+        a.configure_mesh()
+            .x_desc("cycle")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc("activation x_i")
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 12))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()?;
+        for (i, f) in feats.iter().enumerate() {
+            a.draw_series(LineSeries::new(
+                f.iter().enumerate().map(|(k, v)| (k as f64, *v)),
+                colour(i).mix(0.8),
+            ))?;
+        }
+        let (s, v, u) = (
+            self.trace.get("s_m"),
+            self.trace.get("s_dot_m_s"),
+            self.trace.get("applied_force_n"),
+        );
+        let (lo, hi) = series_range(&[s, v, &u.iter().map(|f| f / 4.0).collect::<Vec<_>>()], 0.1);
+        let mut b = ChartBuilder::on(&rows[1])
+            .caption("position, velocity and applied force / 4 N", ("sans-serif", 15))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0f64..n, lo..hi)?;
+        b.configure_mesh()
+            .x_desc("cycle (0.05 s each)")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc("s [m], ṡ [m/s], u/4 [N]")
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 12))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()?;
+        for (i, (name, series, scale)) in [
+            ("position s", s, 1.0),
+            ("velocity ṡ", v, 1.0),
+            ("applied force / 4", u, 0.25),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let c = colour(i);
+            b.draw_series(LineSeries::new(
+                series
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, y)| y.is_finite())
+                    .map(|(k, y)| (k as f64, y * scale)),
+                c.stroke_width(2),
+            ))?
+            .label(name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3)));
+        }
+        b.configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .label_font(("sans-serif", 12))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+        self.curve.draw(&right)
+    }
+}
+
 fn seeds_label(df: &DataFrame) -> Result<String> {
     let s: Vec<i64> = ints(df, "seeds")?.into_iter().flatten().collect();
     let (lo, hi) = (
@@ -468,7 +864,16 @@ fn sidecar(stem: &Path, target: &Target, profile: &str, table_dir: &Path, tables
 pub fn has_figure(name: &str) -> bool {
     matches!(
         name,
-        "fig5.3" | "fig5.7" | "fig5.8" | "fig5.9" | "fig5.10" | "fig5.11" | "ridge-pendulum" | "large-reservoir"
+        "fig5.1"
+            | "fig5.2"
+            | "fig5.3"
+            | "fig5.7"
+            | "fig5.8"
+            | "fig5.9"
+            | "fig5.10"
+            | "fig5.11"
+            | "ridge-pendulum"
+            | "large-reservoir"
     )
 }
 
@@ -499,7 +904,35 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             )?;
             (render(&f, &stem)?, vec!["max_goal_reach"])
         }
-        "fig5.9" | "fig5.11" => {
+        "fig5.1" | "fig5.2" => {
+            let trace = best_trace(table_dir)?;
+            let title = format!(
+                "{} · {} d = {}, seed {}: final policy's test run · profile {profile}",
+                target.name, trace.learner, trace.delay, trace.seed
+            );
+            let files = if target.name == "fig5.1" {
+                render(&Hill { title, trace }, &stem)?
+            } else {
+                render(&Pendulum { title, trace }, &stem)?
+            };
+            (files, vec!["per_seed", "traces"])
+        }
+        "fig5.11" => {
+            let df = read_table(table_dir, "learning_curves")?;
+            let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+            let d = curve_delay(&delays);
+            let curve = curves(&df, d, format!("learning curve, {}", seeds_label(&df)?))?;
+            let trace = best_trace(table_dir)?;
+            let title = format!(
+                "{} · ridge ESFQ, mountain car, d = {}: seed {}'s final test run · profile {profile}",
+                target.name, trace.delay, trace.seed
+            );
+            (
+                render(&MountainCarRun { title, trace, curve }, &stem)?,
+                vec!["learning_curves", "per_seed", "traces"],
+            )
+        }
+        "fig5.9" => {
             let df = read_table(table_dir, "learning_curves")?;
             let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
             let d = curve_delay(&delays);
@@ -603,10 +1036,28 @@ mod tests {
         let mut per_seed = df!(
             "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
             "seed" => [0i64, 0, 0, 0], "max_goal_reach_pct" => [90.0, 40.0, 85.0, 10.0],
+            "final_goal_reach_pct" => [88.0, 30.0, 80.0, 5.0],
             "first_episode_80" => [Some(12i64), None, Some(40), None], "cell_key" => ["a", "b", "c", "d"].map(String::from).to_vec(),
         )
         .unwrap();
         write(dir, "per_seed", &mut per_seed).unwrap();
+        // One recorded run (esfq, d = 1, seed 0) with the series of both plants.
+        let names = ["s_m", "s_dot_m_s", "theta_rad", "x_m", "applied_force_n", "f0", "f1"];
+        let (mut t, mut series, mut value) = (vec![], vec![], vec![]);
+        for k in 0..30i64 {
+            for (j, n) in names.iter().enumerate() {
+                t.push(k);
+                series.push(n.to_string());
+                value.push(((k as f64) * 0.1 + j as f64).sin() * 0.4);
+            }
+        }
+        let rows = t.len();
+        let mut traces = df!(
+            "experiment" => vec!["e".to_string(); rows], "learner" => vec!["esfq".to_string(); rows],
+            "delay" => vec![1i64; rows], "seed" => vec![0i64; rows], "t" => t, "series" => series, "value" => value,
+        )
+        .unwrap();
+        write(dir, "traces", &mut traces).unwrap();
         let mut to80 = df!(
             "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
             "seeds" => [1u32, 1, 1, 1], "seeds_reached" => [1u32, 0, 1, 0],

@@ -29,6 +29,8 @@ pub enum Table {
     EpisodesTo80,
     /// Reservoir matrices as (panel, row, col, weight), and their spectra.
     Matrices,
+    /// Recorded greedy test runs as (learner, delay, seed, t, series, value).
+    Traces,
 }
 
 use Table::*;
@@ -39,13 +41,13 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.1",
         description: "mountain car: hill, regions and a learned ridge-ESFQ policy's test run",
         experiments: &["ridge-mountain-car"],
-        tables: &[Episodes, PerSeed],
+        tables: &[Episodes, PerSeed, Traces],
     },
     Target {
         name: "fig5.2",
         description: "cart-pole: regions and a learned ESFQ policy's test run",
-        experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed],
+        experiments: &["cartpole-trajectory"],
+        tables: &[Episodes, PerSeed, Traces],
     },
     Target {
         name: "fig5.3",
@@ -105,7 +107,7 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.11",
         description: "ridge ESFQ on the mountain car, delay 2 (thesis 5.5.1)",
         experiments: &["ridge-mountain-car"],
-        tables: &[Episodes, PerSeed, LearningCurves, EpisodesTo80],
+        tables: &[Episodes, PerSeed, LearningCurves, EpisodesTo80, Traces],
     },
     Target {
         name: "ridge-pendulum",

@@ -49,6 +49,8 @@ macro_rules! snapshot_tests {
 }
 
 snapshot_tests! {
+    fig5_1 => "fig5.1",
+    fig5_2 => "fig5.2",
     fig5_3 => "fig5.3",
     fig5_7 => "fig5.7",
     fig5_8 => "fig5.8",
