@@ -228,7 +228,7 @@ mod tests {
         let record = Learner::run(&c, &mut ()).unwrap();
         let t = record.trace.expect("trace asked for");
         let cycles = t.chosen_force.len();
-        assert!(cycles >= 1 && cycles <= 300);
+        assert!((1..=300).contains(&cycles));
         assert_eq!(
             (t.states.len(), t.features.len(), t.applied_force.len()),
             (cycles + 1, cycles + 1, cycles)
