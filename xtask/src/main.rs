@@ -73,6 +73,12 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Delete cached cells that no profile of any declared experiment names any more.
+    Gc {
+        /// Only list what would be deleted.
+        #[arg(long)]
+        dry_run: bool,
+    },
     /// Compute one cell of a plan (a no-op if it is cached already).
     RunCell {
         /// The plan file.
@@ -129,6 +135,7 @@ fn main() -> Result<()> {
         Command::List => list(&cli.experiments),
         Command::Plan { target, profile, out } => plan(&cli.experiments, &cli.results, &target, &profile, out),
         Command::RunCell { plan, index } => run_cell(&cli.results, &plan, index),
+        Command::Gc { dry_run } => gc(&cli.experiments, &cli.results, dry_run),
     }
 }
 
@@ -286,6 +293,43 @@ fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<P
         "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",
         path.display(),
         n.saturating_sub(1)
+    );
+    Ok(())
+}
+
+fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
+    let all = experiment::load_all(exp_dir)?;
+    let mut live = BTreeSet::new();
+    for e in all.values() {
+        for p in PROFILES {
+            live.extend(e.cells(p)?.into_iter().map(|c| c.key));
+        }
+    }
+    let dir = results.join("cells");
+    let mut removed = 0;
+    for entry in std::fs::read_dir(&dir)
+        .with_context(|| format!("reading {}", dir.display()))?
+        .flatten()
+    {
+        let path = entry.path();
+        let Some(key) = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .and_then(|n| n.strip_suffix(".json"))
+        else {
+            continue;
+        };
+        if !live.contains(key) {
+            if !dry_run {
+                std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+            }
+            println!("{}", path.display());
+            removed += 1;
+        }
+    }
+    eprintln!(
+        "{removed} cells {} (no declared experiment names them)",
+        if dry_run { "would be removed" } else { "removed" }
     );
     Ok(())
 }

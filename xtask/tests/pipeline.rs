@@ -202,3 +202,17 @@ fn bad_experiment_file_fails_with_file_line_and_field() {
         "{e}"
     );
 }
+
+#[test]
+fn gc_removes_only_cells_no_experiment_names() {
+    let dir = fresh("gc");
+    run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let stale = dir.join("cells").join("0123456789abcdef0123456789abcdef.json");
+    std::fs::write(&stale, "{}").unwrap();
+    let dry = run(&dir, &["gc", "--dry-run"]);
+    assert!(String::from_utf8_lossy(&dry.stdout).contains("0123456789abcdef"));
+    assert!(stale.exists());
+    run(&dir, &["gc"]);
+    assert!(!stale.exists());
+    assert_eq!(cell_files(&dir).len(), QUICK_CELLS);
+}

@@ -1,0 +1,40 @@
+# ridge-pendulum (default profile): the numbers its figure shows; floats to 2 decimals
+target: ridge-pendulum
+profile: default
+max_goal_reach:
+  - learner: esfq
+    delay: 1
+    seeds: 3
+    max_over_seeds: 13.00
+    mean_over_seeds: 9.33
+    std_over_seeds: 3.21
+  - learner: esfq
+    delay: 5
+    seeds: 3
+    max_over_seeds: 5.00
+    mean_over_seeds: 4.00
+    std_over_seeds: 1.00
+  - learner: esfq
+    delay: 10
+    seeds: 3
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-ridge
+    delay: 1
+    seeds: 3
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.67
+    std_over_seeds: 3.21
+  - learner: esfq-ridge
+    delay: 5
+    seeds: 3
+    max_over_seeds: 5.00
+    mean_over_seeds: 4.33
+    std_over_seeds: 1.15
+  - learner: esfq-ridge
+    delay: 10
+    seeds: 3
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
