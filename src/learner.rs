@@ -302,31 +302,25 @@ impl Learner {
 
     /// The greedy run of the current policy from test start `index`, recorded.
     pub fn trace(&mut self, index: usize) -> Trace {
-        let mut policy = Policy {
-            plant: &self.plant,
-            delay: self.config.delay,
-            null_action: self.config.null_action,
-            memory: &self.memory,
-            readout: &mut self.readout,
-        };
-        trace(
-            &mut policy,
-            &self.test_set,
-            index,
-            self.config.cycles(),
-            &self.config.costs,
-        )
+        let (mut policy, tests, config) = self.policy();
+        trace(&mut policy, tests, index, config.cycles(), &config.costs)
     }
 
     /// The greedy policy on the fixed test set.
     fn test(&mut self) -> TestResult {
-        let mut policy = Policy {
+        let (mut policy, tests, config) = self.policy();
+        evaluate(&mut policy, tests, config.cycles(), &config.costs)
+    }
+
+    /// The current greedy policy, with the test set and config it is tested under.
+    fn policy(&mut self) -> (Policy<'_>, &TestSet, &RunConfig) {
+        let policy = Policy {
             plant: &self.plant,
             delay: self.config.delay,
             null_action: self.config.null_action,
             memory: &self.memory,
             readout: &mut self.readout,
         };
-        evaluate(&mut policy, &self.test_set, self.config.cycles(), &self.config.costs)
+        (policy, &self.test_set, &self.config)
     }
 }

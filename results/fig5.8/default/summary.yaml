@@ -38,6 +38,42 @@ max_goal_reach:
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    max_over_seeds: 6.00
+    mean_over_seeds: 5.50
+    std_over_seeds: 0.71
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 7.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 5
+    seeds: 2
+    max_over_seeds: 6.00
+    mean_over_seeds: 5.50
+    std_over_seeds: 0.71
+  - learner: esfq-washout-1
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: esfq-washout-1
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
   - learner: nfq-delay-line
     delay: 1
     seeds: 2
