@@ -14,7 +14,7 @@ use polars::prelude::*;
 use esfq::esn::{Reservoir, spectral_radius};
 use esfq::learner::RunRecord;
 
-use crate::experiment::{Cell, MatrixDecl};
+use crate::experiment::{Cell, Experiment, MatrixDecl, ParameterDecl};
 use crate::targets::Table;
 
 /// The episode number by which fig 5.10 asks for 80 % (thesis: 120 episodes).
@@ -233,6 +233,25 @@ pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
     Ok((long, summary))
 }
 
+/// The declared search space, one row per parameter (Table 5.1).
+pub fn search_space(params: &[ParameterDecl]) -> Result<DataFrame> {
+    let kind = |p: &ParameterDecl| {
+        serde_json::to_value(p.kind)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default()
+    };
+    Ok(df!(
+        "parameter" => params.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
+        "values" => params.iter().map(ParameterDecl::values_text).collect::<Vec<_>>(),
+        "kind" => params.iter().map(kind).collect::<Vec<_>>(),
+        "optimized" => params.iter().map(ParameterDecl::is_optimized).collect::<Vec<_>>(),
+        "only_with_readout" => params.iter().map(|p| p.when.clone().unwrap_or_default()).collect::<Vec<_>>(),
+        "config_key" => params.iter().map(|p| p.key.clone()).collect::<Vec<_>>(),
+        "description" => params.iter().map(|p| p.description.clone()).collect::<Vec<_>>(),
+    )?)
+}
+
 /// Write a frame as `<dir>/<name>.csv` and `.parquet`.
 pub fn write(dir: &Path, name: &str, df: &mut DataFrame) -> Result<Vec<PathBuf>> {
     fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -250,10 +269,12 @@ pub fn write_tables(
     dir: &Path,
     tables: &[Table],
     cells: &[(Cell, RunRecord)],
-    matrix_decls: &[MatrixDecl],
+    experiments: &[&Experiment],
 ) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
-    let needs_cells = tables.iter().any(|t| *t != Table::Matrices);
+    let needs_cells = tables
+        .iter()
+        .any(|t| !matches!(t, Table::Matrices | Table::SearchSpace));
     let (episodes, seeds) = if needs_cells {
         let e = episodes_frame(cells)?;
         let s = per_seed(&e)?;
@@ -281,8 +302,16 @@ pub fn write_tables(
                 &mut episodes_to_80(seeds.as_ref().expect("built"))?,
             )?),
             Table::Traces => written.extend(write(dir, "traces", &mut traces(cells)?)?),
+            Table::SearchSpace => {
+                let params: Vec<ParameterDecl> = experiments
+                    .iter()
+                    .flat_map(|e| e.parameters().iter().cloned())
+                    .collect();
+                written.extend(write(dir, "search_space", &mut search_space(&params)?)?)
+            }
             Table::Matrices => {
-                let (mut long, mut summary) = matrices(matrix_decls)?;
+                let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
+                let (mut long, mut summary) = matrices(&decls)?;
                 written.extend(write(dir, "matrices", &mut long)?);
                 written.extend(write(dir, "matrix_spectra", &mut summary)?);
             }

@@ -32,6 +32,109 @@ struct FileDecl {
     matrix: Vec<MatrixDecl>,
     #[serde(default)]
     profile: BTreeMap<String, Spanned<ProfileDecl>>,
+    search: Option<SearchDecl>,
+    #[serde(default)]
+    parameter: Vec<Spanned<ParameterDecl>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SearchDecl {
+    base: Table,
+}
+
+/// How a searched parameter varies (Table 5.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ParameterKind {
+    /// Uniform over an interval.
+    Real,
+    /// Log-uniform over an interval.
+    LogReal,
+    /// One of a list of numbers.
+    Choice,
+    /// One of a list of names.
+    Categorical,
+    /// Not searched; the values are descriptive.
+    Fixed,
+}
+
+/// One parameter of the search space.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterDecl {
+    /// Name as in the thesis' table.
+    pub name: String,
+    /// Run-config key it sets, e.g. `memory.spectral_radius`.
+    pub key: String,
+    /// How it varies.
+    pub kind: ParameterKind,
+    /// Interval of a real parameter.
+    pub range: Option<[f64; 2]>,
+    /// Values of a choice, categorical or fixed parameter.
+    pub choices: Option<Vec<Value>>,
+    /// The interval excludes its low end.
+    #[serde(default)]
+    pub open_low: bool,
+    /// The interval excludes its high end.
+    #[serde(default)]
+    pub open_high: bool,
+    /// Whether the search varies it (default: all but `fixed`).
+    pub optimized: Option<bool>,
+    /// Readout kind it applies to (e.g. `ridge`), if not every one.
+    pub when: Option<String>,
+    /// What it does.
+    pub description: String,
+}
+
+impl ParameterDecl {
+    /// Whether the search varies it.
+    pub fn is_optimized(&self) -> bool {
+        self.optimized.unwrap_or(self.kind != ParameterKind::Fixed)
+    }
+
+    /// Its values as the table prints them.
+    pub fn values_text(&self) -> String {
+        let num = |v: f64| {
+            if v != 0.0 && (v.abs() < 1e-2 || v.abs() >= 1e3) {
+                format!("{v:e}")
+            } else {
+                format!("{v}")
+            }
+        };
+        match (self.kind, self.range, &self.choices) {
+            (ParameterKind::Real | ParameterKind::LogReal, Some([lo, hi]), _) => format!(
+                "{}{}, {}{}{}",
+                if self.open_low { "(" } else { "[" },
+                num(lo),
+                num(hi),
+                if self.open_high { ")" } else { "]" },
+                if self.kind == ParameterKind::LogReal {
+                    ", log scale"
+                } else {
+                    ""
+                }
+            ),
+            (_, _, Some(c)) => {
+                let items: Vec<String> = c
+                    .iter()
+                    .map(|v| v.as_str().map_or_else(|| v.to_string(), str::to_string))
+                    .collect();
+                format!("{{{}}}", items.join(", "))
+            }
+            _ => String::new(),
+        }
+    }
+
+    /// A value inside the space, to check that `key` is a valid run-config key.
+    fn representative(&self) -> Option<Value> {
+        match (self.kind, self.range, &self.choices) {
+            (ParameterKind::Real, Some([lo, hi]), _) => Some(Value::Float((lo + hi) / 2.0)),
+            (ParameterKind::LogReal, Some([lo, hi]), _) => Some(Value::Float((lo * hi).sqrt())),
+            (ParameterKind::Choice | ParameterKind::Categorical, _, Some(c)) => c.first().cloned(),
+            _ => None,
+        }
+    }
 }
 
 #[derive(Deserialize)]
@@ -78,6 +181,12 @@ pub enum Body {
     Learning(Learning),
     /// Reservoir matrices drawn directly (no learning).
     Matrices(Vec<MatrixDecl>),
+    /// A hyper-parameter search space (its objective's `[search.base]` is validated on
+    /// load; the search runner that uses it is not built yet).
+    Search {
+        /// The space, in declaration order.
+        parameters: Vec<ParameterDecl>,
+    },
 }
 
 /// A learning experiment.
@@ -196,7 +305,9 @@ impl Experiment {
             .to_string();
         let decl: FileDecl = toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
         let description = decl.description.clone();
-        let body = if !decl.matrix.is_empty() {
+        let body = if let Some(search) = decl.search {
+            Self::search(path, &text, search, decl.parameter)?
+        } else if !decl.matrix.is_empty() {
             if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() {
                 bail!(
                     "{}: a file declares either [[matrix]] or [base]/[[learner]]/[profile.*], not both",
@@ -222,6 +333,59 @@ impl Experiment {
             experiment.cells(p)?;
         }
         Ok(experiment)
+    }
+
+    fn search(path: &Path, text: &str, search: SearchDecl, parameters: Vec<Spanned<ParameterDecl>>) -> Result<Body> {
+        let file = path.display();
+        if parameters.is_empty() {
+            bail!("{file}: a [search] declares at least one [[parameter]]");
+        }
+        let mut out = Vec::new();
+        for p in parameters {
+            let line = line_of(text, p.span().start);
+            let p = p.into_inner();
+            let shape_ok = match p.kind {
+                ParameterKind::Real => p.range.is_some_and(|[lo, hi]| lo < hi),
+                ParameterKind::LogReal => p.range.is_some_and(|[lo, hi]| 0.0 < lo && lo < hi),
+                _ => p.choices.as_ref().is_some_and(|c| !c.is_empty()),
+            };
+            if !shape_ok {
+                bail!(
+                    "{file}:{line}: parameter `{}`: kind `{:?}` needs {}",
+                    p.name,
+                    p.kind,
+                    match p.kind {
+                        ParameterKind::Real => "range = [low, high] with low < high",
+                        ParameterKind::LogReal => "range = [low, high] with 0 < low < high",
+                        _ => "a non-empty `choices` list",
+                    }
+                );
+            }
+            if let Some(v) = p.representative() {
+                let mut table = search.base.clone();
+                if let Some(kind) = &p.when {
+                    let mut readout = Table::new();
+                    readout.insert("kind".into(), Value::String(kind.clone()));
+                    table.insert("readout".into(), Value::Table(readout));
+                }
+                let mut set = Table::new();
+                set.insert(p.key.clone(), v);
+                merge(&mut table, &set);
+                RunConfig::from_toml(&toml::to_string(&table)?)
+                    .map_err(|e| anyhow!("{file}:{line}: parameter `{}` (key `{}`): {e}", p.name, p.key))?;
+            }
+            out.push(p);
+        }
+        RunConfig::from_toml(&toml::to_string(&search.base)?).map_err(|e| anyhow!("{file}: [search.base]: {e}"))?;
+        Ok(Body::Search { parameters: out })
+    }
+
+    /// The search space, for a search experiment.
+    pub fn parameters(&self) -> &[ParameterDecl] {
+        match &self.body {
+            Body::Search { parameters, .. } => parameters,
+            _ => &[],
+        }
     }
 
     fn learning(path: &Path, text: &str, decl: FileDecl) -> Result<Learning> {
@@ -347,7 +511,7 @@ impl Experiment {
     pub fn matrices(&self) -> &[MatrixDecl] {
         match &self.body {
             Body::Matrices(m) => m,
-            Body::Learning(_) => &[],
+            _ => &[],
         }
     }
 }
@@ -534,6 +698,56 @@ memory = { size = 4 }
         assert!(e.contains("[profile.default]"), "{e}");
     }
 
+    const SEARCH: &str = r#"description = "s"
+[search.base]
+[search.base.plant]
+kind = "cartpole"
+[search.base.memory]
+kind = "reservoir"
+
+[[parameter]]
+name = "spectral radius"
+key = "memory.spectral_radius"
+kind = "real"
+range = [0.0, 1.0]
+description = "memory"
+
+[[parameter]]
+name = "regularization"
+key = "readout.regularization"
+kind = "log-real"
+range = [1e-3, 1e3]
+when = "ridge"
+description = "beta"
+"#;
+
+    #[test]
+    fn search_space_parses_and_prints_its_ranges() {
+        let e = Experiment::load(&write("search", SEARCH)).unwrap();
+        let p = e.parameters();
+        assert_eq!(p.len(), 2);
+        assert_eq!(p[0].values_text(), "[0, 1]");
+        assert_eq!(p[1].values_text(), "[1e-3, 1e3], log scale");
+        assert!(e.cells("quick").unwrap().is_empty());
+    }
+
+    #[test]
+    fn search_parameter_with_an_unknown_key_is_named_with_its_line() {
+        let bad = SEARCH.replace("key = \"memory.spectral_radius\"", "key = \"memory.spectral_raduis\"");
+        let e = Experiment::load(&write("search-bad", &bad)).unwrap_err().to_string();
+        assert!(
+            e.contains("search-bad.toml:8") && e.contains("spectral radius") && e.contains("spectral_raduis"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn log_real_parameter_needs_a_positive_range() {
+        let bad = SEARCH.replace("range = [1e-3, 1e3]", "range = [0.0, 1e3]");
+        let e = Experiment::load(&write("search-log", &bad)).unwrap_err().to_string();
+        assert!(e.contains("regularization") && e.contains("0 < low < high"), "{e}");
+    }
+
     #[test]
     fn dotted_keys_merge_as_nested_tables() {
         let mut a: Table = toml::from_str("[readout]\nkind = \"mlp\"\nepochs = 300\n").unwrap();
@@ -548,5 +762,6 @@ memory = { size = 4 }
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments");
         let all = load_all(&dir).unwrap();
         assert!(all.contains_key("esfq-vs-nfq") && all.contains_key("reservoir-matrices"));
+        assert_eq!(all["hpo"].parameters().len(), 8, "Table 5.1 has eight rows");
     }
 }

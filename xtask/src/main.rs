@@ -141,20 +141,18 @@ fn main() -> Result<()> {
 
 /// The experiments of `target`, or why it cannot be made yet.
 fn experiments_of<'a>(target: &Target, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<&'a Experiment>> {
+    if target.tables.is_empty() {
+        bail!(
+            "{} needs the results of the hyper-parameter search, whose runner is not built yet",
+            target.name
+        );
+    }
     target
         .experiments
         .iter()
         .map(|name| {
-            all.get(*name).ok_or_else(|| {
-                if *name == "hpo" {
-                    anyhow!(
-                        "{} needs the hyper-parameter search (experiments/hpo.toml), which is not built yet",
-                        target.name
-                    )
-                } else {
-                    anyhow!("{} needs experiments/{name}.toml, which does not exist", target.name)
-                }
-            })
+            all.get(*name)
+                .ok_or_else(|| anyhow!("{} needs experiments/{name}.toml, which does not exist", target.name))
         })
         .collect()
 }
@@ -212,9 +210,8 @@ fn reproduce(
                 Lookup::Corrupt(why) => bail!("{}: {why}", cache.path(&cell.key).display()),
             }
         }
-        let matrices: Vec<_> = exps.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
         let dir = results.join(target.name).join(profile);
-        let written = aggregate::write_tables(&dir, target.tables, &loaded, &matrices)
+        let written = aggregate::write_tables(&dir, target.tables, &loaded, exps)
             .with_context(|| format!("aggregating {}", target.name))?;
         eprintln!(
             "{} ({profile}): {} cells → {} tables in {}",

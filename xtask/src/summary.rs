@@ -121,6 +121,15 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 ],
             )?;
         }
+        "tab5.1" => {
+            let df = read_table(dir, "search_space")?;
+            rows(
+                &mut out,
+                &df,
+                "search_space",
+                &["parameter", "values", "optimized", "only_with_readout", "config_key"],
+            )?;
+        }
         "fig5.3" => {
             let df = read_table(dir, "matrix_spectra")?;
             rows(

@@ -31,6 +31,8 @@ pub enum Table {
     Matrices,
     /// Recorded greedy test runs as (learner, delay, seed, t, series, value).
     Traces,
+    /// The declared hyper-parameter search space (Table 5.1).
+    SearchSpace,
 }
 
 use Table::*;
@@ -77,7 +79,7 @@ pub const TARGETS: &[Target] = &[
         name: "tab5.1",
         description: "the hyper-parameter search space",
         experiments: &["hpo"],
-        tables: &[],
+        tables: &[SearchSpace],
     },
     Target {
         name: "fig5.7",

@@ -27,12 +27,11 @@ fn quick_summary(target: &str) -> String {
         "reproduce {target}:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let png = tmp.join("figures").join(format!("{target}-quick.png"));
-    assert!(
-        std::fs::metadata(&png).map(|m| m.len() > 1000).unwrap_or(false),
-        "{} not drawn",
-        png.display()
-    );
+    // A figure is a PNG; a table (tab5.1) is Markdown.
+    let ext = if target.starts_with("tab") { "md" } else { "png" };
+    let drawn = tmp.join("figures").join(format!("{target}-quick.{ext}"));
+    let size = std::fs::metadata(&drawn).map_or(0, |m| m.len());
+    assert!(size > 200, "{} not drawn", drawn.display());
     std::fs::read_to_string(tmp.join("results").join(target).join("quick").join("summary.yaml")).unwrap()
 }
 
@@ -52,6 +51,7 @@ snapshot_tests! {
     fig5_1 => "fig5.1",
     fig5_2 => "fig5.2",
     fig5_3 => "fig5.3",
+    tab5_1 => "tab5.1",
     fig5_7 => "fig5.7",
     fig5_8 => "fig5.8",
     fig5_9 => "fig5.9",
