@@ -2,9 +2,9 @@
 //!
 //! Counters: for `rprop_epoch` one "item" is one floating-point operation of the
 //! three matrix products per layer (forward, weight gradient, back-propagated error),
-//! so divan's `item/s` column reads as FLOP/s. The bench also prints one plain line
-//! with the achieved GFLOP/s of an epoch on 20 000 patterns × 41 inputs before the
-//! table.
+//! so divan's `item/s` column reads as FLOP/s. Before divan's table the bench prints
+//! the machine's single-core peak (an FMA-bound kernel) and the Rprop epoch at 1 000,
+//! 10 000 and 40 000 patterns × 5, 41 and 201 inputs as GFLOP/s and share of that peak.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -15,12 +15,65 @@ use esfq::esn::Activation;
 use esfq::esn::{Reservoir, ReservoirParams};
 use esfq::learner::Learner;
 use esfq::plant::{CartPole, Dynamics, MountainCar};
-use esfq::readout::{Mlp, OutputUnit, Ridge, RidgeParams, Rprop, RpropParams, Workspace, train};
+use esfq::readout::{Mlp, OutputUnit, Ridge, RidgeParams, Rprop, RpropParams, Workspace};
 use rand::Rng;
 
 fn main() {
-    report_rprop_gflops(20_000, 41);
+    let peak = measure_peak_gflops();
+    match peak {
+        Some(p) => println!("single-core peak (AVX2 FMA kernel, f64): {p:.1} GFLOP/s"),
+        None => println!("single-core peak: no AVX2+FMA on this CPU, not measured"),
+    }
+    println!("{:>9} {:>7} {:>12} {:>9} {:>8}", "patterns", "inputs", "ms/epoch", "GFLOP/s", "of peak");
+    for rows in [1_000, 10_000, 40_000] {
+        for inputs in [5, 41, 201] {
+            let (ms, gflops) = rprop_epoch_gflops(rows, inputs);
+            let share = peak.map_or("-".to_string(), |p| format!("{:.0} %", 100.0 * gflops / p));
+            println!("{rows:>9} {inputs:>7} {ms:>12.3} {gflops:>9.2} {share:>8}");
+        }
+    }
     divan::main();
+}
+
+/// The machine's single-core f64 peak: 12 independent chains of 4-wide FMAs, enough
+/// to hide the FMA latency on current x86 cores. None without AVX2 and FMA.
+fn measure_peak_gflops() -> Option<f64> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+            let iters = 20_000_000;
+            // SAFETY: the features were detected just above.
+            unsafe { fma_chains(iters / 10) };
+            let start = Instant::now();
+            let sink = unsafe { fma_chains(iters) };
+            let secs = start.elapsed().as_secs_f64();
+            black_box(sink);
+            return Some(iters as f64 * 12.0 * 4.0 * 2.0 / secs / 1e9);
+        }
+    }
+    None
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn fma_chains(iters: usize) -> f64 {
+    use std::arch::x86_64::*;
+    let a = _mm256_set1_pd(0.999_999_9);
+    let b = _mm256_set1_pd(1e-9);
+    let mut acc = [_mm256_set1_pd(1.0); 12];
+    for _ in 0..iters {
+        for x in acc.iter_mut() {
+            *x = _mm256_fmadd_pd(*x, a, b);
+        }
+    }
+    let mut out = [0.0f64; 4];
+    let mut total = _mm256_setzero_pd();
+    for x in acc {
+        total = _mm256_add_pd(total, x);
+    }
+    // SAFETY: `out` holds four f64.
+    unsafe { _mm256_storeu_pd(out.as_mut_ptr(), total) };
+    out.iter().sum()
 }
 
 /// FLOPs of one full-batch epoch: 2·n·in·out per product, three products per layer
@@ -43,23 +96,23 @@ fn problem(rows: usize, inputs: usize) -> (Mlp, Vec<f64>, Vec<f64>) {
     (mlp, x, t)
 }
 
-fn report_rprop_gflops(rows: usize, inputs: usize) {
+/// Time per Rprop epoch (forward, backward, update) and achieved GFLOP/s.
+fn rprop_epoch_gflops(rows: usize, inputs: usize) -> (f64, f64) {
     let (mut mlp, x, t) = problem(rows, inputs);
     let mut rprop = Rprop::new(RpropParams::default(), mlp.num_weights());
-    let (mut ws, mut grad) = (Workspace::default(), Vec::new());
-    train(&mut mlp, &mut rprop, &x, &t, 3, &mut ws, &mut grad); // warm-up, buffers sized
-    let epochs = 30;
+    let (mut ws, mut grad) = (Workspace::default(), vec![0.0; mlp.num_weights()]);
+    let mut epoch = || {
+        mlp.gradient(&x, &t, &mut ws, &mut grad);
+        rprop.step(mlp.weights_mut(), &grad);
+    };
+    epoch(); // buffers sized
+    let epochs = (2_000_000 / rows).clamp(5, 300);
     let start = Instant::now();
-    train(&mut mlp, &mut rprop, &x, &t, epochs, &mut ws, &mut grad);
-    // `train` adds one forward pass for its report: count it.
-    let secs = start.elapsed().as_secs_f64();
-    let flops = epochs as f64 * epoch_flops(rows, &[inputs, 20, 20, 1]) as f64
-        + (2 * rows * (inputs * 20 + 20 * 20 + 20)) as f64;
-    println!(
-        "rprop epoch, {rows} patterns x {inputs} inputs, 2x20 logistic: {:.2} ms/epoch, {:.2} GFLOP/s",
-        1e3 * secs / epochs as f64,
-        flops / secs / 1e9
-    );
+    for _ in 0..epochs {
+        epoch();
+    }
+    let secs = start.elapsed().as_secs_f64() / epochs as f64;
+    (1e3 * secs, epoch_flops(rows, &[inputs, 20, 20, 1]) as f64 / secs / 1e9)
 }
 
 #[divan::bench]
