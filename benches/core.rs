@@ -24,7 +24,10 @@ fn main() {
         Some(p) => println!("single-core peak (AVX2 FMA kernel, f64): {p:.1} GFLOP/s"),
         None => println!("single-core peak: no AVX2+FMA on this CPU, not measured"),
     }
-    println!("{:>9} {:>7} {:>12} {:>9} {:>8}", "patterns", "inputs", "ms/epoch", "GFLOP/s", "of peak");
+    println!(
+        "{:>9} {:>7} {:>12} {:>9} {:>8}",
+        "patterns", "inputs", "ms/epoch", "GFLOP/s", "of peak"
+    );
     for rows in [1_000, 10_000, 40_000] {
         for inputs in [5, 41, 201] {
             let (ms, gflops) = rprop_epoch_gflops(rows, inputs);

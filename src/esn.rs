@@ -348,7 +348,10 @@ pub fn scale_to_spectral_radius(w: DMatrix<f64>, target: f64) -> Result<DMatrix<
         return Ok(w * 0.0);
     }
     let rho = spectral_radius(&w)?;
-    if rho <= f64::MIN_POSITIVE {
+    // A nilpotent W (no cycles in its graph, likely when very sparse) has spectral
+    // radius 0, which the eigen solver reports as rounding noise of order ε^(1/k);
+    // scaling that noise up would blow W up by orders of magnitude.
+    if rho <= 1e-8 * w.norm() || rho <= f64::MIN_POSITIVE {
         return Err(Error::DegenerateReservoir { target });
     }
     Ok(w * (target / rho))
@@ -467,6 +470,16 @@ mod tests {
         };
         let e = p.validate().unwrap_err().to_string();
         assert!(e.contains("memory.leaking_rate") && e.contains("(0, 1]"), "{e}");
+    }
+
+    #[test]
+    fn nilpotent_matrix_cannot_be_rescaled() {
+        // Strictly upper triangular: every eigenvalue is 0, whatever the entries.
+        let w = DMatrix::from_fn(6, 6, |i, j| if j > i { 1.0 + (i * 6 + j) as f64 } else { 0.0 });
+        assert_eq!(
+            scale_to_spectral_radius(w, 0.5),
+            Err(Error::DegenerateReservoir { target: 0.5 })
+        );
     }
 
     #[test]

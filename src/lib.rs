@@ -27,6 +27,8 @@ pub mod rng;
 pub use error::{Error, Result};
 
 /// Version of the algorithms' numerical behaviour. Cached results are keyed by it:
-/// bump it in any change that alters a single number of any run (a new default, a
-/// reordered floating-point sum, a different random draw), and only then.
+/// bump it in any change of the code that alters a single number of any run (a
+/// reordered floating-point sum, a different random draw, another update rule), and
+/// only then. A changed default needs no bump: the pipeline compares each cached
+/// cell's resolved config with today's and recomputes on any difference.
 pub const ALGORITHM_VERSION: u32 = 1;

@@ -5,15 +5,15 @@
 //! floating-point reduction happens in row order and the tables are bitwise the same
 //! on any machine and for any `--jobs`.
 
-use std::fs::{self, File};
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use polars::prelude::*;
 
 use esfq::esn::{Reservoir, spectral_radius};
 use esfq::learner::RunRecord;
 
+use crate::cache::write_atomic;
 use crate::experiment::{Cell, Experiment, MatrixDecl, ParameterDecl};
 use crate::targets::Table;
 
@@ -254,13 +254,18 @@ pub fn search_space(params: &[ParameterDecl]) -> Result<DataFrame> {
 
 /// Write a frame as `<dir>/<name>.csv` and `.parquet`.
 pub fn write(dir: &Path, name: &str, df: &mut DataFrame) -> Result<Vec<PathBuf>> {
-    fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let csv = dir.join(format!("{name}.csv"));
-    let mut f = File::create(&csv).with_context(|| format!("writing {}", csv.display()))?;
-    CsvWriter::new(&mut f).finish(df)?;
+    let mut bytes = Vec::new();
+    CsvWriter::new(&mut bytes)
+        .finish(df)
+        .map_err(|e| anyhow::anyhow!("encoding {}: {e}", csv.display()))?;
+    write_atomic(&csv, &bytes)?;
     let pq = dir.join(format!("{name}.parquet"));
-    let f = File::create(&pq).with_context(|| format!("writing {}", pq.display()))?;
-    ParquetWriter::new(f).finish(df)?;
+    let mut bytes = Vec::new();
+    ParquetWriter::new(&mut bytes)
+        .finish(df)
+        .map_err(|e| anyhow::anyhow!("encoding {}: {e}", pq.display()))?;
+    write_atomic(&pq, &bytes)?;
     Ok(vec![csv, pq])
 }
 

@@ -8,7 +8,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 
 use esfq::config::RunConfig;
@@ -34,6 +34,10 @@ pub struct Manifest {
     pub rustc: Option<String>,
     /// Host name.
     pub host: String,
+    /// SIMD features the matrix kernels chose from: bitwise identity of results
+    /// holds between machines with the same features (FMA rounds differently).
+    #[serde(default)]
+    pub cpu_features: Vec<String>,
     /// Wall time of the run [s].
     pub wall_time_s: f64,
     /// When it finished, seconds since the Unix epoch.
@@ -49,6 +53,24 @@ pub struct Provenance {
     host: String,
 }
 
+/// Write `bytes` to `dest` atomically: a temporary file in the same folder, fsync,
+/// rename, fsync of the folder. A killed process leaves the old file or the new one,
+/// never a truncated one.
+pub fn write_atomic(dest: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = dest.parent().unwrap_or(Path::new("."));
+    fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let name = dest.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+    let tmp = dir.join(format!(".tmp-{name}-{}-{}", host_name(), std::process::id()));
+    {
+        let mut f = File::create(&tmp).with_context(|| format!("writing {}", tmp.display()))?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+    }
+    fs::rename(&tmp, dest).with_context(|| format!("renaming to {}", dest.display()))?;
+    File::open(dir).and_then(|d| d.sync_all()).ok();
+    Ok(())
+}
+
 /// This machine's name (for manifests and temporary-file names).
 pub fn host_name() -> String {
     fs::read_to_string("/etc/hostname")
@@ -57,6 +79,25 @@ pub fn host_name() -> String {
         .filter(|s| !s.is_empty())
         .or_else(|| std::env::var("HOSTNAME").ok())
         .unwrap_or_else(|| "unknown".into())
+}
+
+/// The x86 SIMD features that select matrixmultiply's kernel.
+pub fn cpu_features() -> Vec<String> {
+    let mut out = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        for (name, on) in [
+            ("avx", is_x86_feature_detected!("avx")),
+            ("avx2", is_x86_feature_detected!("avx2")),
+            ("fma", is_x86_feature_detected!("fma")),
+            ("avx512f", is_x86_feature_detected!("avx512f")),
+        ] {
+            if on {
+                out.push(name.to_string());
+            }
+        }
+    }
+    out
 }
 
 fn command_output(cmd: &str, args: &[&str], dir: &Path) -> Option<String> {
@@ -94,6 +135,7 @@ impl Provenance {
             git_dirty: self.git_dirty,
             rustc: self.rustc.clone(),
             host: self.host.clone(),
+            cpu_features: cpu_features(),
             wall_time_s,
             finished_unix_s: std::time::SystemTime::now()
                 .duration_since(std::time::UNIX_EPOCH)
@@ -174,12 +216,18 @@ impl Cache {
         if checksum(&file.record) != file.checksum {
             return Lookup::Corrupt("checksum mismatch".into());
         }
+        if file.config != cell.config {
+            // The declared config hashes to the same key, but a library default moved:
+            // someone forgot to bump esfq::ALGORITHM_VERSION. Never serve such a cell.
+            return Lookup::Corrupt(
+                "stored run config differs from today's resolution of the declared one (a default changed?)".into(),
+            );
+        }
         Lookup::Hit(Box::new(file))
     }
 
     /// Store a finished cell atomically.
     pub fn store(&self, cell: &Cell, record: RunRecord, manifest: Manifest) -> Result<()> {
-        fs::create_dir_all(&self.dir).with_context(|| format!("creating {}", self.dir.display()))?;
         let file = CellFile {
             format: FORMAT,
             key: cell.key.clone(),
@@ -190,18 +238,15 @@ impl Cache {
             record,
         };
         let text = serde_json::to_string(&file)?;
-        let tmp = self
-            .dir
-            .join(format!(".tmp-{}-{}-{}", cell.key, host_name(), std::process::id()));
-        {
-            let mut f = File::create(&tmp).with_context(|| format!("writing {}", tmp.display()))?;
-            f.write_all(text.as_bytes())?;
-            f.sync_all()?;
+        // JSON writes NaN and ±∞ as null, which would never read back: refuse them now
+        // rather than recompute the cell forever.
+        if serde_json::from_str::<CellFile>(&text).is_err() {
+            bail!(
+                "cell {}: the record holds a non-finite number; not cached",
+                cell.identity.label()
+            );
         }
-        let dest = self.path(&cell.key);
-        fs::rename(&tmp, &dest).with_context(|| format!("renaming to {}", dest.display()))?;
-        File::open(&self.dir).and_then(|d| d.sync_all()).ok();
-        Ok(())
+        write_atomic(&self.path(&cell.key), text.as_bytes())
     }
 
     /// Remove temporary files left by killed runs of this host. A file of a process

@@ -864,9 +864,11 @@ fn sidecar(stem: &Path, target: &Target, profile: &str, table_dir: &Path, tables
         let bytes = std::fs::read(&p).with_context(|| format!("reading {}", p.display()))?;
         used.push(serde_json::json!({ "path": p.strip_prefix(crate::repo()).unwrap_or(&p), "blake3": blake3::hash(&bytes).to_hex().to_string() }));
     }
-    let cells: Vec<String> = match read_table(table_dir, "per_seed") {
-        Ok(df) => strings(&df, "cell_key")?,
-        Err(_) => Vec::new(),
+    // Targets without learning runs (fig 5.3, tab 5.1) have no per-seed table.
+    let cells: Vec<String> = if table_dir.join("per_seed.parquet").exists() {
+        strings(&read_table(table_dir, "per_seed")?, "cell_key")?
+    } else {
+        Vec::new()
     };
     let json = serde_json::json!({ "figure": target.name, "profile": profile, "tables": used, "cells": cells });
     let path = with_suffix(stem, "json");

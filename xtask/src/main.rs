@@ -220,7 +220,10 @@ fn reproduce(
             written.len() / 2,
             dir.display()
         );
-        std::fs::write(dir.join("summary.yaml"), summary::summarise(target, profile, &dir)?)?;
+        cache::write_atomic(
+            &dir.join("summary.yaml"),
+            summary::summarise(target, profile, &dir)?.as_bytes(),
+        )?;
         if figures::has_figure(target.name) {
             let files = figures::draw(target, profile, &dir, figures_dir)
                 .with_context(|| format!("drawing {}", target.name))?;
@@ -273,9 +276,6 @@ fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<P
         }
     }
     let path = out.unwrap_or_else(|| results.join("plans").join(format!("{name}-{profile}.json")));
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
     let n = missing.len();
     let plan = Plan {
         target: name.into(),
@@ -283,8 +283,7 @@ fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<P
         algorithm_version: esfq::ALGORITHM_VERSION,
         cells: missing,
     };
-    std::fs::write(&path, serde_json::to_string_pretty(&plan)?)
-        .with_context(|| format!("writing {}", path.display()))?;
+    cache::write_atomic(&path, serde_json::to_string_pretty(&plan)?.as_bytes())?;
     println!("{}", path.display());
     eprintln!(
         "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",

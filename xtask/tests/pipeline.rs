@@ -216,3 +216,21 @@ fn gc_removes_only_cells_no_experiment_names() {
     assert!(!stale.exists());
     assert_eq!(cell_files(&dir).len(), QUICK_CELLS);
 }
+
+#[test]
+fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
+    let dir = fresh("stale-config");
+    run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let file = cell_files(&dir).into_iter().next().unwrap();
+    let text = std::fs::read_to_string(&file).unwrap();
+    // As if a library default had been different when the cell was computed.
+    let stale = text.replacen("\"gamma\":0.98", "\"gamma\":0.97", 1);
+    assert_ne!(stale, text);
+    std::fs::write(&file, stale).unwrap();
+    let out = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let msg = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        msg.contains("stored run config differs") && msg.contains("1 of 10 cells to compute"),
+        "{msg}"
+    );
+}
