@@ -39,8 +39,13 @@ pub fn episodes_frame(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
     let mut train_outcome = Vec::with_capacity(rows);
     let mut patterns_added = Vec::with_capacity(rows);
     let mut batch_size = Vec::with_capacity(rows);
+    let mut reservoir_size = Vec::with_capacity(rows);
     for (cell, record) in cells {
         let id = &cell.identity;
+        let n = match &cell.config.memory {
+            esfq::memory::MemoryConfig::Reservoir(p) => p.size as i64,
+            _ => 0,
+        };
         for e in &record.episodes {
             experiment.push(id.experiment.clone());
             learner.push(id.learner.clone());
@@ -61,6 +66,7 @@ pub fn episodes_frame(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
             );
             patterns_added.push(e.patterns_added as i64);
             batch_size.push(e.batch_size as i64);
+            reservoir_size.push(n);
         }
     }
     let df = df!(
@@ -78,6 +84,7 @@ pub fn episodes_frame(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         "train_outcome" => train_outcome,
         "patterns_added" => patterns_added,
         "batch_size" => batch_size,
+        "reservoir_size" => reservoir_size,
     )?;
     Ok(sorted(df.lazy(), &["experiment", "learner", "delay", "seed", "episode"]).collect()?)
 }
@@ -114,6 +121,7 @@ pub fn per_seed(episodes: &DataFrame) -> Result<DataFrame> {
         col("episode").max().alias("episodes"),
         col("batch_size").max().alias("final_batch_size"),
         col("cell_key").first().alias("cell_key"),
+        col("reservoir_size").first().alias("reservoir_size"),
     ]);
     Ok(sorted(lf, &keys).collect()?)
 }
@@ -129,6 +137,7 @@ pub fn max_goal_reach(per_seed: &DataFrame) -> Result<DataFrame> {
         m.clone().mean().alias("mean_over_seeds"),
         m.clone().std(1).alias("std_over_seeds"),
         m.min().alias("min_over_seeds"),
+        col("reservoir_size").first().alias("reservoir_size"),
     ]);
     Ok(sorted(lf, &keys).collect()?)
 }

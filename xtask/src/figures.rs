@@ -200,6 +200,60 @@ impl Figure for ByDelay {
     }
 }
 
+/// Max goal reach against reservoir size, one line per delay (§5.5.3).
+struct BySize {
+    title: String,
+    /// delay → (size, mean, std)
+    series: BTreeMap<i64, Vec<(f64, f64, f64)>>,
+    max_size: f64,
+}
+
+impl Figure for BySize {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d((10f64..self.max_size * 1.5).log_scale(), 0f64..105f64)?;
+        chart
+            .configure_mesh()
+            .x_desc("reservoir size N [units] (log scale)")
+            .y_desc("max over episodes of goal reach [%], mean ± std")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()?;
+        for (i, (delay, pts)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            for &(x, y, e) in pts {
+                chart.draw_series(std::iter::once(PathElement::new(
+                    vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                    c.stroke_width(2),
+                )))?;
+            }
+            chart
+                .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+                .label(format!("delay {delay}"))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
 /// Mean ± std learning curves (fig 5.9, 5.11).
 struct Curves {
     title: String,
@@ -910,7 +964,35 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             )?;
             (render(&f, &stem)?, vec!["max_goal_reach"])
         }
-        "fig5.8" | "ridge-pendulum" | "large-reservoir" => {
+        "large-reservoir" => {
+            let df = read_table(table_dir, "max_goal_reach")?;
+            let (delay, size, mean, std) = (
+                ints(&df, "delay")?,
+                ints(&df, "reservoir_size")?,
+                floats(&df, "mean_over_seeds")?,
+                floats(&df, "std_over_seeds")?,
+            );
+            let mut series: BTreeMap<i64, Vec<(f64, f64, f64)>> = BTreeMap::new();
+            for i in 0..delay.len() {
+                let n = size[i].unwrap_or(0) as f64;
+                series.entry(delay[i].unwrap_or(0)).or_default().push((
+                    n,
+                    mean[i].unwrap_or(0.0),
+                    std[i].unwrap_or(0.0),
+                ));
+            }
+            for pts in series.values_mut() {
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            }
+            let max_size = series.values().flatten().map(|p| p.0).fold(20.0, f64::max);
+            let f = BySize {
+                title: title("ridge ESFQ: goal reach against reservoir size", &seeds_label(&df)?),
+                series,
+                max_size,
+            };
+            (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "fig5.8" | "ridge-pendulum" => {
             let df = read_table(table_dir, "max_goal_reach")?;
             let f = by_delay(
                 &df,
@@ -1076,7 +1158,7 @@ mod tests {
             "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
             "seeds" => [2u32, 2, 2, 2], "max_over_seeds" => [90.0, 40.0, 70.0, 10.0],
             "mean_over_seeds" => [80.0, 30.0, 60.0, 5.0], "std_over_seeds" => [5.0, 10.0, 3.0, 1.0],
-            "min_over_seeds" => [70.0, 20.0, 57.0, 4.0],
+            "min_over_seeds" => [70.0, 20.0, 57.0, 4.0], "reservoir_size" => [20i64, 20, 100, 100],
         )
         .unwrap();
         write(dir, "max_goal_reach", &mut max).unwrap();
