@@ -8,6 +8,7 @@
 //!   scheduler (a Slurm job array, GNU parallel, …); `reproduce` then finds it cached.
 
 mod aggregate;
+mod bench;
 mod cache;
 mod experiment;
 mod figures;
@@ -73,6 +74,8 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Print the performance figures: micro benchmarks, whole runs, an 8-cell sweep.
+    Bench,
     /// Delete cached cells that no profile of any declared experiment names any more.
     Gc {
         /// Only list what would be deleted.
@@ -136,6 +139,7 @@ fn main() -> Result<()> {
         Command::Plan { target, profile, out } => plan(&cli.experiments, &cli.results, &target, &profile, out),
         Command::RunCell { plan, index } => run_cell(&cli.results, &plan, index),
         Command::Gc { dry_run } => gc(&cli.experiments, &cli.results, dry_run),
+        Command::Bench => bench::run(&repo()),
     }
 }
 
