@@ -193,3 +193,15 @@ fn esfq_episode_update(bencher: divan::Bencher) {
         })
         .bench_local_values(|mut learner| learner.episode(31).unwrap());
 }
+
+/// The logistic non-linearity over the hidden activations of a 40 000-pattern epoch
+/// (2 layers × 20 units): `exp` is a large share of an epoch next to the products.
+#[divan::bench(sample_count = 10)]
+fn logistic_40000x40(bencher: divan::Bencher) {
+    let mut z: Vec<f64> = (0..40_000 * 40).map(|i| ((i % 977) as f64 - 488.0) / 100.0).collect();
+    bencher.counter(ItemsCount::new(z.len())).bench_local(|| {
+        for v in z.iter_mut() {
+            *v = Activation::Logistic.apply(black_box(*v)) - 0.5;
+        }
+    });
+}
