@@ -945,6 +945,7 @@ pub fn has_figure(name: &str) -> bool {
             | "fig5.11"
             | "ridge-pendulum"
             | "large-reservoir"
+            | "input-scaling"
     )
 }
 
@@ -992,7 +993,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             };
             (render(&f, &stem)?, vec!["max_goal_reach"])
         }
-        "fig5.8" | "ridge-pendulum" => {
+        "fig5.8" | "ridge-pendulum" | "input-scaling" => {
             let df = read_table(table_dir, "max_goal_reach")?;
             let f = by_delay(
                 &df,

@@ -123,6 +123,12 @@ pub const TARGETS: &[Target] = &[
         experiments: &["large-reservoir"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
     },
+    Target {
+        name: "input-scaling",
+        description: "ESFQ against the input scaling of W_in (not in the thesis)",
+        experiments: &["input-scaling"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+    },
 ];
 
 /// The target names, for error messages.

@@ -59,4 +59,5 @@ snapshot_tests! {
     fig5_11 => "fig5.11",
     ridge_pendulum => "ridge-pendulum",
     large_reservoir => "large-reservoir",
+    input_scaling => "input-scaling",
 }
