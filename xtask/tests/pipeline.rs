@@ -187,11 +187,14 @@ fn bad_experiment_file_fails_with_file_line_and_field() {
          [profile.quick]\ndelays = [1]\nseeds = 1\n[profile.default]\ndelays = [1]\nseeds = 1\n[profile.full]\ndelays = [1]\nseeds = 1\n",
     )
     .unwrap();
+    let results = fresh("bad-results");
     let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
         .arg("--experiments")
         .arg(&exp)
         .arg("--results")
-        .arg(fresh("bad-results"))
+        .arg(&results)
+        .arg("--figures")
+        .arg(results.join("figures"))
         .args(["reproduce", "fig5.7", "--profile", "quick"])
         .output()
         .unwrap();
