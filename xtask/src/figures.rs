@@ -200,6 +200,44 @@ impl Figure for ByDelay {
     }
 }
 
+/// Fig 5.9: the learning curves above, the growth of the batch below (how many
+/// training patterns each learner had: a reservoir's washout can starve it).
+struct CurvesWithBatch {
+    curves: Curves,
+    /// learner → (episode, mean batch size over seeds)
+    batch: BTreeMap<String, Vec<(f64, f64)>>,
+}
+
+impl Figure for CurvesWithBatch {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (top, bottom) = root.split_vertically(SIZE.1 * 2 / 3);
+        self.curves.draw(&top)?;
+        let max = self.batch.values().flatten().map(|p| p.1).fold(1.0, f64::max);
+        let mut chart = ChartBuilder::on(&bottom)
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0f64..self.curves.episodes + 1.0, 0f64..max * 1.05)?;
+        chart
+            .configure_mesh()
+            .x_desc("training episode")
+            .y_desc("patterns in the batch")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()?;
+        for (i, pts) in self.batch.values().enumerate() {
+            chart.draw_series(LineSeries::new(pts.iter().copied(), colour(i).stroke_width(2)))?;
+        }
+        Ok(())
+    }
+}
+
 /// Max goal reach against reservoir size, one line per delay (§5.5.3).
 struct BySize {
     title: String,
@@ -1037,8 +1075,26 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
             let d = curve_delay(&delays);
             let label = format!("learning curves at d = {}", d.map_or("?".into(), |d| d.to_string()));
-            let f = curves(&df, d, title(&label, &seeds_label(&df)?))?;
-            (render(&f, &stem)?, vec!["learning_curves"])
+            let curves = curves(&df, d, title(&label, &seeds_label(&df)?))?;
+            let (learner, delay, ep, size) = (
+                strings(&df, "learner")?,
+                ints(&df, "delay")?,
+                ints(&df, "episode")?,
+                floats(&df, "mean_batch_size")?,
+            );
+            let mut batch: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+            for i in 0..learner.len() {
+                if d.is_some() && delay[i] == d {
+                    batch
+                        .entry(learner[i].clone())
+                        .or_default()
+                        .push((ep[i].unwrap_or(0) as f64, size[i].unwrap_or(0.0)));
+                }
+            }
+            (
+                render(&CurvesWithBatch { curves, batch }, &stem)?,
+                vec!["learning_curves"],
+            )
         }
         "fig5.10" => {
             let df = read_table(table_dir, "per_seed")?;
