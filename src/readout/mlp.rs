@@ -175,8 +175,10 @@ impl Mlp {
         self.sizes.len() - 1
     }
 
-    /// Size the buffers for `rows` patterns; they only ever grow, so alternating
-    /// batch sizes (one state while acting, the whole batch while fitting) reuse them.
+    /// Size the buffers for exactly `rows` patterns. `Vec::resize` keeps the capacity,
+    /// so alternating batch sizes (one state while acting, the whole batch while
+    /// fitting) allocate only when a batch is larger than any before; every pass
+    /// rewrites the buffers completely, so no stale value survives a resize.
     fn prepare(&self, ws: &mut Workspace, rows: usize) {
         if ws.acts.len() != self.layers() {
             ws.acts = vec![Vec::new(); self.layers()];
