@@ -696,10 +696,18 @@ impl Figure for Pendulum {
                 .margin(12)
                 .x_label_area_size(40)
                 .y_label_area_size(56)
-                .build_cartesian_2d(0f64..n, -limit * 1.15..limit * 1.15)?;
+                .build_cartesian_2d(0f64..n, {
+                    // Room for the limits and for the last state, which lies beyond them.
+                    let top = v
+                        .iter()
+                        .filter(|y| y.is_finite())
+                        .fold(limit * 1.15, |m, y| m.max(y.abs() * 1.05));
+                    -top..top
+                })?;
             c.configure_mesh()
                 .x_desc("cycle (0.05 s each)")
                 .x_label_formatter(&|x| format!("{x:.0}"))
+                .y_label_formatter(&|y| format!("{:.1}", if y.abs() < 1e-9 { 0.0 } else { *y }))
                 .y_desc(format!("{name} [{unit}]"))
                 .light_line_style(WHITE.mix(0.0))
                 .label_style(("sans-serif", 12))
@@ -720,64 +728,45 @@ impl Figure for Pendulum {
                 RGBColor(0, 114, 178).stroke_width(2),
             ))?;
         }
-        // Frames: cart and pole at six moments of the run.
-        let mut f = ChartBuilder::on(&bottom)
-            .caption(
-                "frames of the run (cart, pole of length 2l = 1 m; green: goal box, red: x limits)",
-                ("sans-serif", 15),
-            )
-            .margin(12)
-            .x_label_area_size(36)
-            .build_cartesian_2d(-p.x_limit * 1.05..p.x_limit * 1.05, -0.3f64..1.2f64)?;
-        f.configure_mesh()
-            .disable_y_axis()
-            .disable_mesh()
-            .x_desc("x [m]")
-            .label_style(("sans-serif", 12))
-            .axis_desc_style(("sans-serif", 14))
-            .draw()?;
-        f.draw_series(std::iter::once(Rectangle::new(
-            [(-p.goal_x, -0.3), (p.goal_x, 1.2)],
-            RGBColor(0, 158, 115).mix(0.25).filled(),
-        )))?;
-        for xl in [-p.x_limit, p.x_limit] {
-            f.draw_series(std::iter::once(PathElement::new(
-                vec![(xl, -0.3), (xl, 1.2)],
-                RGBColor(213, 94, 0).stroke_width(2),
-            )))?;
-        }
+        // Frames: cart and pole at six moments of the run, each panel centred on the cart.
+        let (caption, panels) = bottom.split_vertically(26);
+        caption.draw(&Text::new(
+            "six frames of the run, each centred on the cart (pole length 2l = 1 m; green: goal |θ| < 0.05 rad)",
+            (12, 6),
+            ("sans-serif", 14),
+        ))?;
         let frames = 6usize;
         let len = theta.len();
-        for k in 0..frames {
-            let i = if frames > 1 {
-                k * (len.saturating_sub(1)) / (frames - 1)
-            } else {
-                0
-            };
+        for (k, panel) in panels.split_evenly((1, frames)).iter().enumerate() {
+            let i = k * len.saturating_sub(1) / (frames - 1);
             let (th, cx) = (theta.get(i).copied().unwrap_or(0.0), x.get(i).copied().unwrap_or(0.0));
-            let shade = 40 + (160.0 * (1.0 - k as f64 / (frames - 1) as f64)) as u8;
-            let col = RGBColor(shade, shade, shade);
-            f.draw_series(std::iter::once(Rectangle::new(
-                [(cx - 0.12, -0.08), (cx + 0.12, 0.0)],
-                col.filled(),
+            let mut f = ChartBuilder::on(panel)
+                .caption(format!("t = {i}: θ = {th:.2}, x = {cx:.2}"), ("sans-serif", 12))
+                .margin(6)
+                .build_cartesian_2d(-0.8f64..0.8f64, -0.2f64..1.15f64)?;
+            // The goal cone: directions with |θ| < goal_theta.
+            let g = p.goal_theta;
+            f.draw_series(std::iter::once(Polygon::new(
+                vec![
+                    (0.0, 0.0),
+                    (1.1 * g.sin(), 1.1 * g.cos()),
+                    (-1.1 * g.sin(), 1.1 * g.cos()),
+                ],
+                RGBColor(0, 158, 115).mix(0.35),
             )))?;
-            let tip = (cx + 2.0 * p.half_length * th.sin(), 2.0 * p.half_length * th.cos());
             f.draw_series(std::iter::once(PathElement::new(
-                vec![(cx, 0.0), tip],
-                col.stroke_width(3),
+                vec![(-0.8, -0.02), (0.8, -0.02)],
+                BLACK.mix(0.4),
             )))?;
-            if k == 0 || k + 1 == frames {
-                let label = if k == 0 {
-                    format!("start, t = {i}")
-                } else {
-                    format!("end, t = {i}")
-                };
-                f.draw_series(std::iter::once(Text::new(
-                    label,
-                    (tip.0, tip.1 + 0.08),
-                    ("sans-serif", 12),
-                )))?;
-            }
+            f.draw_series(std::iter::once(Rectangle::new(
+                [(-0.15, -0.1), (0.15, 0.0)],
+                RGBColor(60, 60, 60).filled(),
+            )))?;
+            let tip = (2.0 * p.half_length * th.sin(), 2.0 * p.half_length * th.cos());
+            f.draw_series(std::iter::once(PathElement::new(
+                vec![(0.0, 0.0), tip],
+                RGBColor(0, 114, 178).stroke_width(4),
+            )))?;
         }
         Ok(())
     }
