@@ -18,12 +18,16 @@ fn fresh(name: &str) -> PathBuf {
     dir
 }
 
+/// The binary on the repository's experiments, with results and figures in `results`
+/// (a test must never write into the repository).
 fn xtask(results: &Path, args: &[&str]) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_xtask"));
     c.arg("--experiments")
         .arg(experiments())
         .arg("--results")
         .arg(results)
+        .arg("--figures")
+        .arg(results.join("figures"))
         .args(args);
     c
 }
