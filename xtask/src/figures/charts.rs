@@ -1,0 +1,234 @@
+//! Line charts over delay, reservoir size and episodes (fig 5.7–5.10, 5.5.2, 5.5.3).
+
+use super::*;
+
+/// One line series per learner over delay (fig 5.7, 5.8, 5.5.2, 5.5.3).
+pub(super) struct ByDelay {
+    pub(super) title: String,
+    pub(super) y_desc: String,
+    /// learner → (delay, value, optional ± half-width)
+    pub(super) series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>>,
+    pub(super) x_max: f64,
+}
+
+impl Figure for ByDelay {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = percent_chart(
+            root,
+            &self.title,
+            self.x_max,
+            "action delay d [cycles]",
+            self.y_desc.as_str(),
+        )?;
+        for (i, (learner, points)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            for &(x, y, e) in points {
+                if let Some(e) = e {
+                    chart.draw_series(std::iter::once(PathElement::new(
+                        vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                        c.stroke_width(2),
+                    )))?;
+                }
+            }
+            chart
+                .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+                .label(learner.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        Ok(())
+    }
+}
+
+/// Fig 5.9: the learning curves above, the growth of the batch below (how many
+/// training patterns each learner had: a reservoir's washout can starve it).
+pub(super) struct CurvesWithBatch {
+    pub(super) curves: Curves,
+    /// learner → (episode, mean batch size over seeds)
+    pub(super) batch: BTreeMap<String, Vec<(f64, f64)>>,
+}
+
+impl Figure for CurvesWithBatch {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (top, bottom) = root.split_vertically(SIZE.1 * 2 / 3);
+        self.curves.draw(&top)?;
+        let max = self.batch.values().flatten().map(|p| p.1).fold(1.0, f64::max);
+        let mut chart = ChartBuilder::on(&bottom)
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0f64..self.curves.episodes + 1.0, 0f64..max * 1.05)?;
+        chart
+            .configure_mesh()
+            .x_desc("training episode")
+            .y_desc("patterns in the batch")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()?;
+        for (i, pts) in self.batch.values().enumerate() {
+            chart.draw_series(LineSeries::new(pts.iter().copied(), colour(i).stroke_width(2)))?;
+        }
+        Ok(())
+    }
+}
+
+/// Max goal reach against reservoir size, one line per delay (§5.5.3).
+pub(super) struct BySize {
+    pub(super) title: String,
+    /// delay → (size, mean, std)
+    pub(super) series: BTreeMap<i64, Vec<(f64, f64, f64)>>,
+    pub(super) max_size: f64,
+}
+
+impl Figure for BySize {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d((10f64..self.max_size * 1.5).log_scale(), 0f64..105f64)?;
+        chart
+            .configure_mesh()
+            .x_desc("reservoir size N [units] (log scale)")
+            .y_desc("max over episodes of goal reach [%], mean ± std")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()?;
+        for (i, (delay, pts)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            for &(x, y, e) in pts {
+                chart.draw_series(std::iter::once(PathElement::new(
+                    vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                    c.stroke_width(2),
+                )))?;
+            }
+            chart
+                .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+                .label(format!("delay {delay}"))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// Mean ± std learning curves (fig 5.9, 5.11).
+pub(super) struct Curves {
+    pub(super) title: String,
+    /// learner → (episode, mean, std)
+    pub(super) series: BTreeMap<String, Vec<(f64, f64, f64)>>,
+    pub(super) episodes: f64,
+}
+
+impl Figure for Curves {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = percent_chart(
+            root,
+            &self.title,
+            self.episodes,
+            "training episode",
+            "goal reach on the test starts [%]",
+        )?;
+        for (i, (learner, pts)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            let upper = pts.iter().map(|p| (p.0, (p.1 + p.2).min(100.0)));
+            let lower = pts.iter().rev().map(|p| (p.0, (p.1 - p.2).max(0.0)));
+            chart.draw_series(std::iter::once(Polygon::new(
+                upper.chain(lower).collect::<Vec<_>>(),
+                c.mix(0.18),
+            )))?;
+            chart
+                .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+                .label(learner.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        Ok(())
+    }
+}
+
+/// Episodes to 80 % per seed; seeds that never get there are drawn on a "never" row.
+pub(super) struct ToEighty {
+    pub(super) title: String,
+    /// learner → (delay, first episode or None)
+    pub(super) series: BTreeMap<String, Vec<(f64, Option<f64>)>>,
+    pub(super) x_max: f64,
+    pub(super) within: f64,
+}
+
+impl Figure for ToEighty {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let never = self.within + 10.0;
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0f64..self.x_max + 1.0, 0f64..never + 8.0)?;
+        let within = self.within;
+        chart
+            .configure_mesh()
+            .x_desc("action delay d [cycles]")
+            .y_desc("first episode with goal reach ≥ 80 %")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .y_label_formatter(&move |y| {
+                if (*y - never).abs() < 1e-9 {
+                    "never".into()
+                } else if *y > within {
+                    String::new()
+                } else {
+                    format!("{y:.0}")
+                }
+            })
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, never), (self.x_max + 1.0, never)],
+            BLACK.mix(0.3),
+        )))?;
+        let n = self.series.len().max(1) as f64;
+        for (i, (learner, pts)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            let dx = (i as f64 - (n - 1.0) / 2.0) * 0.18;
+            let shapes: Vec<(f64, f64)> = pts.iter().map(|(d, e)| (d + dx, e.unwrap_or(never))).collect();
+            chart
+                .draw_series(shapes.iter().map(|p| Circle::new(*p, 4, c.filled())))?
+                .label(learner.as_str())
+                .legend(move |(x, y)| Circle::new((x + 12, y), 4, c.filled()));
+        }
+        legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,604 @@
+//! Figures, drawn from the aggregated tables on disk (never from in-memory state the
+//! tables do not hold), as PNG and SVG under `figures/`, each with a sidecar JSON
+//! naming the tables (and their BLAKE3) and the cells it came from. Text is rendered
+//! from the bundled DejaVu Sans, so a PNG looks the same on every machine.
+
+mod charts;
+mod matrices;
+mod runs;
+
+use charts::{ByDelay, BySize, Curves, CurvesWithBatch, ToEighty};
+use matrices::Matrices;
+use runs::{Hill, MountainCarRun, Pendulum, best_trace};
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use anyhow::{Context, Result, anyhow};
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use polars::prelude::*;
+
+use crate::targets::Target;
+
+/// Pixel size of every figure.
+pub const SIZE: (u32, u32) = (1000, 640);
+
+static FONT: Once = Once::new();
+
+fn register_font() {
+    FONT.call_once(|| {
+        plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("../../assets/DejaVuSans.ttf"),
+        )
+        .map_err(|_| ())
+        .expect("the bundled font parses");
+    });
+}
+
+/// Read one aggregated table back from its Parquet file.
+pub fn read_table(dir: &Path, name: &str) -> Result<DataFrame> {
+    let path = dir.join(format!("{name}.parquet"));
+    let f = File::open(&path).with_context(|| format!("reading {}", path.display()))?;
+    Ok(ParquetReader::new(f).finish()?)
+}
+
+fn strings(df: &DataFrame, name: &str) -> Result<Vec<String>> {
+    Ok(df
+        .column(name)?
+        .str()?
+        .iter()
+        .map(|s| s.unwrap_or_default().to_string())
+        .collect())
+}
+
+fn ints(df: &DataFrame, name: &str) -> Result<Vec<Option<i64>>> {
+    Ok(df.column(name)?.cast(&DataType::Int64)?.i64()?.iter().collect())
+}
+
+fn floats(df: &DataFrame, name: &str) -> Result<Vec<Option<f64>>> {
+    Ok(df.column(name)?.cast(&DataType::Float64)?.f64()?.iter().collect())
+}
+
+/// A colour per learner, stable across figures.
+fn colour(i: usize) -> RGBColor {
+    const P: [RGBColor; 8] = [
+        RGBColor(0, 114, 178),
+        RGBColor(213, 94, 0),
+        RGBColor(0, 158, 115),
+        RGBColor(204, 121, 167),
+        RGBColor(230, 159, 0),
+        RGBColor(86, 180, 233),
+        RGBColor(120, 120, 120),
+        RGBColor(240, 228, 66),
+    ];
+    P[i % P.len()]
+}
+
+/// Something that draws itself on any backend.
+trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// `stem` + `.ext` (`with_extension` would eat the `.7` of `fig5.7`).
+fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
+    let mut s = stem.as_os_str().to_owned();
+    s.push(".");
+    s.push(ext);
+    PathBuf::from(s)
+}
+
+fn render(fig: &impl Figure, stem: &Path) -> Result<Vec<PathBuf>> {
+    register_font();
+    if let Some(dir) = stem.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let png = with_suffix(stem, "png");
+    let svg = with_suffix(stem, "svg");
+    {
+        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
+        root.fill(&WHITE)?;
+        fig.draw(&root)?;
+        root.present()?;
+    }
+    {
+        let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        root.fill(&WHITE)?;
+        fig.draw(&root)?;
+        root.present()?;
+    }
+    Ok(vec![png, svg])
+}
+
+/// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, 105], with the figures'
+/// common fonts, integer tick labels and no minor grid.
+fn percent_chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    x_max: f64,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0f64..x_max + 1.0, 0f64..105f64)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .y_label_formatter(&|y| format!("{y:.0}"))
+        .light_line_style(WHITE.mix(0.0))
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()?;
+    Ok(chart)
+}
+
+/// The legend box every figure uses.
+fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    position: SeriesLabelPosition,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .label_font(("sans-serif", 15))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+fn seeds_label(df: &DataFrame) -> Result<String> {
+    let s: Vec<i64> = ints(df, "seeds")?.into_iter().flatten().collect();
+    let (lo, hi) = (
+        s.iter().min().copied().unwrap_or(0),
+        s.iter().max().copied().unwrap_or(0),
+    );
+    Ok(if lo == hi {
+        format!("{lo} seeds per point")
+    } else {
+        format!("{lo}-{hi} seeds per point")
+    })
+}
+
+fn by_delay(df: &DataFrame, value: &str, err: Option<&str>, title: String, y_desc: &str) -> Result<ByDelay> {
+    let (learner, delay, v) = (strings(df, "learner")?, ints(df, "delay")?, floats(df, value)?);
+    let e = match err {
+        Some(c) => floats(df, c)?,
+        None => vec![None; learner.len()],
+    };
+    let mut series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>> = BTreeMap::new();
+    let mut x_max: f64 = 1.0;
+    for i in 0..learner.len() {
+        let d = delay[i].unwrap_or(0) as f64;
+        x_max = x_max.max(d);
+        series
+            .entry(learner[i].clone())
+            .or_default()
+            .push((d, v[i].unwrap_or(0.0), e[i]));
+    }
+    Ok(ByDelay {
+        title,
+        y_desc: y_desc.into(),
+        series,
+        x_max,
+    })
+}
+
+/// The delay fig 5.9 shows: 27 if present, else the largest one run.
+pub fn curve_delay(delays: &[i64]) -> Option<i64> {
+    if delays.contains(&27) {
+        Some(27)
+    } else {
+        delays.iter().copied().max()
+    }
+}
+
+fn curves(df: &DataFrame, delay: Option<i64>, title: String) -> Result<Curves> {
+    let (learner, d, ep, mean, std) = (
+        strings(df, "learner")?,
+        ints(df, "delay")?,
+        ints(df, "episode")?,
+        floats(df, "mean_goal_reach_pct")?,
+        floats(df, "std_goal_reach_pct")?,
+    );
+    let mut series: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    let mut episodes: f64 = 1.0;
+    for i in 0..learner.len() {
+        if delay.is_some() && d[i] != delay {
+            continue;
+        }
+        let e = ep[i].unwrap_or(0) as f64;
+        episodes = episodes.max(e);
+        series
+            .entry(learner[i].clone())
+            .or_default()
+            .push((e, mean[i].unwrap_or(0.0), std[i].unwrap_or(0.0)));
+    }
+    Ok(Curves {
+        title,
+        series,
+        episodes,
+    })
+}
+
+/// Sidecar: the tables a figure was drawn from (with BLAKE3) and the cells behind them.
+fn sidecar(stem: &Path, target: &Target, profile: &str, table_dir: &Path, tables: &[&str]) -> Result<PathBuf> {
+    let mut used = Vec::new();
+    for t in tables {
+        let p = table_dir.join(format!("{t}.parquet"));
+        let bytes = std::fs::read(&p).with_context(|| format!("reading {}", p.display()))?;
+        used.push(serde_json::json!({ "path": p.strip_prefix(crate::repo()).unwrap_or(&p), "blake3": blake3::hash(&bytes).to_hex().to_string() }));
+    }
+    // Targets without learning runs (fig 5.3, tab 5.1) have no per-seed table.
+    let cells: Vec<String> = if table_dir.join("per_seed.parquet").exists() {
+        strings(&read_table(table_dir, "per_seed")?, "cell_key")?
+    } else {
+        Vec::new()
+    };
+    let json = serde_json::json!({ "figure": target.name, "profile": profile, "tables": used, "cells": cells });
+    let path = with_suffix(stem, "json");
+    std::fs::write(&path, serde_json::to_string_pretty(&json)?)?;
+    Ok(path)
+}
+
+/// Whether a target has a drawing function.
+pub fn has_figure(name: &str) -> bool {
+    matches!(
+        name,
+        "fig5.1"
+            | "fig5.2"
+            | "fig5.3"
+            | "tab5.1"
+            | "fig5.7"
+            | "fig5.8"
+            | "fig5.9"
+            | "fig5.10"
+            | "fig5.11"
+            | "ridge-pendulum"
+            | "large-reservoir"
+            | "input-scaling"
+    )
+}
+
+/// Draw the figure of `target` from the tables in `table_dir` into `out_dir`.
+pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>> {
+    let stem = out_dir.join(format!("{}-{profile}", target.name));
+    let title = |what: &str, seeds: &str| format!("{} · {what} · profile {profile}, {seeds}", target.name);
+    let (files, tables): (Vec<PathBuf>, Vec<&str>) = match target.name {
+        "fig5.7" => {
+            let df = read_table(table_dir, "max_goal_reach")?;
+            let f = by_delay(
+                &df,
+                "max_over_seeds",
+                None,
+                title("best run's max goal reach", &seeds_label(&df)?),
+                "max over seeds and episodes of goal reach [%]",
+            )?;
+            (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "large-reservoir" => {
+            let df = read_table(table_dir, "max_goal_reach")?;
+            let (delay, size, mean, std) = (
+                ints(&df, "delay")?,
+                ints(&df, "reservoir_size")?,
+                floats(&df, "mean_over_seeds")?,
+                floats(&df, "std_over_seeds")?,
+            );
+            let mut series: BTreeMap<i64, Vec<(f64, f64, f64)>> = BTreeMap::new();
+            for i in 0..delay.len() {
+                let n = size[i].unwrap_or(0) as f64;
+                series.entry(delay[i].unwrap_or(0)).or_default().push((
+                    n,
+                    mean[i].unwrap_or(0.0),
+                    std[i].unwrap_or(0.0),
+                ));
+            }
+            for pts in series.values_mut() {
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            }
+            let max_size = series.values().flatten().map(|p| p.0).fold(20.0, f64::max);
+            let f = BySize {
+                title: title("ridge ESFQ: goal reach against reservoir size", &seeds_label(&df)?),
+                series,
+                max_size,
+            };
+            (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "fig5.8" | "ridge-pendulum" | "input-scaling" => {
+            let df = read_table(table_dir, "max_goal_reach")?;
+            let f = by_delay(
+                &df,
+                "mean_over_seeds",
+                Some("std_over_seeds"),
+                title("max goal reach, mean ± std", &seeds_label(&df)?),
+                "max over episodes of goal reach [%]",
+            )?;
+            (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "fig5.1" | "fig5.2" => {
+            let trace = best_trace(table_dir)?;
+            let title = format!(
+                "{} · {} d = {}, seed {}: final policy's test run · profile {profile}",
+                target.name, trace.learner, trace.delay, trace.seed
+            );
+            let files = if target.name == "fig5.1" {
+                render(&Hill { title, trace }, &stem)?
+            } else {
+                render(&Pendulum { title, trace }, &stem)?
+            };
+            (files, vec!["per_seed", "traces"])
+        }
+        "fig5.11" => {
+            let df = read_table(table_dir, "learning_curves")?;
+            let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+            let d = curve_delay(&delays);
+            let curve = curves(&df, d, format!("learning curve, {}", seeds_label(&df)?))?;
+            let trace = best_trace(table_dir)?;
+            let title = format!(
+                "{} · ridge ESFQ, mountain car, d = {}: seed {}'s final test run · profile {profile}",
+                target.name, trace.delay, trace.seed
+            );
+            (
+                render(&MountainCarRun { title, trace, curve }, &stem)?,
+                vec!["learning_curves", "per_seed", "traces"],
+            )
+        }
+        "fig5.9" => {
+            let df = read_table(table_dir, "learning_curves")?;
+            let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+            let d = curve_delay(&delays);
+            let label = format!("learning curves at d = {}", d.map_or("?".into(), |d| d.to_string()));
+            let curves = curves(&df, d, title(&label, &seeds_label(&df)?))?;
+            let (learner, delay, ep, size) = (
+                strings(&df, "learner")?,
+                ints(&df, "delay")?,
+                ints(&df, "episode")?,
+                floats(&df, "mean_batch_size")?,
+            );
+            let mut batch: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+            for i in 0..learner.len() {
+                if d.is_some() && delay[i] == d {
+                    batch
+                        .entry(learner[i].clone())
+                        .or_default()
+                        .push((ep[i].unwrap_or(0) as f64, size[i].unwrap_or(0.0)));
+                }
+            }
+            (
+                render(&CurvesWithBatch { curves, batch }, &stem)?,
+                vec!["learning_curves"],
+            )
+        }
+        "fig5.10" => {
+            let df = read_table(table_dir, "per_seed")?;
+            let (learner, delay, first) = (
+                strings(&df, "learner")?,
+                ints(&df, "delay")?,
+                floats(&df, "first_episode_80")?,
+            );
+            let mut series: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+            let mut x_max: f64 = 1.0;
+            for i in 0..learner.len() {
+                let d = delay[i].unwrap_or(0) as f64;
+                x_max = x_max.max(d);
+                series.entry(learner[i].clone()).or_default().push((d, first[i]));
+            }
+            let seeds = read_table(table_dir, "episodes_to_80")?;
+            let f = ToEighty {
+                title: title("episodes to 80 % goal reach (each dot a seed)", &seeds_label(&seeds)?),
+                series,
+                x_max,
+                within: crate::aggregate::EPISODES_TO_80_WITHIN as f64,
+            };
+            (render(&f, &stem)?, vec!["per_seed", "episodes_to_80"])
+        }
+        "fig5.3" => {
+            let long = read_table(table_dir, "matrices")?;
+            let spectra = read_table(table_dir, "matrix_spectra")?;
+            let (panel, row, col, w) = (
+                strings(&long, "panel")?,
+                ints(&long, "row")?,
+                ints(&long, "col")?,
+                floats(&long, "weight")?,
+            );
+            let mut panels = Vec::new();
+            let (names, sizes, rhos, zeros) = (
+                strings(&spectra, "panel")?,
+                ints(&spectra, "size")?,
+                floats(&spectra, "spectral_radius")?,
+                floats(&spectra, "zero_fraction")?,
+            );
+            for k in 0..names.len() {
+                let n = sizes[k].unwrap_or(0) as usize;
+                let mut m = vec![0.0; n * n];
+                for i in 0..panel.len() {
+                    if panel[i] == names[k] {
+                        m[row[i].unwrap_or(0) as usize * n + col[i].unwrap_or(0) as usize] = w[i].unwrap_or(0.0);
+                    }
+                }
+                panels.push((names[k].clone(), n, m, rhos[k].unwrap_or(0.0), zeros[k].unwrap_or(0.0)));
+            }
+            let f = Matrices {
+                title: format!("{} · reservoir weight matrices W, 20 units (no learning)", target.name),
+                panels,
+            };
+            (render(&f, &stem)?, vec!["matrices", "matrix_spectra"])
+        }
+        "tab5.1" => {
+            let df = read_table(table_dir, "search_space")?;
+            let (name, values, optimized, when, key) = (
+                strings(&df, "parameter")?,
+                strings(&df, "values")?,
+                df.column("optimized")?
+                    .bool()?
+                    .iter()
+                    .map(|b| b.unwrap_or(false))
+                    .collect::<Vec<_>>(),
+                strings(&df, "only_with_readout")?,
+                strings(&df, "config_key")?,
+            );
+            let mut md = format!(
+                "<!-- generated by `cargo xtask reproduce tab5.1` from experiments/hpo.toml; do not edit -->\n\n\
+                 Table 5.1 (profile {profile}): the searched echo state parameters.\n\n\
+                 | parameter | values | searched | config key |\n|---|---|---|---|\n"
+            );
+            for i in 0..name.len() {
+                let cond = if when[i].is_empty() {
+                    String::new()
+                } else {
+                    format!(" (only with a {} readout)", when[i])
+                };
+                md.push_str(&format!(
+                    "| {} | {}{cond} | {} | `{}` |\n",
+                    name[i],
+                    values[i],
+                    if optimized[i] { "yes" } else { "no" },
+                    key[i]
+                ));
+            }
+            std::fs::create_dir_all(out_dir)?;
+            let path = with_suffix(&stem, "md");
+            std::fs::write(&path, md)?;
+            (vec![path], vec!["search_space"])
+        }
+        other => return Err(anyhow!("no drawing function for {other} yet")),
+    };
+    let mut all = files;
+    all.push(sidecar(&stem, target, profile, table_dir, &tables)?);
+    Ok(all)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::targets::TARGETS;
+
+    fn png_size(path: &Path) -> (u32, u32) {
+        let b = std::fs::read(path).unwrap();
+        assert_eq!(&b[1..4], b"PNG");
+        let be = |i: usize| u32::from_be_bytes(b[i..i + 4].try_into().unwrap());
+        (be(16), be(20))
+    }
+
+    /// Small hand-made tables in the aggregated layout.
+    fn tables(dir: &Path) {
+        use crate::aggregate::write;
+        let learners = || ["esfq", "esfq", "nfq", "nfq"].map(String::from).to_vec();
+        let mut max = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
+            "seeds" => [2u32, 2, 2, 2], "max_over_seeds" => [90.0, 40.0, 70.0, 10.0],
+            "mean_over_seeds" => [80.0, 30.0, 60.0, 5.0], "std_over_seeds" => [5.0, 10.0, 3.0, 1.0],
+            "min_over_seeds" => [70.0, 20.0, 57.0, 4.0], "reservoir_size" => [20i64, 20, 100, 100],
+        )
+        .unwrap();
+        write(dir, "max_goal_reach", &mut max).unwrap();
+        let mut curves = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [27i64, 27, 27, 27],
+            "episode" => [1i64, 2, 1, 2], "seeds" => [2u32, 2, 2, 2], "mean_goal_reach_pct" => [10.0, 30.0, 5.0, 8.0],
+            "std_goal_reach_pct" => [2.0, 4.0, 1.0, 1.0], "mean_batch_size" => [10.0, 20.0, 10.0, 20.0],
+        )
+        .unwrap();
+        write(dir, "learning_curves", &mut curves).unwrap();
+        let mut per_seed = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
+            "seed" => [0i64, 0, 0, 0], "max_goal_reach_pct" => [90.0, 40.0, 85.0, 10.0],
+            "final_goal_reach_pct" => [88.0, 30.0, 80.0, 5.0],
+            "first_episode_80" => [Some(12i64), None, Some(40), None], "cell_key" => ["a", "b", "c", "d"].map(String::from).to_vec(),
+        )
+        .unwrap();
+        write(dir, "per_seed", &mut per_seed).unwrap();
+        // One recorded run (esfq, d = 1, seed 0) with the series of both plants.
+        let names = ["s_m", "s_dot_m_s", "theta_rad", "x_m", "applied_force_n", "f0", "f1"];
+        let (mut t, mut series, mut value) = (vec![], vec![], vec![]);
+        for k in 0..30i64 {
+            for (j, n) in names.iter().enumerate() {
+                t.push(k);
+                series.push(n.to_string());
+                value.push(((k as f64) * 0.1 + j as f64).sin() * 0.4);
+            }
+        }
+        let rows = t.len();
+        let mut traces = df!(
+            "experiment" => vec!["e".to_string(); rows], "learner" => vec!["esfq".to_string(); rows],
+            "delay" => vec![1i64; rows], "seed" => vec![0i64; rows], "t" => t, "series" => series, "value" => value,
+        )
+        .unwrap();
+        write(dir, "traces", &mut traces).unwrap();
+        let mut space = df!(
+            "parameter" => ["spectral radius"].map(String::from).to_vec(), "values" => ["[0, 1]"].map(String::from).to_vec(),
+            "kind" => ["real"].map(String::from).to_vec(), "optimized" => [true],
+            "only_with_readout" => [""].map(String::from).to_vec(),
+            "config_key" => ["memory.spectral_radius"].map(String::from).to_vec(),
+            "description" => ["memory"].map(String::from).to_vec(),
+        )
+        .unwrap();
+        write(dir, "search_space", &mut space).unwrap();
+        let mut to80 = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
+            "seeds" => [1u32, 1, 1, 1], "seeds_reached" => [1u32, 0, 1, 0],
+        )
+        .unwrap();
+        write(dir, "episodes_to_80", &mut to80).unwrap();
+        let decl = crate::experiment::MatrixDecl {
+            name: "normal".into(),
+            seed: 0,
+            reservoir: esfq::esn::ReservoirParams {
+                size: 5,
+                ..Default::default()
+            },
+        };
+        let (mut long, mut spectra) = crate::aggregate::matrices(&[decl]).unwrap();
+        write(dir, "matrices", &mut long).unwrap();
+        write(dir, "matrix_spectra", &mut spectra).unwrap();
+    }
+
+    #[test]
+    fn every_listed_figure_draws_from_small_tables_at_the_declared_size() {
+        let dir = std::env::temp_dir().join(format!("xtask-fig-{}", std::process::id()));
+        let (tdir, fdir) = (dir.join("tables"), dir.join("figures"));
+        tables(&tdir);
+        for t in TARGETS.iter().filter(|t| has_figure(t.name)) {
+            let files = draw(t, "test", &tdir, &fdir).unwrap_or_else(|e| panic!("{}: {e:#}", t.name));
+            if t.name == "tab5.1" {
+                let md = std::fs::read_to_string(&files[0]).unwrap();
+                assert!(
+                    md.contains("| spectral radius | [0, 1] | yes | `memory.spectral_radius` |"),
+                    "{md}"
+                );
+                continue;
+            }
+            assert_eq!(png_size(&files[0]), SIZE, "{}", t.name);
+            let svg = std::fs::read_to_string(&files[1]).unwrap();
+            assert!(svg.contains("<svg") && svg.len() > 1000, "{}", t.name);
+            let side: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&files[2]).unwrap()).unwrap();
+            assert_eq!(side["figure"], t.name);
+            assert!(!side["tables"].as_array().unwrap().is_empty());
+        }
+    }
+
+    #[test]
+    fn fig5_9_shows_delay_27_or_else_the_largest() {
+        assert_eq!(curve_delay(&[1, 27, 30]), Some(27));
+        assert_eq!(curve_delay(&[1, 10]), Some(10));
+        assert_eq!(curve_delay(&[]), None);
+    }
+}
