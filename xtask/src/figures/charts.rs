@@ -24,20 +24,7 @@ impl Figure for ByDelay {
             self.y_desc.as_str(),
         )?;
         for (i, (learner, points)) in self.series.iter().enumerate() {
-            let c = colour(i);
-            for &(x, y, e) in points {
-                if let Some(e) = e {
-                    chart.draw_series(std::iter::once(PathElement::new(
-                        vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
-                        c.stroke_width(2),
-                    )))?;
-                }
-            }
-            chart
-                .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
-                .label(learner.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
-            chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+            line_with_error_bars(&mut chart, points, learner, colour(i))?;
         }
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
@@ -112,26 +99,10 @@ impl Figure for BySize {
             .axis_desc_style(("sans-serif", 17))
             .draw()?;
         for (i, (delay, pts)) in self.series.iter().enumerate() {
-            let c = colour(i);
-            for &(x, y, e) in pts {
-                chart.draw_series(std::iter::once(PathElement::new(
-                    vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
-                    c.stroke_width(2),
-                )))?;
-            }
-            chart
-                .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
-                .label(format!("delay {delay}"))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
-            chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+            let points: Vec<(f64, f64, Option<f64>)> = pts.iter().map(|&(x, y, e)| (x, y, Some(e))).collect();
+            line_with_error_bars(&mut chart, &points, &format!("delay {delay}"), colour(i))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(("sans-serif", 15))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
 }

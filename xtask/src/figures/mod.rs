@@ -148,9 +148,36 @@ where
     Ok(chart)
 }
 
+/// One learner's (or delay's) points: a line, dots, and a ± bar where `e` is given,
+/// clipped to [0, 100] %.
+fn line_with_error_bars<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
+    points: &[(f64, f64, Option<f64>)],
+    label: &str,
+    c: RGBColor,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    for &(x, y, e) in points {
+        if let Some(e) = e {
+            chart.draw_series(std::iter::once(PathElement::new(
+                vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                c.stroke_width(2),
+            )))?;
+        }
+    }
+    chart
+        .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+    chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+    Ok(())
+}
+
 /// The legend box every figure uses.
-fn legend<'a, DB: DrawingBackend + 'a>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+fn legend<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
     position: SeriesLabelPosition,
 ) -> Result<()>
 where
