@@ -15,69 +15,146 @@ use esfq::esn::Activation;
 use esfq::esn::{Reservoir, ReservoirParams};
 use esfq::learner::Learner;
 use esfq::plant::{CartPole, Dynamics, MountainCar};
-use esfq::readout::{Mlp, OutputUnit, Ridge, RidgeParams, Rprop, RpropParams, Workspace};
+use esfq::readout::{F32_CHUNK, Mlp, Net32, OutputUnit, Packed, Ridge, RidgeParams, Rprop, RpropParams, Workspace};
 use rand::Rng;
 
 fn main() {
-    let peak = measure_peak_gflops();
-    match peak {
-        Some(p) => println!("single-core peak (AVX2 FMA kernel, f64): {p:.1} GFLOP/s"),
-        None => println!("single-core peak: no AVX2+FMA on this CPU, not measured"),
+    let peaks = Peaks::measure();
+    println!("single-core peak (FMA-bound kernels; the best vector unit is the peak):");
+    for (name, p) in &peaks.rows {
+        println!("  {name:<14} {p:>7.1} GFLOP/s");
     }
     println!(
-        "{:>9} {:>7} {:>12} {:>9} {:>8}",
-        "patterns", "inputs", "ms/epoch", "GFLOP/s", "of peak"
+        "\n{:>9} {:>7} | {:>10} {:>8} {:>7} | {:>10} {:>8} {:>7} | {:>7}",
+        "patterns", "inputs", "f64 ms", "GFLOP/s", "peak", "f32 ms", "GFLOP/s", "peak", "f64/f32"
     );
     for rows in [1_000, 10_000, 40_000] {
         for inputs in [5, 41, 201] {
-            let (ms, gflops) = rprop_epoch_gflops(rows, inputs);
-            let share = peak.map_or("-".to_string(), |p| format!("{:.0} %", 100.0 * gflops / p));
-            println!("{rows:>9} {inputs:>7} {ms:>12.3} {gflops:>9.2} {share:>8}");
+            let (ms64, g64) = rprop_epoch_f64(rows, inputs);
+            let (ms32, g32) = rprop_epoch_f32(rows, inputs);
+            let share = |g: f64, peak: Option<f64>| peak.map_or("-".to_string(), |p| format!("{:.0} %", 100.0 * g / p));
+            println!(
+                "{rows:>9} {inputs:>7} | {ms64:>10.3} {g64:>8.2} {:>7} | {ms32:>10.3} {g32:>8.2} {:>7} | {:>6.2}x",
+                share(g64, peaks.f64),
+                share(g32, peaks.f32),
+                ms64 / ms32
+            );
         }
     }
+    println!("(f64 = the reference GEMM path, f32 = the blocked kernel; one thread)");
     divan::main();
 }
 
-/// The machine's single-core f64 peak: 12 independent chains of 4-wide FMAs, enough
-/// to hide the FMA latency on current x86 cores. None without AVX2 and FMA.
-fn measure_peak_gflops() -> Option<f64> {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
-            let iters = 20_000_000;
-            // SAFETY: the features were detected just above.
-            unsafe { fma_chains(iters / 10) };
-            let start = Instant::now();
-            let sink = unsafe { fma_chains(iters) };
-            let secs = start.elapsed().as_secs_f64();
-            black_box(sink);
-            return Some(iters as f64 * 12.0 * 4.0 * 2.0 / secs / 1e9);
-        }
-    }
-    None
+/// The machine's single-core FMA peaks, per float type the best vector unit's.
+struct Peaks {
+    rows: Vec<(&'static str, f64)>,
+    f64: Option<f64>,
+    f32: Option<f64>,
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn fma_chains(iters: usize) -> f64 {
-    use std::arch::x86_64::*;
-    let a = _mm256_set1_pd(0.999_999_9);
-    let b = _mm256_set1_pd(1e-9);
-    let mut acc = [_mm256_set1_pd(1.0); 12];
-    for _ in 0..iters {
-        for x in acc.iter_mut() {
-            *x = _mm256_fmadd_pd(*x, a, b);
+impl Peaks {
+    fn measure() -> Self {
+        let mut rows = Vec::new();
+        #[cfg(target_arch = "x86_64")]
+        {
+            let iters = 20_000_000;
+            let time = |f: &dyn Fn(usize) -> f64, lanes: f64| {
+                f(iters / 10);
+                let start = Instant::now();
+                black_box(f(iters));
+                iters as f64 * 12.0 * lanes * 2.0 / start.elapsed().as_secs_f64() / 1e9
+            };
+            if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+                // SAFETY (all four): each kernel runs only after its features were detected.
+                rows.push(("AVX2 f64", time(&|n| unsafe { fma_avx2_f64(n) }, 4.0)));
+                rows.push(("AVX2 f32", time(&|n| unsafe { fma_avx2_f32(n) }, 8.0)));
+            }
+            if is_x86_feature_detected!("avx512f") {
+                rows.push(("AVX-512 f64", time(&|n| unsafe { fma_avx512_f64(n) }, 8.0)));
+                rows.push(("AVX-512 f32", time(&|n| unsafe { fma_avx512_f32(n) }, 16.0)));
+            }
         }
+        let best = |suffix: &str| {
+            rows.iter()
+                .filter(|(n, _)| n.ends_with(suffix))
+                .map(|&(_, p)| p)
+                .fold(None, |m: Option<f64>, p| Some(m.map_or(p, |m| m.max(p))))
+        };
+        let (f64, f32) = (best("f64"), best("f32"));
+        Peaks { rows, f64, f32 }
     }
-    let mut out = [0.0f64; 4];
-    let mut total = _mm256_setzero_pd();
-    for x in acc {
-        total = _mm256_add_pd(total, x);
-    }
-    // SAFETY: `out` holds four f64.
-    unsafe { _mm256_storeu_pd(out.as_mut_ptr(), total) };
-    out.iter().sum()
 }
+
+/// 12 independent chains of FMAs, enough to hide the FMA latency on current x86 cores.
+macro_rules! fma_chains {
+    ($name:ident, $feat:literal, $t:ty, $set1:ident, $fma:ident, $add:ident, $zero:ident, $store:ident, $lanes:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = $feat)]
+        unsafe fn $name(iters: usize) -> f64 {
+            use std::arch::x86_64::*;
+            let a = $set1(0.999_999_9);
+            let b = $set1(1e-9);
+            let mut acc = [$set1(1.0); 12];
+            for _ in 0..iters {
+                for x in acc.iter_mut() {
+                    *x = $fma(*x, a, b);
+                }
+            }
+            let mut total = $zero();
+            for x in acc {
+                total = $add(total, x);
+            }
+            let mut out = [0.0 as $t; $lanes];
+            // SAFETY: `out` holds one vector.
+            unsafe { $store(out.as_mut_ptr(), total) };
+            out.iter().map(|&v| v as f64).sum()
+        }
+    };
+}
+fma_chains!(
+    fma_avx2_f64,
+    "avx2,fma",
+    f64,
+    _mm256_set1_pd,
+    _mm256_fmadd_pd,
+    _mm256_add_pd,
+    _mm256_setzero_pd,
+    _mm256_storeu_pd,
+    4
+);
+fma_chains!(
+    fma_avx2_f32,
+    "avx2,fma",
+    f32,
+    _mm256_set1_ps,
+    _mm256_fmadd_ps,
+    _mm256_add_ps,
+    _mm256_setzero_ps,
+    _mm256_storeu_ps,
+    8
+);
+fma_chains!(
+    fma_avx512_f64,
+    "avx512f",
+    f64,
+    _mm512_set1_pd,
+    _mm512_fmadd_pd,
+    _mm512_add_pd,
+    _mm512_setzero_pd,
+    _mm512_storeu_pd,
+    8
+);
+fma_chains!(
+    fma_avx512_f32,
+    "avx512f",
+    f32,
+    _mm512_set1_ps,
+    _mm512_fmadd_ps,
+    _mm512_add_ps,
+    _mm512_setzero_ps,
+    _mm512_storeu_ps,
+    16
+);
 
 /// FLOPs of one full-batch epoch: 2·n·in·out per product, three products per layer
 /// except the first (whose input error is not needed).
@@ -99,15 +176,34 @@ fn problem(rows: usize, inputs: usize) -> (Mlp, Vec<f64>, Vec<f64>) {
     (mlp, x, t)
 }
 
-/// Time per Rprop epoch (forward, backward, update) and achieved GFLOP/s.
-fn rprop_epoch_gflops(rows: usize, inputs: usize) -> (f64, f64) {
+/// Time per Rprop epoch (forward, backward, update) and achieved GFLOP/s, reference
+/// f64 path.
+fn rprop_epoch_f64(rows: usize, inputs: usize) -> (f64, f64) {
     let (mut mlp, x, t) = problem(rows, inputs);
     let mut rprop = Rprop::new(RpropParams::default(), mlp.num_weights());
     let (mut ws, mut grad) = (Workspace::default(), vec![0.0; mlp.num_weights()]);
-    let mut epoch = || {
+    time_epochs(rows, inputs, || {
         mlp.gradient(&x, &t, &mut ws, &mut grad);
         rprop.step(mlp.weights_mut(), &grad);
-    };
+    })
+}
+
+/// The same with the f32 kernel: what one epoch of `esfq::readout::train_f32` does
+/// (f32 copy of the weights, forward and backward per block, f64 Rprop step).
+fn rprop_epoch_f32(rows: usize, inputs: usize) -> (f64, f64) {
+    let (mut mlp, x, t) = problem(rows, inputs);
+    let mut rprop = Rprop::new(RpropParams::default(), mlp.num_weights());
+    let mut set = Packed::default();
+    set.pack(&x, inputs, Some(&t), F32_CHUNK);
+    let (mut net, mut grad) = (Net32::default(), vec![0.0; mlp.num_weights()]);
+    time_epochs(rows, inputs, || {
+        net.load(&mlp);
+        net.gradient(&mlp, &set, &mut grad);
+        rprop.step(mlp.weights_mut(), &grad);
+    })
+}
+
+fn time_epochs(rows: usize, inputs: usize, mut epoch: impl FnMut()) -> (f64, f64) {
     epoch(); // buffers sized
     let epochs = (2_000_000 / rows).clamp(5, 300);
     let start = Instant::now();

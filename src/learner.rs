@@ -42,6 +42,10 @@ pub struct Timing {
     pub interaction_s: f64,
     /// The Q iteration (targets and fit).
     pub q_iteration_s: f64,
+    /// The part of the Q iteration spent in the readout's fit (for the MLP: packing
+    /// the batch once, then the Rprop epochs).
+    #[serde(default)]
+    pub fit_s: f64,
     /// The test rollouts.
     pub test_s: f64,
 }
@@ -191,7 +195,7 @@ impl Learner {
         let t0 = Instant::now();
         let it = self.interact();
         let t1 = Instant::now();
-        let fit = self.q_iteration()?;
+        let (fit, fit_s) = self.q_iteration()?;
         let t2 = Instant::now();
         let test = self.test();
         let t3 = Instant::now();
@@ -207,6 +211,7 @@ impl Learner {
             timing: Timing {
                 interaction_s: (t1 - t0).as_secs_f64(),
                 q_iteration_s: (t2 - t1).as_secs_f64(),
+                fit_s,
                 test_s: (t3 - t2).as_secs_f64(),
             },
         })
@@ -271,10 +276,11 @@ impl Learner {
         }
     }
 
-    /// One Q iteration over the whole batch: targets from the current Q, then a fit.
-    fn q_iteration(&mut self) -> Result<FitReport> {
+    /// One Q iteration over the whole batch: targets from the current Q, then a fit;
+    /// also returns the fit's wall time [s].
+    fn q_iteration(&mut self) -> Result<(FitReport, f64)> {
         if self.patterns.is_empty() {
-            return Ok(FitReport::default());
+            return Ok((FitReport::default(), 0.0));
         }
         let f = self.memory.feature_dim();
         let na = self.plant.actions().len();
@@ -297,7 +303,9 @@ impl Learner {
             .zip(self.costs.iter().zip(&self.terminal))
             .map(|(&(row, _), (&c, &term))| if term { c } else { c + gamma * min_q[row + 1] })
             .collect();
-        self.readout.fit(&self.rows, &self.patterns, &targets)
+        let start = Instant::now();
+        let report = self.readout.fit(&self.rows, &self.patterns, &targets)?;
+        Ok((report, start.elapsed().as_secs_f64()))
     }
 
     /// The greedy run of the current policy from test start `index`, recorded.

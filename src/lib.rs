@@ -26,9 +26,9 @@ pub mod rng;
 
 pub use error::{Error, Result};
 
-/// Version of the algorithms' numerical behaviour. Cached results are keyed by it:
-/// bump it in any change of the code that alters a single number of any run (a
-/// reordered floating-point sum, a different random draw, another update rule), and
-/// only then. A changed default needs no bump: the pipeline compares each cached
-/// cell's resolved config with today's and recomputes on any difference.
+/// Version of the algorithms' numerical behaviour. Cached results are keyed by it and
+/// by the fully resolved run config: bump it in any change of the code that alters a
+/// single number of a run under an unchanged config (a reordered floating-point sum, a
+/// different random draw, another update rule), and only then. A changed default, or
+/// a new config field, changes the resolved config and so the keys by itself.
 pub const ALGORITHM_VERSION: u32 = 1;

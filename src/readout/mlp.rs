@@ -25,6 +25,20 @@ pub enum OutputUnit {
     Linear,
 }
 
+/// The float type of the MLP's forward and backward passes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Precision {
+    /// f32 activations and products in the blocked kernel of `kernel.rs`; gradient
+    /// sums across blocks, weights and Rprop state in f64. About 4× faster than f64
+    /// on AVX-512; the same bits on every vector unit.
+    #[default]
+    F32,
+    /// The reference path: f64 throughout, one GEMM per layer per pass over the
+    /// whole batch. Bit-identical to the results of `ALGORITHM_VERSION` 1.
+    F64,
+}
+
 /// MLP hyper-parameters; defaults are the thesis' (2 × 20 logistic) and CLSquare's
 /// (300 Rprop epochs per Q iteration, weights U[−0.5, 0.5]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -47,6 +61,9 @@ pub struct MlpParams {
     pub reinit_each_iteration: bool,
     /// Rprop constants.
     pub rprop: RpropParams,
+    /// Float type of the passes. Default f32 (see `paper/setup.md` for the check that
+    /// it changes no conclusion).
+    pub precision: Precision,
 }
 
 impl Default for MlpParams {
@@ -60,6 +77,7 @@ impl Default for MlpParams {
             init_range: 0.5,
             reinit_each_iteration: false,
             rprop: RpropParams::default(),
+            precision: Precision::F32,
         }
     }
 }
@@ -169,6 +187,26 @@ impl Mlp {
     /// Input width.
     pub fn inputs(&self) -> usize {
         self.sizes[0]
+    }
+
+    /// Layer sizes, inputs first.
+    pub fn sizes(&self) -> &[usize] {
+        &self.sizes
+    }
+
+    /// Hidden unit non-linearity.
+    pub fn activation(&self) -> Activation {
+        self.activation
+    }
+
+    /// Output unit.
+    pub fn output(&self) -> OutputUnit {
+        self.output
+    }
+
+    /// Per layer: where W and b start in [`Mlp::weights`].
+    pub(crate) fn offsets(&self) -> &[(usize, usize)] {
+        &self.offsets
     }
 
     fn layers(&self) -> usize {

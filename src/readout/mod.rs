@@ -4,11 +4,18 @@
 //! - [`Ridge`]: one linear model per action, closed form (§4.4.1);
 //! - [`MlpQ`]: an MLP over features ⊕ action, trained with Rprop (§4.4.2).
 
+mod kernel;
 mod mlp;
 mod ridge;
 mod rprop;
 
-pub use mlp::{FitReport, Mlp, MlpParams, OutputUnit, Workspace, train};
+/// Rprop training in the f32 kernel (`precision = "f32"`).
+pub use kernel::train as train_f32;
+pub use kernel::{Net32, Packed};
+pub use mlp::{FitReport, Mlp, MlpParams, OutputUnit, Precision, Workspace, train};
+
+/// Patterns per block of the f32 kernel in training.
+pub const F32_CHUNK: usize = kernel::CHUNK;
 pub use ridge::{Ridge, RidgeParams};
 pub use rprop::{Rprop, RpropParams, RpropVariant};
 
@@ -101,6 +108,13 @@ pub struct MlpQ {
     grad: Vec<f64>,
     infer_inputs: Vec<f64>,
     infer_ws: Workspace,
+    /// The f32 path: the training set packed once per fit, the f32 network used for
+    /// training, and one for inference (loaded after every fit).
+    train_set: Packed,
+    train_net: Net32,
+    infer_set: Packed,
+    infer_net: Net32,
+    infer_out: Vec<f64>,
 }
 
 impl MlpQ {
@@ -115,6 +129,8 @@ impl MlpQ {
             .iter()
             .fold(0.0f64, |m, a| m.max(a.abs()))
             .max(f64::MIN_POSITIVE);
+        let mut infer_net = Net32::default();
+        infer_net.load(&mlp);
         MlpQ {
             rprop: Rprop::new(params.rprop.clone(), mlp.num_weights()),
             action_inputs: actions.iter().map(|a| a / max_force).collect(),
@@ -129,6 +145,11 @@ impl MlpQ {
             grad: Vec::new(),
             infer_inputs: Vec::new(),
             infer_ws: Workspace::default(),
+            train_set: Packed::default(),
+            train_net: Net32::default(),
+            infer_set: Packed::default(),
+            infer_net,
+            infer_out: Vec::new(),
         }
     }
 
@@ -167,7 +188,17 @@ impl MlpQ {
                 self.infer_inputs.push(a);
             }
         }
-        out[..batch * na].copy_from_slice(self.mlp.forward(&self.infer_inputs, &mut self.infer_ws));
+        match self.params.precision {
+            Precision::F64 => {
+                out[..batch * na].copy_from_slice(self.mlp.forward(&self.infer_inputs, &mut self.infer_ws));
+            }
+            Precision::F32 => {
+                self.infer_set.pack(&self.infer_inputs, f + 1, None, kernel::CHUNK);
+                self.infer_out.resize(batch * na, 0.0);
+                self.infer_net.forward(&self.infer_set, &mut self.infer_out);
+                out[..batch * na].copy_from_slice(&self.infer_out);
+            }
+        }
         for q in &mut out[..batch * na] {
             *q = self.output_to_q(*q);
         }
@@ -177,24 +208,50 @@ impl MlpQ {
         let f = self.features;
         self.train_inputs.clear();
         self.train_targets.clear();
-        for (&(r, a), &t) in patterns.iter().zip(targets) {
-            self.train_inputs.extend_from_slice(&rows[r * f..(r + 1) * f]);
-            self.train_inputs.push(self.action_inputs[a]);
-            self.train_targets.push(self.q_to_output(t));
+        let mut scaled = std::mem::take(&mut self.train_targets);
+        scaled.extend(targets.iter().map(|&t| self.q_to_output(t)));
+        self.train_targets = scaled;
+        if self.params.precision == Precision::F64 {
+            for &(r, a) in patterns {
+                self.train_inputs.extend_from_slice(&rows[r * f..(r + 1) * f]);
+                self.train_inputs.push(self.action_inputs[a]);
+            }
         }
         if self.params.reinit_each_iteration {
             self.mlp.init(&mut self.rng, self.params.init_range);
         }
         self.rprop.reset();
-        train(
-            &mut self.mlp,
-            &mut self.rprop,
-            &self.train_inputs,
-            &self.train_targets,
-            self.params.epochs,
-            &mut self.train_ws,
-            &mut self.grad,
-        )
+        match self.params.precision {
+            Precision::F64 => train(
+                &mut self.mlp,
+                &mut self.rprop,
+                &self.train_inputs,
+                &self.train_targets,
+                self.params.epochs,
+                &mut self.train_ws,
+                &mut self.grad,
+            ),
+            Precision::F32 => {
+                self.train_set.pack_patterns(
+                    rows,
+                    f,
+                    patterns,
+                    &self.action_inputs,
+                    &self.train_targets,
+                    kernel::CHUNK,
+                );
+                let report = kernel::train(
+                    &mut self.mlp,
+                    &mut self.rprop,
+                    &self.train_set,
+                    self.params.epochs,
+                    &mut self.train_net,
+                    &mut self.grad,
+                );
+                self.infer_net.load(&self.mlp);
+                report
+            }
+        }
     }
 }
 

@@ -1,7 +1,8 @@
 //! `cargo xtask bench`: the performance figures in one place. It runs the micro
 //! benchmarks (`cargo bench --bench core`: FMA peak, Rprop epochs, plant, reservoir,
 //! ridge), then times whole runs: one ESFQ and one delay-line NFQ cell (cart-pole,
-//! delay 10, 120 episodes) with the share of wall time spent outside the Q iteration,
+//! delay 10, 120 episodes, both float types) with the share of wall time spent
+//! outside the readout's fit (the Rprop epochs),
 //! and a sweep of 8 cells with `--jobs 1` and `--jobs 2`. It prints numbers, not
 //! verdicts.
 
@@ -59,27 +60,29 @@ pub fn run(repo: &Path) -> Result<()> {
         bail!("cargo bench failed");
     }
 
-    println!("\n== whole runs: cart-pole, delay 10, 120 episodes, one thread ==");
+    println!("\n== whole runs: cart-pole, delay 10, MLP readout, 120 episodes, one thread ==");
     println!(
-        "{:<16} {:>9} {:>12} {:>14} {:>12}",
-        "learner", "wall [s]", "Q iter [s]", "outside Q [%]", "final batch"
+        "{:<16} {:>9} {:>9} {:>10} {:>16} {:>12}",
+        "learner", "precision", "wall [s]", "fit [s]", "outside fit [%]", "final batch"
     );
     for (name, memory) in [
         ("esfq", "kind = \"reservoir\"\nsize = 20"),
         ("nfq-delay-line", "kind = \"delay_line\""),
     ] {
-        let config = run_config(&format!(
-            "delay = 10\nepisodes = 120\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\nkind = \"mlp\"\n"
-        ))?;
-        let start = Instant::now();
-        let record = Learner::run(&config, &mut ())?;
-        let wall = start.elapsed().as_secs_f64();
-        let q: f64 = record.episodes.iter().map(|e| e.timing.q_iteration_s).sum();
-        let batch = record.episodes.last().map_or(0, |e| e.batch_size);
-        println!(
-            "{name:<16} {wall:>9.1} {q:>12.1} {:>14.1} {batch:>12}",
-            100.0 * (1.0 - q / wall)
-        );
+        for precision in ["f32", "f64"] {
+            let config = run_config(&format!(
+                "delay = 10\nepisodes = 120\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\nkind = \"mlp\"\nprecision = \"{precision}\"\n"
+            ))?;
+            let start = Instant::now();
+            let record = Learner::run(&config, &mut ())?;
+            let wall = start.elapsed().as_secs_f64();
+            let fit: f64 = record.episodes.iter().map(|e| e.timing.fit_s).sum();
+            let batch = record.episodes.last().map_or(0, |e| e.batch_size);
+            println!(
+                "{name:<16} {precision:>9} {wall:>9.1} {fit:>10.1} {:>16.1} {batch:>12}",
+                100.0 * (1.0 - fit / wall)
+            );
+        }
     }
 
     println!("\n== sweep of 8 cells ==");

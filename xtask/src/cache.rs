@@ -217,11 +217,9 @@ impl Cache {
             return Lookup::Corrupt("checksum mismatch".into());
         }
         if file.config != cell.config {
-            // The declared config hashes to the same key, but a library default moved:
-            // someone forgot to bump esfq::ALGORITHM_VERSION. Never serve such a cell.
-            return Lookup::Corrupt(
-                "stored run config differs from today's resolution of the declared one (a default changed?)".into(),
-            );
+            // The key hashes the resolved config, so this takes a hash collision or a
+            // hand-edited file; never serve such a cell.
+            return Lookup::Corrupt("stored run config differs from the cell's".into());
         }
         Lookup::Hit(Box::new(file))
     }

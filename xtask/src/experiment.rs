@@ -208,7 +208,7 @@ struct Profile {
     line: usize,
 }
 
-/// Who a cell is: hashed into its seed and, with its declared config, its cache key.
+/// Who a cell is: hashed into its seed and, with its resolved config, its cache key.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, Hash)]
 pub struct Identity {
     /// Experiment name.
@@ -257,14 +257,16 @@ impl Identity {
     }
 }
 
-/// The cache key: BLAKE3 over the algorithm version, the identity and the declared
-/// config (keys sorted), as 32 hex digits. Defaults are not part of it: a change of
-/// a default must bump `esfq::ALGORITHM_VERSION`.
-pub fn cache_key(identity: &Identity, declared: &Table) -> String {
+/// The cache key: BLAKE3 over the algorithm version, the identity and the run config
+/// as the library resolves it (every field, defaults included), as 32 hex digits. A
+/// changed default therefore changes the key of exactly the cells it reaches; only a
+/// change of the code's numbers under an unchanged config needs a bump of
+/// `esfq::ALGORITHM_VERSION`.
+pub fn cache_key(identity: &Identity, config: &RunConfig) -> String {
     let canonical = serde_json::json!({
         "algorithm_version": esfq::ALGORITHM_VERSION,
         "identity": identity,
-        "declared": declared,
+        "config": config,
     });
     let text = serde_json::to_string(&canonical).expect("json");
     blake3::hash(text.as_bytes()).to_hex()[..32].to_string()
@@ -499,7 +501,7 @@ impl Experiment {
                             p.line
                         )
                     })?;
-                    let key = cache_key(&identity, &declared);
+                    let key = cache_key(&identity, &config);
                     cells.push(Cell { identity, key, config });
                 }
             }
@@ -603,9 +605,9 @@ memory = { size = 4 }
     fn cache_keys_are_stable_and_change_with_any_parameter() {
         let e = Experiment::load(&write_in("keys", "good", GOOD)).unwrap();
         let full = e.cells("full").unwrap();
-        // Golden value: this key must not change unless the identity, the declared
-        // config or esfq::ALGORITHM_VERSION does.
-        assert_eq!(full[0].key, "e01f57c1fc2325522e497d41c26b9690");
+        // Golden value: this key must not change unless the identity, the resolved
+        // run config or esfq::ALGORITHM_VERSION does.
+        assert_eq!(full[0].key, "93dbed7c21b872de8317628cb8347948");
         let again = Experiment::load(&write_in("keys-again", "good", GOOD))
             .unwrap()
             .cells("full")

@@ -60,7 +60,7 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
     writeln!(out, "target: {}", target.name)?;
     writeln!(out, "profile: {profile}")?;
     match target.name {
-        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" => {
+        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision" => {
             let df = read_table(dir, "max_goal_reach")?;
             rows(
                 &mut out,

@@ -129,6 +129,12 @@ pub const TARGETS: &[Target] = &[
         experiments: &["input-scaling"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
     },
+    Target {
+        name: "precision",
+        description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
+        experiments: &["precision"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+    },
 ];
 
 /// The target names, for error messages.

@@ -230,7 +230,8 @@ fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
     run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
     let file = cell_files(&dir).into_iter().next().unwrap();
     let text = std::fs::read_to_string(&file).unwrap();
-    // As if a library default had been different when the cell was computed.
+    // A cell file whose stored config is not the one its key stands for (edited by
+    // hand, or a key collision) must never be served.
     let stale = text.replacen("\"gamma\":0.98", "\"gamma\":0.97", 1);
     assert_ne!(stale, text);
     std::fs::write(&file, stale).unwrap();

@@ -60,4 +60,5 @@ snapshot_tests! {
     ridge_pendulum => "ridge-pendulum",
     large_reservoir => "large-reservoir",
     input_scaling => "input-scaling",
+    precision => "precision",
 }

@@ -145,6 +145,26 @@ impl Figure for Curves {
     }
 }
 
+/// Learning curves side by side, one panel per delay (the precision check).
+pub(super) struct CurvePanels {
+    pub(super) title: String,
+    pub(super) panels: Vec<Curves>,
+}
+
+impl Figure for CurvePanels {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let root = root.titled(&self.title, ("sans-serif", 20))?;
+        let areas = root.split_evenly((1, self.panels.len().max(1)));
+        for (area, panel) in areas.iter().zip(&self.panels) {
+            panel.draw(area)?;
+        }
+        Ok(())
+    }
+}
+
 /// Episodes to 80 % per seed; seeds that never get there are drawn on a "never" row.
 pub(super) struct ToEighty {
     pub(super) title: String,

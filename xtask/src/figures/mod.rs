@@ -7,7 +7,7 @@ mod charts;
 mod matrices;
 mod runs;
 
-use charts::{ByDelay, BySize, Curves, CurvesWithBatch, ToEighty};
+use charts::{ByDelay, BySize, CurvePanels, Curves, CurvesWithBatch, ToEighty};
 use matrices::Matrices;
 use runs::{Hill, MountainCarRun, Pendulum, best_trace};
 
@@ -303,6 +303,7 @@ pub fn has_figure(name: &str) -> bool {
             | "ridge-pendulum"
             | "large-reservoir"
             | "input-scaling"
+            | "precision"
     )
 }
 
@@ -360,6 +361,22 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 "max over episodes of goal reach [%]",
             )?;
             (render(&f, &stem)?, vec!["max_goal_reach"])
+        }
+        "precision" => {
+            let df = read_table(table_dir, "learning_curves")?;
+            let mut delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+            delays.sort_unstable();
+            delays.dedup();
+            let seeds = seeds_label(&df)?;
+            let panels = delays
+                .iter()
+                .map(|&d| curves(&df, Some(d), format!("d = {d}")))
+                .collect::<Result<Vec<_>>>()?;
+            let f = CurvePanels {
+                title: title("learning curves, f32 kernel vs f64 reference, mean ± std", &seeds),
+                panels,
+            };
+            (render(&f, &stem)?, vec!["learning_curves"])
         }
         "fig5.1" | "fig5.2" => {
             let trace = best_trace(table_dir)?;
