@@ -233,39 +233,45 @@ fn mountain_car_step(bencher: divan::Bencher) {
     bencher.bench_local(|| p.step(black_box(&mut s), black_box(4.0)));
 }
 
-#[divan::bench(args = [20, 200, 1000])]
-fn reservoir_step(bencher: divan::Bencher, n: usize) {
+/// Reservoir features of one 200-step trajectory (cart-pole inputs: 4 state
+/// variables), as a learner computes them once per episode.
+#[divan::bench(args = [20, 200, 1000], sample_count = 20)]
+fn reservoir_trajectory_200_steps(bencher: divan::Bencher, n: usize) {
     let params = ReservoirParams {
         size: n,
         ..Default::default()
     };
     let r = Reservoir::generate(&params, 4, 0).unwrap();
-    let mut x = vec![0.0; n];
-    let mut scratch = vec![0.0; n];
-    let u = [0.1, -0.2, 0.3, 0.0];
-    bencher.bench_local(|| r.step_batch(black_box(&mut x), black_box(&u), &mut scratch));
+    let inputs: Vec<f64> = (0..200 * 4).map(|i| ((i % 37) as f64 / 37.0 - 0.5) * 0.4).collect();
+    bencher.bench_local(|| r.run(black_box(&inputs)));
 }
 
-#[divan::bench(args = [20, 200], sample_count = 10)]
-fn ridge_fit_20000_patterns(bencher: divan::Bencher, n: usize) {
+/// Ridge fit over 40 000 patterns (the largest batch of the full protocol), two
+/// actions, N features.
+#[divan::bench(args = [20, 200, 1000], sample_count = 3, sample_size = 1)]
+fn ridge_fit_40000_patterns(bencher: divan::Bencher, n: usize) {
     let mut rng = esfq::rng::stream(1, esfq::rng::Stream::TestSet);
-    let rows: Vec<f64> = (0..20_000 * n).map(|_| rng.random::<f64>()).collect();
-    let patterns: Vec<(usize, usize)> = (0..20_000).map(|i| (i, i % 2)).collect();
-    let targets: Vec<f64> = (0..20_000).map(|_| rng.random::<f64>()).collect();
+    let rows: Vec<f64> = (0..40_000 * n).map(|_| rng.random::<f64>()).collect();
+    let patterns: Vec<(usize, usize)> = (0..40_000).map(|i| (i, i % 2)).collect();
+    let targets: Vec<f64> = (0..40_000).map(|_| rng.random::<f64>()).collect();
     let mut ridge = Ridge::new(RidgeParams::default(), n, 2);
     bencher.bench_local(|| ridge.fit(black_box(&rows), &patterns, &targets).unwrap());
 }
 
-#[divan::bench(sample_count = 10)]
-fn rprop_epoch_20000x41(bencher: divan::Bencher) {
-    let (rows, inputs) = (20_000, 41);
+/// One Rprop epoch at 40 000 × 41 in the f32 kernel (the default), for divan's table.
+#[divan::bench(sample_count = 20)]
+fn rprop_epoch_40000x41_f32(bencher: divan::Bencher) {
+    let (rows, inputs) = (40_000, 41);
     let (mut mlp, x, t) = problem(rows, inputs);
     let mut rprop = Rprop::new(RpropParams::default(), mlp.num_weights());
-    let (mut ws, mut grad) = (Workspace::default(), vec![0.0; mlp.num_weights()]);
+    let mut set = Packed::default();
+    set.pack(&x, inputs, Some(&t), F32_CHUNK);
+    let (mut net, mut grad) = (Net32::default(), vec![0.0; mlp.num_weights()]);
     bencher
         .counter(ItemsCount::new(epoch_flops(rows, &[inputs, 20, 20, 1])))
         .bench_local(|| {
-            mlp.gradient(black_box(&x), &t, &mut ws, &mut grad);
+            net.load(&mlp);
+            net.gradient(&mlp, black_box(&set), &mut grad);
             rprop.step(mlp.weights_mut(), &grad);
         });
 }

@@ -471,7 +471,9 @@ fn block<S: Simd, const TJ: usize, const NV: usize, const TI: usize, const TK: u
         if l + 1 < layers {
             activate(hidden, out);
         } else if net.output == OutputUnit::Logistic {
-            out.iter_mut().for_each(|v| *v = logistic(*v));
+            for v in out.iter_mut() {
+                *v = logistic(*v);
+            }
         }
     }
     let Some(back) = back else {
@@ -507,19 +509,24 @@ fn block<S: Simd, const TJ: usize, const NV: usize, const TI: usize, const TK: u
             let prev = &mut lower[l - 1][..n_in * cols];
             dense::<S, TJ, NV>(&net.wt[l], n_in, n_out, &upper[0], cols, prev);
             let a = &net.acts[l - 1][..n_in * cols];
+            // `for` loops, not `for_each`: the adapter's `fold` may stay out of line
+            // and be compiled without the block's vector features (seen in a profile).
             match hidden {
-                Activation::Logistic => prev
-                    .iter_mut()
-                    .zip(a)
-                    .for_each(|(d, &a)| *d = flush(*d * (a * (1.0 - a)))),
-                Activation::Tanh => prev
-                    .iter_mut()
-                    .zip(a)
-                    .for_each(|(d, &a)| *d = flush(*d * (1.0 - a * a))),
-                Activation::Relu => prev
-                    .iter_mut()
-                    .zip(a)
-                    .for_each(|(d, &a)| *d = flush(*d * (a > 0.0) as u8 as f32)),
+                Activation::Logistic => {
+                    for (d, &a) in prev.iter_mut().zip(a) {
+                        *d = flush(*d * (a * (1.0 - a)));
+                    }
+                }
+                Activation::Tanh => {
+                    for (d, &a) in prev.iter_mut().zip(a) {
+                        *d = flush(*d * (1.0 - a * a));
+                    }
+                }
+                Activation::Relu => {
+                    for (d, &a) in prev.iter_mut().zip(a) {
+                        *d = flush(*d * (a > 0.0) as u8 as f32);
+                    }
+                }
             }
         }
     }
@@ -677,10 +684,22 @@ fn flush(d: f32) -> f32 {
 #[inline(always)]
 fn activate(f: Activation, v: &mut [f32]) {
     match f {
-        Activation::Logistic => v.iter_mut().for_each(|z| *z = logistic(*z)),
+        Activation::Logistic => {
+            for z in v.iter_mut() {
+                *z = logistic(*z);
+            }
+        }
         // tanh z = 2σ(2z) − 1
-        Activation::Tanh => v.iter_mut().for_each(|z| *z = 2.0 * logistic(2.0 * *z) - 1.0),
-        Activation::Relu => v.iter_mut().for_each(|z| *z = z.max(0.0)),
+        Activation::Tanh => {
+            for z in v.iter_mut() {
+                *z = 2.0 * logistic(2.0 * *z) - 1.0;
+            }
+        }
+        Activation::Relu => {
+            for z in v.iter_mut() {
+                *z = z.max(0.0);
+            }
+        }
     }
 }
 

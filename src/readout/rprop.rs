@@ -109,32 +109,41 @@ impl Rprop {
         self.prev_step.fill(0.0);
     }
 
-    /// One update of `weights` from the full-batch gradient `grad`.
+    /// One update of `weights` from the full-batch gradient `grad`. Written with
+    /// selects instead of branches so that it vectorises; every value is the one the
+    /// three-case rule gives (same bits as the branching form it replaced).
     pub fn step(&mut self, weights: &mut [f64], grad: &[f64]) {
         let p = &self.params;
         let plus = p.variant == RpropVariant::RpropPlus;
-        for i in 0..weights.len() {
+        let n = weights.len();
+        let (grad, delta, prev_grad, prev_step) = (
+            &grad[..n],
+            &mut self.delta[..n],
+            &mut self.prev_grad[..n],
+            &mut self.prev_step[..n],
+        );
+        for i in 0..n {
             let g = grad[i];
-            let s = self.prev_grad[i] * g;
-            if s > 0.0 {
-                self.delta[i] = (self.delta[i] * p.eta_plus).min(p.delta_max);
-                let dw = -g.signum() * self.delta[i];
-                weights[i] += dw;
-                self.prev_step[i] = dw;
-                self.prev_grad[i] = g;
-            } else if s < 0.0 {
-                self.delta[i] = (self.delta[i] * p.eta_minus).max(p.delta_min);
-                if plus {
-                    weights[i] -= self.prev_step[i];
-                }
-                self.prev_step[i] = 0.0;
-                self.prev_grad[i] = 0.0;
+            let s = prev_grad[i] * g;
+            let (grow, flip) = (s > 0.0, s < 0.0);
+            let d = delta[i];
+            let d = if grow {
+                (d * p.eta_plus).min(p.delta_max)
+            } else if flip {
+                (d * p.eta_minus).max(p.delta_min)
             } else {
-                let dw = if g == 0.0 { 0.0 } else { -g.signum() * self.delta[i] };
-                weights[i] += dw;
-                self.prev_step[i] = dw;
-                self.prev_grad[i] = g;
-            }
+                d
+            };
+            delta[i] = d;
+            // Same sign or no history: step against the gradient (none for g = 0).
+            let dw = if g == 0.0 { 0.0 } else { -g.signum() * d };
+            weights[i] = if flip {
+                if plus { weights[i] - prev_step[i] } else { weights[i] }
+            } else {
+                weights[i] + dw
+            };
+            prev_step[i] = if flip { 0.0 } else { dw };
+            prev_grad[i] = if flip { 0.0 } else { g };
         }
     }
 }
@@ -172,6 +181,70 @@ mod tests {
         assert!((w[0] + 0.22).abs() < 1e-15);
         r.step(&mut w, &[-1.0]); // undo the 0.12 step
         assert!((w[0] + 0.1).abs() < 1e-15);
+    }
+
+    /// The three-case rule as first written, with branches: the reference for the
+    /// select form of `Rprop::step`.
+    fn branching_step(r: &mut Rprop, weights: &mut [f64], grad: &[f64]) {
+        let p = r.params.clone();
+        let plus = p.variant == RpropVariant::RpropPlus;
+        for i in 0..weights.len() {
+            let g = grad[i];
+            let s = r.prev_grad[i] * g;
+            if s > 0.0 {
+                r.delta[i] = (r.delta[i] * p.eta_plus).min(p.delta_max);
+                let dw = -g.signum() * r.delta[i];
+                weights[i] += dw;
+                r.prev_step[i] = dw;
+                r.prev_grad[i] = g;
+            } else if s < 0.0 {
+                r.delta[i] = (r.delta[i] * p.eta_minus).max(p.delta_min);
+                if plus {
+                    weights[i] -= r.prev_step[i];
+                }
+                r.prev_step[i] = 0.0;
+                r.prev_grad[i] = 0.0;
+            } else {
+                let dw = if g == 0.0 { 0.0 } else { -g.signum() * r.delta[i] };
+                weights[i] += dw;
+                r.prev_step[i] = dw;
+                r.prev_grad[i] = g;
+            }
+        }
+    }
+
+    #[test]
+    fn select_form_gives_the_bits_of_the_branching_rule() {
+        use rand::Rng;
+        let mut rng = crate::rng::stream(3, crate::rng::Stream::TestSet);
+        for variant in [RpropVariant::IRpropMinus, RpropVariant::RpropPlus] {
+            let params = RpropParams {
+                variant,
+                delta_max: 0.7,
+                ..Default::default()
+            };
+            let n = 64;
+            let (mut a, mut b) = (Rprop::new(params.clone(), n), Rprop::new(params, n));
+            let mut wa: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let mut wb = wa.clone();
+            for _ in 0..500 {
+                // Signs that persist, flip and vanish, as in training.
+                let g: Vec<f64> = (0..n)
+                    .map(|i| match rng.random_range(0..10) {
+                        0 => 0.0,
+                        1..=3 => -wa[i],
+                        _ => wa[i] * rng.random_range(0.1..2.0),
+                    })
+                    .collect();
+                a.step(&mut wa, &g);
+                branching_step(&mut b, &mut wb, &g);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&wa), bits(&wb), "{variant:?} weights");
+                assert_eq!(bits(&a.delta), bits(&b.delta), "{variant:?} steps");
+                assert_eq!(bits(&a.prev_step), bits(&b.prev_step));
+                assert_eq!(bits(&a.prev_grad), bits(&b.prev_grad));
+            }
+        }
     }
 
     #[test]

@@ -288,7 +288,7 @@ pub fn write_tables(
     let mut written = Vec::new();
     let needs_cells = tables
         .iter()
-        .any(|t| !matches!(t, Table::Matrices | Table::SearchSpace));
+        .any(|t| !matches!(t, Table::Matrices | Table::SearchSpace | Table::Evaluations));
     let (episodes, seeds) = if needs_cells {
         let e = episodes_frame(cells)?;
         let s = per_seed(&e)?;
@@ -323,6 +323,8 @@ pub fn write_tables(
                     .collect();
                 written.extend(write(dir, "search_space", &mut search_space(&params)?)?)
             }
+            // Written by the search driver (`crate::hpo::write`) before aggregation.
+            Table::Evaluations => {}
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
                 let (mut long, mut summary) = matrices(&decls)?;

@@ -1,8 +1,9 @@
 //! `cargo xtask bench`: the performance figures in one place. It runs the micro
 //! benchmarks (`cargo bench --bench core`: FMA peak, Rprop epochs, plant, reservoir,
-//! ridge), then times whole runs: one ESFQ and one delay-line NFQ cell (cart-pole,
-//! delay 10, 120 episodes, both float types) with the share of wall time spent
-//! outside the readout's fit (the Rprop epochs),
+//! ridge), then times whole runs, each in a child process so that its peak memory
+//! is its own: ESFQ and delay-line NFQ (cart-pole, delay 10, 120 episodes, both
+//! float types) and the full protocol's largest batch (NFQ, delay 1, 200 episodes),
+//! with the share of wall time spent outside the readout's fit (the Rprop epochs),
 //! and a sweep of 8 cells with `--jobs 1` and `--jobs 2`. It prints numbers, not
 //! verdicts.
 
@@ -21,7 +22,7 @@ use crate::experiment::Experiment;
 /// or cache of the repository is touched.
 const SWEEP: &str = r#"description = "bench sweep"
 [base]
-episodes = 25
+episodes = 80
 [base.plant]
 kind = "cartpole"
 [[learner]]
@@ -47,6 +48,33 @@ fn run_config(text: &str) -> Result<esfq::config::RunConfig> {
     Ok(esfq::config::RunConfig::from_toml(text)?)
 }
 
+/// `bench-run`: one run of `config`, reported as a JSON line on stdout.
+pub fn run_one(config: &Path) -> Result<()> {
+    let text = std::fs::read_to_string(config).with_context(|| format!("reading {}", config.display()))?;
+    let config = run_config(&text)?;
+    let start = Instant::now();
+    let record = Learner::run(&config, &mut ())?;
+    let wall = start.elapsed().as_secs_f64();
+    let fit: f64 = record.episodes.iter().map(|e| e.timing.fit_s).sum();
+    let batch = record.episodes.last().map_or(0, |e| e.batch_size);
+    let json = serde_json::json!({
+        "wall_s": wall,
+        "fit_s": fit,
+        "final_batch": batch,
+        "peak_mib": peak_rss_mib(),
+    });
+    println!("{json}");
+    Ok(())
+}
+
+/// This process's peak resident memory (VmHWM) in MiB, on Linux.
+fn peak_rss_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
 /// Run everything and print the tables.
 pub fn run(repo: &Path) -> Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -60,30 +88,47 @@ pub fn run(repo: &Path) -> Result<()> {
         bail!("cargo bench failed");
     }
 
-    println!("\n== whole runs: cart-pole, delay 10, MLP readout, 120 episodes, one thread ==");
+    println!("\n== whole runs: cart-pole, MLP readout, one thread, each in its own process ==");
     println!(
-        "{:<16} {:>9} {:>9} {:>10} {:>16} {:>12}",
-        "learner", "precision", "wall [s]", "fit [s]", "outside fit [%]", "final batch"
+        "{:<16} {:>5} {:>8} {:>9} {:>9} {:>9} {:>13} {:>11} {:>9}",
+        "learner", "delay", "episodes", "precision", "wall [s]", "fit [s]", "outside [%]", "final batch", "peak MiB"
     );
-    for (name, memory) in [
-        ("esfq", "kind = \"reservoir\"\nsize = 20"),
-        ("nfq-delay-line", "kind = \"delay_line\""),
-    ] {
-        for precision in ["f32", "f64"] {
-            let config = run_config(&format!(
-                "delay = 10\nepisodes = 120\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\nkind = \"mlp\"\nprecision = \"{precision}\"\n"
-            ))?;
-            let start = Instant::now();
-            let record = Learner::run(&config, &mut ())?;
-            let wall = start.elapsed().as_secs_f64();
-            let fit: f64 = record.episodes.iter().map(|e| e.timing.fit_s).sum();
-            let batch = record.episodes.last().map_or(0, |e| e.batch_size);
-            println!(
-                "{name:<16} {precision:>9} {wall:>9.1} {fit:>10.1} {:>16.1} {batch:>12}",
-                100.0 * (1.0 - fit / wall)
-            );
+    let tmp = std::env::temp_dir().join(format!("esfq-bench-runs-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp)?;
+    let exe = std::env::current_exe().context("locating the xtask binary")?;
+    let runs = [
+        ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, "f32"),
+        ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, "f64"),
+        ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, "f32"),
+        ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, "f64"),
+        // The full protocol's largest batches: NFQ at delay 1 keeps the pole up longest.
+        ("nfq-delay-line", "kind = \"delay_line\"", 1, 200, "f32"),
+    ];
+    for (i, (name, memory, delay, episodes, precision)) in runs.into_iter().enumerate() {
+        let file = tmp.join(format!("run{i}.toml"));
+        std::fs::write(
+            &file,
+            format!(
+                "delay = {delay}\nepisodes = {episodes}\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\nkind = \"mlp\"\nprecision = \"{precision}\"\n"
+            ),
+        )?;
+        let out = Command::new(&exe).arg("bench-run").arg(&file).output()?;
+        if !out.status.success() {
+            bail!("bench-run failed: {}", String::from_utf8_lossy(&out.stderr));
         }
+        let m: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+        let f = |k: &str| m[k].as_f64().unwrap_or(f64::NAN);
+        println!(
+            "{name:<16} {delay:>5} {episodes:>8} {precision:>9} {:>9.1} {:>9.1} {:>13.1} {:>11} {:>9.1}",
+            f("wall_s"),
+            f("fit_s"),
+            100.0 * (1.0 - f("fit_s") / f("wall_s")),
+            f("final_batch"),
+            f("peak_mib")
+        );
     }
+    std::fs::remove_dir_all(&tmp).ok();
+    println!("(outside = share of wall time not spent in the readout's fit: simulation, reservoir, targets, tests)");
 
     println!("\n== sweep of 8 cells ==");
     let tmp = std::env::temp_dir().join(format!("esfq-bench-{}", std::process::id()));

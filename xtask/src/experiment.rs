@@ -41,6 +41,36 @@ struct FileDecl {
 #[serde(deny_unknown_fields)]
 struct SearchDecl {
     base: Table,
+    #[serde(default)]
+    profile: BTreeMap<String, Spanned<SearchProfile>>,
+}
+
+/// One profile of a search: where, how often and how hard to search.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SearchProfile {
+    /// Delays searched, each separately (the thesis tuned per delay).
+    pub delays: Vec<usize>,
+    /// Independent searches per delay and strategy.
+    #[serde(default = "one")]
+    pub searches: u64,
+    /// Strategies run side by side at the same budget.
+    #[serde(default = "both_strategies")]
+    pub strategies: Vec<crate::search::Strategy>,
+    /// Run-config keys for every evaluation (e.g. shorter runs in `quick`).
+    #[serde(default)]
+    pub set: Table,
+    /// Budget and knobs of the optimiser.
+    #[serde(default)]
+    pub settings: crate::search::Settings,
+}
+
+fn one() -> u64 {
+    1
+}
+
+fn both_strategies() -> Vec<crate::search::Strategy> {
+    vec![crate::search::Strategy::Smac, crate::search::Strategy::Random]
 }
 
 /// How a searched parameter varies (Table 5.1).
@@ -83,6 +113,8 @@ pub struct ParameterDecl {
     pub optimized: Option<bool>,
     /// Readout kind it applies to (e.g. `ridge`), if not every one.
     pub when: Option<String>,
+    /// The value a parameter that is not optimised is held at.
+    pub value: Option<Value>,
     /// What it does.
     pub description: String,
 }
@@ -181,11 +213,15 @@ pub enum Body {
     Learning(Learning),
     /// Reservoir matrices drawn directly (no learning).
     Matrices(Vec<MatrixDecl>),
-    /// A hyper-parameter search space (its objective's `[search.base]` is validated on
-    /// load; the search runner that uses it is not built yet).
+    /// A hyper-parameter search: the space, the objective's run config and the
+    /// profiles (run by `crate::hpo`).
     Search {
         /// The space, in declaration order.
         parameters: Vec<ParameterDecl>,
+        /// The objective's run config (`[search.base]`).
+        base: Table,
+        /// `[search.profile.<name>]`.
+        profiles: BTreeMap<String, SearchProfile>,
     },
 }
 
@@ -230,6 +266,18 @@ pub struct Cell {
     pub key: String,
     /// The resolved run config, with the derived seed.
     pub config: RunConfig,
+}
+
+impl Cell {
+    /// The cell of `identity` with the declared run config `declared` (its delay and
+    /// derived seed are set here), resolved and keyed.
+    pub fn build(identity: Identity, mut declared: Table) -> Result<Cell> {
+        declared.insert("delay".into(), Value::Integer(identity.delay as i64));
+        declared.insert("seed".into(), Value::Integer(identity.run_seed() as i64));
+        let config = RunConfig::from_toml(&toml::to_string(&declared)?)?;
+        let key = cache_key(&identity, &config);
+        Ok(Cell { identity, key, config })
+    }
 }
 
 impl Identity {
@@ -379,7 +427,44 @@ impl Experiment {
             out.push(p);
         }
         RunConfig::from_toml(&toml::to_string(&search.base)?).map_err(|e| anyhow!("{file}: [search.base]: {e}"))?;
-        Ok(Body::Search { parameters: out })
+        let mut profiles = BTreeMap::new();
+        for (name, p) in search.profile {
+            let line = line_of(text, p.span().start);
+            let p = p.into_inner();
+            if !PROFILES.contains(&name.as_str()) {
+                bail!(
+                    "{file}:{line}: [search.profile.{name}]: unknown profile (allowed: {})",
+                    PROFILES.join(", ")
+                );
+            }
+            let at = format!("{file}:{line}: [search.profile.{name}]");
+            if p.delays.is_empty() || p.strategies.is_empty() || p.searches == 0 {
+                bail!("{at}: `delays` and `strategies` need at least one entry, `searches` ≥ 1");
+            }
+            p.settings.validate(&at)?;
+            let mut table = search.base.clone();
+            merge(&mut table, &p.set);
+            RunConfig::from_toml(&toml::to_string(&table)?).map_err(|e| anyhow!("{at}: `set`: {e}"))?;
+            profiles.insert(name, p);
+        }
+        Ok(Body::Search {
+            parameters: out,
+            base: search.base,
+            profiles,
+        })
+    }
+
+    /// The objective's base config and the profile `profile` of a search experiment.
+    pub fn search_profile(&self, profile: &str) -> Result<(&Table, &SearchProfile)> {
+        match &self.body {
+            Body::Search { base, profiles, .. } => {
+                let p = profiles
+                    .get(profile)
+                    .ok_or_else(|| anyhow!("{}: no [search.profile.{profile}]", self.path.display()))?;
+                Ok((base, p))
+            }
+            _ => bail!("{}: not a search experiment", self.path.display()),
+        }
     }
 
     /// The search space, for a search experiment.
@@ -493,16 +578,13 @@ impl Experiment {
                     if let Some(o) = p.overrides.get(name) {
                         merge(&mut declared, o);
                     }
-                    declared.insert("delay".into(), Value::Integer(delay as i64));
-                    declared.insert("seed".into(), Value::Integer(identity.run_seed() as i64));
-                    let config = RunConfig::from_toml(&toml::to_string(&declared)?).map_err(|e| {
+                    let cell = Cell::build(identity, declared).map_err(|e| {
                         anyhow!(
                             "{file}:{line}: learner `{name}` in profile `{profile}` (line {}): {e}",
                             p.line
                         )
                     })?;
-                    let key = cache_key(&identity, &config);
-                    cells.push(Cell { identity, key, config });
+                    cells.push(cell);
                 }
             }
         }

@@ -12,7 +12,9 @@ mod bench;
 mod cache;
 mod experiment;
 mod figures;
+mod hpo;
 mod run;
+mod search;
 mod summary;
 mod targets;
 
@@ -76,6 +78,24 @@ enum Command {
     },
     /// Print the performance figures: micro benchmarks, whole runs, an 8-cell sweep.
     Bench,
+    /// Recompute cached cells from the config stored in each file and compare the
+    /// results bitwise (wall times aside): a check of reproducibility across
+    /// machines, commits or float types.
+    Verify {
+        /// Cell files (`results/cells/<key>.json`).
+        files: Vec<PathBuf>,
+        /// Run MLP readouts with this float type instead of the stored one (cells
+        /// from before the f32 kernel store no `precision` and read as f32).
+        #[arg(long, value_parser = ["f32", "f64"])]
+        precision: Option<String>,
+    },
+    /// One learning run in this process, for `bench`: prints its wall time, time in
+    /// the fit, final batch and the process's peak memory as one JSON line.
+    #[command(hide = true)]
+    BenchRun {
+        /// The run config (TOML).
+        config: PathBuf,
+    },
     /// Delete cached cells that no profile of any declared experiment names any more.
     Gc {
         /// Only list what would be deleted.
@@ -140,17 +160,13 @@ fn main() -> Result<()> {
         Command::RunCell { plan, index } => run_cell(&cli.results, &plan, index),
         Command::Gc { dry_run } => gc(&cli.experiments, &cli.results, dry_run),
         Command::Bench => bench::run(&repo()),
+        Command::BenchRun { config } => bench::run_one(&config),
+        Command::Verify { files, precision } => verify(&files, precision.as_deref()),
     }
 }
 
 /// The experiments of `target`, or why it cannot be made yet.
 fn experiments_of<'a>(target: &Target, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<&'a Experiment>> {
-    if target.tables.is_empty() {
-        bail!(
-            "{} needs the results of the hyper-parameter search, whose runner is not built yet",
-            target.name
-        );
-    }
     target
         .experiments
         .iter()
@@ -215,8 +231,19 @@ fn reproduce(
             }
         }
         let dir = results.join(target.name).join(profile);
-        let written = aggregate::write_tables(&dir, target.tables, &loaded, exps)
-            .with_context(|| format!("aggregating {}", target.name))?;
+        let mut written = Vec::new();
+        if target.tables.contains(&targets::Table::Evaluations) {
+            let Some(exp) = exps.iter().find(|e| e.search_profile(profile).is_ok()) else {
+                bail!("{}: no search experiment with a `{profile}` profile", target.name);
+            };
+            let searches = hpo::run(exp, profile, &cache, &provenance, jobs)?;
+            let best = dir.join("best_per_delay.toml");
+            written.extend(hpo::write(&dir, &best, profile, &searches)?);
+        }
+        written.extend(
+            aggregate::write_tables(&dir, target.tables, &loaded, exps)
+                .with_context(|| format!("aggregating {}", target.name))?,
+        );
         eprintln!(
             "{} ({profile}): {} cells → {} tables in {}",
             target.name,
@@ -246,13 +273,26 @@ fn list(exp_dir: &Path) -> Result<()> {
         "target", "quick", "default", "full"
     );
     for t in targets::TARGETS {
-        let counts: Vec<String> = match experiments_of(t, &all) {
-            Ok(exps) => PROFILES
-                .iter()
-                .map(|p| cells_of(&exps, p).map(|c| c.len().to_string()))
-                .collect::<Result<_>>()?,
-            Err(_) => vec!["-".into(); 3],
-        };
+        let exps = experiments_of(t, &all)?;
+        let counts: Vec<String> = PROFILES
+            .iter()
+            .map(|p| {
+                if t.tables.contains(&targets::Table::Evaluations) {
+                    // A search: the configurations it proposes (its cells depend on
+                    // the race, 1 to max_seeds per configuration).
+                    let n: usize = exps
+                        .iter()
+                        .filter_map(|e| e.search_profile(p).ok())
+                        .map(|(_, s)| {
+                            s.delays.len() * s.strategies.len() * s.searches as usize * s.settings.evaluations
+                        })
+                        .sum();
+                    Ok(format!("{n}*"))
+                } else {
+                    cells_of(&exps, p).map(|c| c.len().to_string())
+                }
+            })
+            .collect::<Result<_>>()?;
         // PROFILES is quick, default, full.
         println!(
             "{:<16} {:>7} {:>7} {:>7}  {}",
@@ -260,7 +300,9 @@ fn list(exp_dir: &Path) -> Result<()> {
         );
     }
     println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
-    println!("\n(cells: learning runs; '-': needs the hyper-parameter search, not built yet)\n\nexperiments:");
+    println!(
+        "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds)\n\nexperiments:"
+    );
     for e in all.values() {
         println!("  {:<20} {}", e.name, e.description);
     }
@@ -300,9 +342,14 @@ fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<P
 fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
     let all = experiment::load_all(exp_dir)?;
     let mut live = BTreeSet::new();
+    let cache = Cache::new(results);
     for e in all.values() {
         for p in PROFILES {
             live.extend(e.cells(p)?.into_iter().map(|c| c.key));
+            if e.search_profile(p).is_ok() {
+                // A search's cells are known only by replaying it from the cache.
+                live.extend(hpo::cached_keys(e, p, &cache)?);
+            }
         }
     }
     let dir = results.join("cells");
@@ -331,6 +378,44 @@ fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
         "{removed} cells {} (no declared experiment names them)",
         if dry_run { "would be removed" } else { "removed" }
     );
+    Ok(())
+}
+
+fn verify(files: &[PathBuf], precision: Option<&str>) -> Result<()> {
+    let mut differ = 0;
+    for path in files {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let file: cache::CellFile =
+            serde_json::from_str(&text).with_context(|| format!("{}: not a cell file", path.display()))?;
+        let mut config = file.config.clone();
+        if let (Some(p), esfq::readout::ReadoutConfig::Mlp(m)) = (precision, &mut config.readout) {
+            m.precision = if p == "f64" {
+                esfq::readout::Precision::F64
+            } else {
+                esfq::readout::Precision::F32
+            };
+        }
+        let mut fresh = esfq::learner::Learner::run(&config, &mut ())?;
+        let mut stored = file.record.clone();
+        for r in [&mut fresh, &mut stored] {
+            for e in &mut r.episodes {
+                e.timing = Default::default();
+            }
+        }
+        let same = serde_json::to_string(&fresh)? == serde_json::to_string(&stored)?;
+        if !same {
+            differ += 1;
+        }
+        println!(
+            "{} {}: {}",
+            path.display(),
+            file.identity.label(),
+            if same { "identical" } else { "DIFFERENT" }
+        );
+    }
+    if differ > 0 {
+        bail!("{differ} of {} cells differ", files.len());
+    }
     Ok(())
 }
 

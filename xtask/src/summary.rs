@@ -130,6 +130,74 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 &["parameter", "values", "optimized", "only_with_readout", "config_key"],
             )?;
         }
+        "fig5.4" | "fig5.5" | "fig5.6" => {
+            use crate::figures::search::{Correlations, Evaluations, Histograms, Trends};
+            let e = Evaluations::read(&read_table(dir, "evaluations")?)?;
+            writeln!(out, "selection: \"{}\"", e.rule)?;
+            let f = |x: f64| fmt(if x.is_nan() { None } else { Some(x) });
+            match target.name {
+                "fig5.4" => {
+                    let c = Correlations::new(String::new(), &e);
+                    writeln!(out, "pearson:")?;
+                    for (label, row) in c.labels.iter().zip(&c.r) {
+                        let cells: Vec<String> = row.iter().map(|&x| f(x)).collect();
+                        writeln!(out, "  {label}: [{}]", cells.join(", "))?;
+                    }
+                }
+                "fig5.5" => {
+                    let h = Histograms::new(String::new(), &e);
+                    writeln!(out, "tenths_of_the_range:")?;
+                    for (label, all, sel) in &h.panels {
+                        writeln!(out, "  - parameter: {label}\n    all: {all:?}\n    selected: {sel:?}")?;
+                    }
+                }
+                _ => {
+                    let t = Trends::new(String::new(), &e);
+                    writeln!(out, "mean_goal_reach_by_tenth:")?;
+                    for (label, pts) in &t.panels {
+                        writeln!(out, "  - parameter: {label}")?;
+                        for (x, m, sd, n) in pts {
+                            writeln!(
+                                out,
+                                "    - {{ bin_centre: {}, mean: {}, std: {}, n: {n} }}",
+                                f(*x),
+                                f(*m),
+                                f(*sd)
+                            )?;
+                        }
+                    }
+                }
+            }
+        }
+        "hpo" => {
+            let df = read_table(dir, "best_per_delay")?;
+            rows(
+                &mut out,
+                &df,
+                "best_per_delay",
+                &["strategy", "delay", "trial", "seeds", "loss"],
+            )?;
+            let e = read_table(dir, "evaluations")?;
+            let mut cols: Vec<String> = [
+                "strategy",
+                "delay",
+                "trial",
+                "origin",
+                "status",
+                "seeds",
+                "mean_goal_reach_pct",
+                "loss",
+            ]
+            .map(String::from)
+            .to_vec();
+            // The searched values, every column between `loss` and `failed`.
+            let names: Vec<String> = e.get_column_names().iter().map(|n| n.to_string()).collect();
+            let from = names.iter().position(|n| n == "loss").map_or(names.len(), |i| i + 1);
+            let to = names.iter().position(|n| n == "failed").unwrap_or(names.len());
+            cols.extend(names[from..to].iter().cloned());
+            let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
+            rows(&mut out, &e, "evaluations", &refs)?;
+        }
         "fig5.3" => {
             let df = read_table(dir, "matrix_spectra")?;
             rows(

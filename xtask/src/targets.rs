@@ -33,6 +33,9 @@ pub enum Table {
     Traces,
     /// The declared hyper-parameter search space (Table 5.1).
     SearchSpace,
+    /// Every configuration the searches evaluated, and the best per delay (the
+    /// search runs first; `crate::hpo`).
+    Evaluations,
 }
 
 use Table::*;
@@ -58,22 +61,28 @@ pub const TARGETS: &[Target] = &[
         tables: &[Matrices],
     },
     Target {
+        name: "hpo",
+        description: "the hyper-parameter search: model-based (SMAC-style) vs random, per delay",
+        experiments: &["hpo"],
+        tables: &[Evaluations],
+    },
+    Target {
         name: "fig5.4",
         description: "correlations of the searched hyper-parameters and the delay",
         experiments: &["hpo"],
-        tables: &[],
+        tables: &[Evaluations],
     },
     Target {
         name: "fig5.5",
         description: "histograms of the searched parameters of successful configurations",
         experiments: &["hpo"],
-        tables: &[],
+        tables: &[Evaluations],
     },
     Target {
         name: "fig5.6",
         description: "goal reach against each searched parameter",
         experiments: &["hpo"],
-        tables: &[],
+        tables: &[Evaluations],
     },
     Target {
         name: "tab5.1",

@@ -179,7 +179,8 @@ fn list_counts_cells_per_profile() {
     let fig57 = text.lines().find(|l| l.starts_with("fig5.7 ")).expect("fig5.7 listed");
     let counts: Vec<&str> = fig57.split_whitespace().skip(1).take(3).collect();
     assert_eq!(counts, ["10", "36", "1500"], "{fig57}");
-    assert!(text.lines().any(|l| l.starts_with("fig5.4 ") && l.contains(" - ")));
+    let hpo = text.lines().find(|l| l.starts_with("hpo ")).expect("hpo listed");
+    assert!(hpo.contains(" 8* ") && hpo.contains(" 144* "), "{hpo}");
 }
 
 #[test]
@@ -241,4 +242,61 @@ fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
         msg.contains("stored run config differs") && msg.contains("1 of 10 cells to compute"),
         "{msg}"
     );
+}
+
+/// The search tables of `hpo/quick`, by file name.
+fn search_tables(results: &Path) -> BTreeMap<String, Vec<u8>> {
+    let dir = results.join("hpo").join("quick");
+    ["evaluations.csv", "best_per_delay.csv", "best_per_delay.toml"]
+        .iter()
+        .map(|n| (n.to_string(), std::fs::read(dir.join(n)).unwrap()))
+        .collect()
+}
+
+#[test]
+fn the_search_makes_the_same_proposals_for_jobs_1_and_2_and_resumes_to_them() {
+    let (a, b) = (fresh("hpo-jobs1"), fresh("hpo-jobs2"));
+    run(&a, &["reproduce", "hpo", "--profile", "quick", "--jobs", "1"]);
+    run(&b, &["reproduce", "hpo", "--profile", "quick", "--jobs", "2"]);
+    let (ta, tb) = (search_tables(&a), search_tables(&b));
+    assert_eq!(ta, tb, "jobs 1 and jobs 2 searched differently");
+    let evaluations = String::from_utf8(ta["evaluations.csv"].clone()).unwrap();
+    assert!(evaluations.lines().any(|l| l.starts_with("smac,1,")));
+    assert!(evaluations.lines().any(|l| l.starts_with("random,1,")));
+    // Interrupted: lose the later cells; the rerun replays the rest from the cache
+    // and recomputes only what is missing, with the same proposals.
+    let mut files = cell_files(&a);
+    files.sort_by_key(|p| std::fs::metadata(p).unwrap().modified().unwrap());
+    let total = files.len();
+    for f in &files[total / 2..] {
+        std::fs::remove_file(f).unwrap();
+    }
+    let out = run(&a, &["reproduce", "hpo", "--profile", "quick", "--jobs", "2"]);
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(log.contains("cells cached") || log.contains("of"), "{log}");
+    assert_eq!(search_tables(&a), tb, "the resumed search differs");
+    assert_eq!(cell_files(&a).len(), total);
+    // gc keeps a search's cells (it finds them by replaying the search).
+    run(&a, &["gc"]);
+    assert_eq!(cell_files(&a).len(), total, "gc removed search cells");
+}
+
+#[test]
+fn verify_recomputes_cached_cells_bitwise() {
+    let dir = fresh("verify");
+    run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let files = cell_files(&dir);
+    let mut args = vec!["verify".to_string()];
+    args.extend(files.iter().take(3).map(|p| p.display().to_string()));
+    let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = run(&dir, &refs);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.matches("identical").count(), 3, "{text}");
+    // A tampered result is caught.
+    let f = &files[0];
+    let body = std::fs::read_to_string(f).unwrap();
+    let tampered = body.replacen("\"goal_reach_pct\":", "\"goal_reach_pct\":1", 1);
+    std::fs::write(f, tampered).unwrap();
+    let out = xtask(&dir, &["verify", &f.display().to_string()]).output().unwrap();
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stdout).contains("DIFFERENT"));
 }

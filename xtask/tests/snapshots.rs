@@ -51,6 +51,9 @@ snapshot_tests! {
     fig5_1 => "fig5.1",
     fig5_2 => "fig5.2",
     fig5_3 => "fig5.3",
+    fig5_4 => "fig5.4",
+    fig5_5 => "fig5.5",
+    fig5_6 => "fig5.6",
     tab5_1 => "tab5.1",
     fig5_7 => "fig5.7",
     fig5_8 => "fig5.8",
@@ -61,4 +64,5 @@ snapshot_tests! {
     large_reservoir => "large-reservoir",
     input_scaling => "input-scaling",
     precision => "precision",
+    hpo => "hpo",
 }

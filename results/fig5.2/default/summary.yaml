@@ -5,12 +5,12 @@ per_seed:
   - learner: esfq
     delay: 1
     seed: 0
-    max_goal_reach_pct: 9.00
-    final_goal_reach_pct: 0.00
+    max_goal_reach_pct: 7.00
+    final_goal_reach_pct: 5.00
     first_episode_80: null
   - learner: esfq
     delay: 1
     seed: 1
-    max_goal_reach_pct: 5.00
-    final_goal_reach_pct: 3.00
+    max_goal_reach_pct: 8.00
+    final_goal_reach_pct: 5.00
     first_episode_80: null

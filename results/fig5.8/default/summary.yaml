@@ -5,21 +5,21 @@ max_goal_reach:
   - learner: esfq
     delay: 1
     seeds: 2
-    max_over_seeds: 14.00
-    mean_over_seeds: 11.00
-    std_over_seeds: 4.24
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 0.71
   - learner: esfq
     delay: 3
     seeds: 2
-    max_over_seeds: 5.00
-    mean_over_seeds: 5.00
-    std_over_seeds: 0.00
+    max_over_seeds: 8.00
+    mean_over_seeds: 7.00
+    std_over_seeds: 1.41
   - learner: esfq
     delay: 5
     seeds: 2
     max_over_seeds: 4.00
-    mean_over_seeds: 4.00
-    std_over_seeds: 0.00
+    mean_over_seeds: 3.50
+    std_over_seeds: 0.71
   - learner: esfq
     delay: 10
     seeds: 2
@@ -29,9 +29,9 @@ max_goal_reach:
   - learner: esfq
     delay: 20
     seeds: 2
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.50
-    std_over_seeds: 0.71
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
   - learner: esfq
     delay: 27
     seeds: 2
@@ -40,21 +40,21 @@ max_goal_reach:
     std_over_seeds: 0.00
   - learner: esfq-washout-1
     delay: 1
-    seeds: 2
-    max_over_seeds: 6.00
-    mean_over_seeds: 5.50
-    std_over_seeds: 0.71
-  - learner: esfq-washout-1
-    delay: 3
     seeds: 2
     max_over_seeds: 7.00
-    mean_over_seeds: 7.00
-    std_over_seeds: 0.00
+    mean_over_seeds: 6.00
+    std_over_seeds: 1.41
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.00
+    std_over_seeds: 2.83
   - learner: esfq-washout-1
     delay: 5
     seeds: 2
-    max_over_seeds: 6.00
-    mean_over_seeds: 5.50
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.50
     std_over_seeds: 0.71
   - learner: esfq-washout-1
     delay: 10
@@ -66,8 +66,8 @@ max_goal_reach:
     delay: 20
     seeds: 2
     max_over_seeds: 1.00
-    mean_over_seeds: 0.50
-    std_over_seeds: 0.71
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
   - learner: esfq-washout-1
     delay: 27
     seeds: 2
@@ -77,33 +77,33 @@ max_goal_reach:
   - learner: nfq-delay-line
     delay: 1
     seeds: 2
-    max_over_seeds: 11.00
-    mean_over_seeds: 11.00
-    std_over_seeds: 0.00
+    max_over_seeds: 10.00
+    mean_over_seeds: 9.50
+    std_over_seeds: 0.71
   - learner: nfq-delay-line
     delay: 3
     seeds: 2
-    max_over_seeds: 11.00
-    mean_over_seeds: 9.00
-    std_over_seeds: 2.83
+    max_over_seeds: 9.00
+    mean_over_seeds: 8.50
+    std_over_seeds: 0.71
   - learner: nfq-delay-line
     delay: 5
     seeds: 2
-    max_over_seeds: 6.00
-    mean_over_seeds: 5.50
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.50
     std_over_seeds: 0.71
   - learner: nfq-delay-line
     delay: 10
     seeds: 2
-    max_over_seeds: 2.00
-    mean_over_seeds: 1.50
-    std_over_seeds: 0.71
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
   - learner: nfq-delay-line
     delay: 20
     seeds: 2
     max_over_seeds: 1.00
-    mean_over_seeds: 0.50
-    std_over_seeds: 0.71
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
   - learner: nfq-delay-line
     delay: 27
     seeds: 2

@@ -5,51 +5,51 @@ max_goal_reach:
   - learner: esfq-in1
     delay: 1
     seeds: 2
-    max_over_seeds: 11.00
-    mean_over_seeds: 9.00
-    std_over_seeds: 2.83
-  - learner: esfq-in1
-    delay: 3
-    seeds: 2
-    max_over_seeds: 6.00
-    mean_over_seeds: 5.00
-    std_over_seeds: 1.41
-  - learner: esfq-in1
-    delay: 5
-    seeds: 2
-    max_over_seeds: 5.00
-    mean_over_seeds: 5.00
-    std_over_seeds: 0.00
-  - learner: esfq-in10
-    delay: 1
-    seeds: 2
-    max_over_seeds: 17.00
-    mean_over_seeds: 15.00
-    std_over_seeds: 2.83
-  - learner: esfq-in10
-    delay: 3
-    seeds: 2
     max_over_seeds: 9.00
     mean_over_seeds: 8.50
     std_over_seeds: 0.71
-  - learner: esfq-in10
+  - learner: esfq-in1
+    delay: 3
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.50
+    std_over_seeds: 2.12
+  - learner: esfq-in1
     delay: 5
     seeds: 2
-    max_over_seeds: 5.00
-    mean_over_seeds: 4.50
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.50
     std_over_seeds: 0.71
-  - learner: esfq-in3
+  - learner: esfq-in10
     delay: 1
     seeds: 2
     max_over_seeds: 11.00
-    mean_over_seeds: 8.50
-    std_over_seeds: 3.54
-  - learner: esfq-in3
+    mean_over_seeds: 10.00
+    std_over_seeds: 1.41
+  - learner: esfq-in10
     delay: 3
     seeds: 2
     max_over_seeds: 8.00
-    mean_over_seeds: 8.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 0.71
+  - learner: esfq-in10
+    delay: 5
+    seeds: 2
+    max_over_seeds: 6.00
+    mean_over_seeds: 6.00
     std_over_seeds: 0.00
+  - learner: esfq-in3
+    delay: 1
+    seeds: 2
+    max_over_seeds: 16.00
+    mean_over_seeds: 12.00
+    std_over_seeds: 5.66
+  - learner: esfq-in3
+    delay: 3
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 0.71
   - learner: esfq-in3
     delay: 5
     seeds: 2

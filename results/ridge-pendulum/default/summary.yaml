@@ -5,9 +5,9 @@ max_goal_reach:
   - learner: esfq
     delay: 1
     seeds: 3
-    max_over_seeds: 13.00
-    mean_over_seeds: 9.33
-    std_over_seeds: 3.21
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.33
+    std_over_seeds: 1.15
   - learner: esfq
     delay: 5
     seeds: 3
@@ -17,9 +17,9 @@ max_goal_reach:
   - learner: esfq
     delay: 10
     seeds: 3
-    max_over_seeds: 0.00
-    mean_over_seeds: 0.00
-    std_over_seeds: 0.00
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.33
+    std_over_seeds: 0.58
   - learner: esfq-ridge
     delay: 1
     seeds: 3

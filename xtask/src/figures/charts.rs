@@ -19,7 +19,7 @@ impl Figure for ByDelay {
         let mut chart = percent_chart(
             root,
             &self.title,
-            self.x_max,
+            (self.x_max, 105.0),
             "action delay d [cycles]",
             self.y_desc.as_str(),
         )?;
@@ -113,6 +113,10 @@ pub(super) struct Curves {
     /// learner → (episode, mean, std)
     pub(super) series: BTreeMap<String, Vec<(f64, f64, f64)>>,
     pub(super) episodes: f64,
+    /// Top of the y axis [%] (105 unless a figure shares a tighter range).
+    pub(super) y_max: f64,
+    /// Draw the legend (panels after the first leave it out).
+    pub(super) legend: bool,
 }
 
 impl Figure for Curves {
@@ -123,7 +127,7 @@ impl Figure for Curves {
         let mut chart = percent_chart(
             root,
             &self.title,
-            self.episodes,
+            (self.episodes, self.y_max),
             "training episode",
             "goal reach on the test starts [%]",
         )?;
@@ -140,7 +144,46 @@ impl Figure for Curves {
                 .label(learner.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
         }
-        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        if self.legend {
+            legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        }
+        Ok(())
+    }
+}
+
+/// Search progress: the best configuration's goal reach so far against the number
+/// of configurations evaluated, one line per (strategy, delay).
+pub(super) struct SearchProgress {
+    pub(super) title: String,
+    /// ("strategy, d = …", [(configurations evaluated, best mean goal reach so far)]),
+    /// by delay, model-based first.
+    pub(super) series: Vec<(String, Vec<(f64, f64)>)>,
+    pub(super) x_max: f64,
+    pub(super) y_max: f64,
+}
+
+impl Figure for SearchProgress {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = percent_chart(
+            root,
+            &self.title,
+            (self.x_max, self.y_max),
+            "configurations evaluated",
+            "best mean goal reach so far [%]",
+        )?;
+        for (i, (name, pts)) in self.series.iter().enumerate() {
+            // Same colour per delay; model-based solid, random dashed.
+            let c = colour(i / 2);
+            let style = c.stroke_width(if name.starts_with("smac") { 3 } else { 1 });
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), style))?
+                .label(name.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
 }
@@ -157,7 +200,10 @@ impl Figure for CurvePanels {
         DB::ErrorType: 'static,
     {
         let root = root.titled(&self.title, ("sans-serif", 20))?;
-        let areas = root.split_evenly((1, self.panels.len().max(1)));
+        let n = self.panels.len().max(1);
+        // Up to three side by side; more in two rows.
+        let grid = if n <= 3 { (1, n) } else { (2, n.div_ceil(2)) };
+        let areas = root.split_evenly(grid);
         for (area, panel) in areas.iter().zip(&self.panels) {
             panel.draw(area)?;
         }
@@ -219,7 +265,7 @@ impl Figure for ToEighty {
                 .label(learner.as_str())
                 .legend(move |(x, y)| Circle::new((x + 12, y), 4, c.filled()));
         }
-        legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
 }

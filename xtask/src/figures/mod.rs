@@ -6,8 +6,9 @@
 mod charts;
 mod matrices;
 mod runs;
+pub(crate) mod search;
 
-use charts::{ByDelay, BySize, CurvePanels, Curves, CurvesWithBatch, ToEighty};
+use charts::{ByDelay, BySize, CurvePanels, Curves, CurvesWithBatch, SearchProgress, ToEighty};
 use matrices::Matrices;
 use runs::{Hill, MountainCarRun, Pendulum, best_trace};
 
@@ -117,12 +118,12 @@ fn render(fig: &impl Figure, stem: &Path) -> Result<Vec<PathBuf>> {
     Ok(vec![png, svg])
 }
 
-/// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, 105], with the figures'
+/// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, y_max], with the figures'
 /// common fonts, integer tick labels and no minor grid.
 fn percent_chart<'a, DB: DrawingBackend>(
     root: &'a DrawingArea<DB, Shift>,
     title: &str,
-    x_max: f64,
+    (x_max, y_max): (f64, f64),
     x_desc: &str,
     y_desc: &str,
 ) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>>
@@ -134,7 +135,7 @@ where
         .margin(16)
         .x_label_area_size(48)
         .y_label_area_size(64)
-        .build_cartesian_2d(0f64..x_max + 1.0, 0f64..105f64)?;
+        .build_cartesian_2d(0f64..x_max + 1.0, 0f64..y_max)?;
     chart
         .configure_mesh()
         .x_desc(x_desc)
@@ -264,6 +265,8 @@ fn curves(df: &DataFrame, delay: Option<i64>, title: String) -> Result<Curves> {
         title,
         series,
         episodes,
+        y_max: 105.0,
+        legend: true,
     })
 }
 
@@ -304,6 +307,10 @@ pub fn has_figure(name: &str) -> bool {
             | "large-reservoir"
             | "input-scaling"
             | "precision"
+            | "hpo"
+            | "fig5.4"
+            | "fig5.5"
+            | "fig5.6"
     )
 }
 
@@ -362,16 +369,83 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             )?;
             (render(&f, &stem)?, vec!["max_goal_reach"])
         }
+        "fig5.4" | "fig5.5" | "fig5.6" => {
+            let df = read_table(table_dir, "evaluations")?;
+            let e = search::Evaluations::read(&df)?;
+            let what = match target.name {
+                "fig5.4" => "Pearson correlations",
+                "fig5.5" => "where the searched values fell",
+                _ => "goal reach against each parameter",
+            };
+            let t = format!("{} · {what} · profile {profile}\n{}", target.name, e.rule);
+            let files = match target.name {
+                "fig5.4" => render(&search::Correlations::new(t, &e), &stem)?,
+                "fig5.5" => render(&search::Histograms::new(t, &e), &stem)?,
+                _ => render(&search::Trends::new(t, &e), &stem)?,
+            };
+            (files, vec!["evaluations"])
+        }
+        "hpo" => {
+            let df = read_table(table_dir, "evaluations")?;
+            let (strategy, delay, search, goal) = (
+                strings(&df, "strategy")?,
+                ints(&df, "delay")?,
+                ints(&df, "search")?,
+                floats(&df, "mean_goal_reach_pct")?,
+            );
+            // Rows come in order of proposal within each search.
+            let mut series: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+            for i in 0..strategy.len() {
+                if search[i] != Some(0) {
+                    continue;
+                }
+                let d = delay[i].unwrap_or(0);
+                let name = format!("{}, d = {d:>2}", strategy[i]);
+                let pts = series.entry(name).or_default();
+                let best = pts.last().map_or(0.0, |p| p.1).max(goal[i].unwrap_or(0.0));
+                pts.push((pts.len() as f64 + 1.0, best));
+            }
+            // By delay, model-based before random (the colour is the delay's).
+            let mut series: Vec<(String, Vec<(f64, f64)>)> = series.into_iter().collect();
+            series.sort_by_key(|(k, _)| {
+                let (strat, d) = k.split_once(", ").unwrap_or((k.as_str(), ""));
+                (d.to_string(), strat != "smac")
+            });
+            let x_max = series.iter().map(|(_, v)| v.len() as f64).fold(1.0, f64::max);
+            let top = series.iter().flat_map(|(_, v)| v).map(|p| p.1).fold(10.0, f64::max);
+            let f = SearchProgress {
+                title: title(
+                    "search progress, model-based (thick) vs random (thin)",
+                    "one search per strategy and delay",
+                ),
+                series,
+                x_max,
+                y_max: ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0),
+            };
+            (render(&f, &stem)?, vec!["evaluations"])
+        }
         "precision" => {
             let df = read_table(table_dir, "learning_curves")?;
             let mut delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
             delays.sort_unstable();
             delays.dedup();
             let seeds = seeds_label(&df)?;
-            let panels = delays
+            let mut panels = delays
                 .iter()
                 .map(|&d| curves(&df, Some(d), format!("d = {d}")))
                 .collect::<Result<Vec<_>>>()?;
+            // One y range for all panels, just above the highest band: the learners
+            // may stay far below 100 %, and a shared scale keeps panels comparable.
+            let top = panels
+                .iter()
+                .flat_map(|c| c.series.values().flatten())
+                .map(|p| p.1 + p.2)
+                .fold(10.0f64, f64::max);
+            let y_max = ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0);
+            for (i, p) in panels.iter_mut().enumerate() {
+                p.y_max = y_max;
+                p.legend = i == 0;
+            }
             let f = CurvePanels {
                 title: title("learning curves, f32 kernel vs f64 reference, mean ± std", &seeds),
                 panels,
@@ -613,6 +687,16 @@ mod tests {
         let (mut long, mut spectra) = crate::aggregate::matrices(&[decl]).unwrap();
         write(dir, "matrices", &mut long).unwrap();
         write(dir, "matrix_spectra", &mut spectra).unwrap();
+        let mut evaluations = df!(
+            "strategy" => ["smac", "smac", "random", "random"].map(String::from).to_vec(),
+            "delay" => [1i64, 1, 5, 5], "search" => [0i64, 0, 0, 0], "trial" => [0i64, 1, 0, 1],
+            "mean_goal_reach_pct" => [5.0, 12.0, 3.0, 4.0], "max_goal_reach_pct" => [20.0, 85.0, 9.0, 11.0],
+            "loss" => [95.0, 88.0, 97.0, 96.0], "spectral_radius" => [0.1, 0.5, 0.9, 0.3],
+            "leaking_rate" => [0.2, 0.4, 0.6, 0.8], "size" => [10.0, 20.0, 50.0, 200.0],
+            "reservoir_sparsity" => [0.3, 0.5, 0.7, 0.9], "input_sparsity" => [0.9, 0.7, 0.5, 0.3],
+        )
+        .unwrap();
+        write(dir, "evaluations", &mut evaluations).unwrap();
     }
 
     #[test]

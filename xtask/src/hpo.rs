@@ -1,0 +1,375 @@
+//! `reproduce hpo`: the searches of a profile, each evaluation an ordinary cell.
+//!
+//! Every (delay, strategy, search index) is one [`Search`]. They advance in lockstep,
+//! round by round: the cells all searches ask for in a round are computed together
+//! (cached, resumable, `--jobs` in parallel), then each search is told its losses.
+//! Because a search is a pure function of its seed and the losses it is told, and a
+//! cell of its configuration and identity, an interrupted `reproduce hpo` replays the
+//! finished rounds from the cache and goes on with the same proposals, for any
+//! `--jobs`.
+//!
+//! Cells: experiment `hpo`, learner `esfq`, the delay, and the seed index of the
+//! evaluation, so that seed index s is the same run seed for every configuration
+//! (common random numbers, as SMAC compares configurations on the same instances);
+//! the configuration enters the cache key through the resolved run config.
+//!
+//! The objective (spec §7): loss = 100 − the goal reach [%] averaged over the test
+//! after every training episode (120 episodes on the delayed cart-pole); over several
+//! seeds, the mean of that.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, anyhow, bail};
+use polars::prelude::*;
+use toml::{Table, Value};
+
+use esfq::learner::RunRecord;
+
+use crate::cache::{Cache, Lookup, Provenance, write_atomic};
+use crate::experiment::{Cell, Experiment, Identity, merge};
+use crate::search::{Ask, Search, Space, Strategy};
+
+/// The learner label of every search cell.
+const LEARNER: &str = "esfq";
+
+/// A finished search with the statistics of each of its evaluations.
+pub struct Finished {
+    pub delay: usize,
+    pub strategy: Strategy,
+    pub index: u64,
+    pub search: Search,
+    /// (trial, seed index) → its evaluation.
+    pub runs: BTreeMap<(usize, usize), Run>,
+}
+
+/// One evaluation of a configuration.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// The cell's key.
+    pub key: String,
+    /// Mean and max over episodes of the test goal reach [%].
+    pub mean: f64,
+    pub max: f64,
+    /// Why the configuration could not run (it then scores the worst loss, 100),
+    /// e.g. a reservoir whose masked W is nilpotent and so cannot be rescaled.
+    pub failed: Option<String>,
+}
+
+/// The seed of one search: a hash of what it is, like a cell's.
+fn search_seed(experiment: &str, delay: usize, strategy: Strategy, index: u64) -> u64 {
+    let h = blake3::hash(format!("search/{experiment}/{delay}/{}/{index}", strategy.name()).as_bytes());
+    u64::from_le_bytes(h.as_bytes()[..8].try_into().expect("8 bytes")) >> 1
+}
+
+/// The readout kind of a base config (`mlp` unless it says otherwise).
+fn readout_kind(base: &Table) -> String {
+    base.get("readout")
+        .and_then(|r| r.get("kind"))
+        .and_then(Value::as_str)
+        .unwrap_or("mlp")
+        .to_string()
+}
+
+/// The search space of a search experiment.
+pub fn space(exp: &Experiment) -> Result<Space> {
+    let (base, _) = exp.search_profile("default").or_else(|_| exp.search_profile("quick"))?;
+    Space::new(exp.parameters(), &readout_kind(base)).map_err(|e| anyhow!("{}: {e}", exp.path.display()))
+}
+
+/// The cell evaluating point `u` with seed index `seed` at `delay`.
+fn cell(exp: &Experiment, profile: &str, space: &Space, u: &[f64], delay: usize, seed: usize) -> Result<Cell> {
+    let (base, p) = exp.search_profile(profile)?;
+    let mut declared = base.clone();
+    merge(&mut declared, &p.set);
+    merge(&mut declared, &space.settings(u));
+    let identity = Identity {
+        experiment: exp.name.clone(),
+        learner: LEARNER.into(),
+        delay,
+        seed: seed as u64,
+    };
+    Cell::build(identity, declared).map_err(|e| anyhow!("{}: a search point: {e}", exp.path.display()))
+}
+
+/// Mean and max over episodes of the test goal reach [%].
+fn goal_stats(record: &RunRecord) -> (f64, f64) {
+    let n = record.episodes.len().max(1) as f64;
+    let mean = record.episodes.iter().map(|e| e.test.goal_reach_pct).sum::<f64>() / n;
+    (mean, record.max_goal_reach())
+}
+
+/// Run every search of `profile` to its end.
+pub fn run(
+    exp: &Experiment,
+    profile: &str,
+    cache: &Cache,
+    provenance: &Provenance,
+    jobs: usize,
+) -> Result<Vec<Finished>> {
+    drive(exp, profile, cache, Some((provenance, jobs)))
+}
+
+/// Replay the searches of `profile` from the cache alone, computing nothing; each
+/// search stops at its first round with a missing cell. Returns the keys of every
+/// cell the replay read (what `gc` must keep).
+pub fn cached_keys(exp: &Experiment, profile: &str, cache: &Cache) -> Result<Vec<String>> {
+    let searches = drive(exp, profile, cache, None)?;
+    Ok(searches
+        .iter()
+        .flat_map(|f| f.runs.values().filter(|r| r.failed.is_none()).map(|r| r.key.clone()))
+        .collect())
+}
+
+/// The search loop; `compute` = None replays from the cache only.
+fn drive(
+    exp: &Experiment,
+    profile: &str,
+    cache: &Cache,
+    compute: Option<(&Provenance, usize)>,
+) -> Result<Vec<Finished>> {
+    let (_, p) = exp.search_profile(profile)?;
+    let space = space(exp)?;
+    let mut searches = Vec::new();
+    for &delay in &p.delays {
+        for &strategy in &p.strategies {
+            for index in 0..p.searches {
+                let seed = search_seed(&exp.name, delay, strategy, index);
+                searches.push(Finished {
+                    delay,
+                    strategy,
+                    index,
+                    search: Search::new(space.clone(), strategy, p.settings.clone(), seed),
+                    runs: BTreeMap::new(),
+                });
+            }
+        }
+    }
+    let mut round = 0;
+    let mut stopped = vec![false; searches.len()];
+    loop {
+        let mut pending: Vec<(usize, Vec<(Ask, Cell)>)> = Vec::new();
+        for (i, f) in searches.iter_mut().enumerate() {
+            if stopped[i] {
+                continue;
+            }
+            let asks = f.search.ask();
+            if asks.is_empty() {
+                continue;
+            }
+            let mut cells = Vec::new();
+            for a in asks {
+                let u = f.search.trials()[a.trial].u.clone();
+                cells.push((a, cell(exp, profile, &space, &u, f.delay, a.seed)?));
+            }
+            pending.push((i, cells));
+        }
+        if pending.is_empty() {
+            break;
+        }
+        round += 1;
+        // A configuration the library refuses (a degenerate reservoir) is a failed
+        // evaluation, scored as the worst loss, as SMAC scores a crashed run.
+        let mut infeasible: BTreeMap<String, String> = BTreeMap::new();
+        let mut unique: BTreeMap<String, Cell> = BTreeMap::new();
+        for (_, cells) in &pending {
+            for (_, c) in cells {
+                if unique.contains_key(&c.key) || infeasible.contains_key(&c.key) {
+                    continue;
+                }
+                match esfq::learner::Learner::new(&c.config) {
+                    Err(e @ esfq::Error::DegenerateReservoir { .. }) => {
+                        infeasible.insert(c.key.clone(), e.to_string());
+                    }
+                    _ => {
+                        unique.insert(c.key.clone(), c.clone());
+                    }
+                }
+            }
+        }
+        let cells: Vec<Cell> = unique.into_values().collect();
+        if let Some((provenance, jobs)) = compute {
+            eprint!("hpo ({profile}) round {round}: ");
+            crate::run::ensure(&cells, cache, provenance, jobs, false)?;
+        }
+        'search: for (i, asked) in pending {
+            let mut told = Vec::new();
+            for (a, c) in asked {
+                if let Some(why) = infeasible.get(&c.key) {
+                    let run = Run {
+                        key: c.key.clone(),
+                        mean: 0.0,
+                        max: 0.0,
+                        failed: Some(why.clone()),
+                    };
+                    searches[i].runs.insert((a.trial, a.seed), run);
+                    told.push((a, 100.0));
+                    continue;
+                }
+                let record = match cache.lookup(&c) {
+                    Lookup::Hit(file) => file.record,
+                    _ if compute.is_none() => {
+                        stopped[i] = true;
+                        continue 'search;
+                    }
+                    Lookup::Missing => bail!("cell {} vanished from the cache", c.identity.label()),
+                    Lookup::Corrupt(why) => bail!("{}: {why}", cache.path(&c.key).display()),
+                };
+                let (mean, max) = goal_stats(&record);
+                let run = Run {
+                    key: c.key.clone(),
+                    mean,
+                    max,
+                    failed: None,
+                };
+                searches[i].runs.insert((a.trial, a.seed), run);
+                told.push((a, 100.0 - mean));
+            }
+            searches[i].search.tell(&told);
+        }
+    }
+    Ok(searches)
+}
+
+/// Every evaluated configuration as one row: search, configuration, its values,
+/// seeds, goal-reach statistics, loss and race status. Rows in search order, then
+/// in order of proposal.
+pub fn evaluations(searches: &[Finished]) -> Result<DataFrame> {
+    let Some(first) = searches.first() else {
+        bail!("no search ran");
+    };
+    let space = first.search.space();
+    let mut strategy = Vec::new();
+    let mut delay = Vec::new();
+    let mut index = Vec::new();
+    let mut trial = Vec::new();
+    let mut round = Vec::new();
+    let mut origin = Vec::new();
+    let mut status = Vec::new();
+    let mut seeds = Vec::new();
+    let mut goal_mean = Vec::new();
+    let mut goal_max = Vec::new();
+    let mut loss = Vec::new();
+    let mut keys = Vec::new();
+    let mut failed = Vec::new();
+    let mut values: Vec<Vec<Value>> = vec![Vec::new(); space.dims()];
+    for f in searches {
+        for t in f.search.trials() {
+            strategy.push(f.strategy.name().to_string());
+            delay.push(f.delay as i64);
+            index.push(f.index as i64);
+            trial.push(t.id as i64);
+            round.push(t.round as i64);
+            origin.push(t.origin.clone());
+            status.push(format!("{:?}", t.status).to_lowercase());
+            seeds.push(t.losses.len() as i64);
+            let runs: Vec<&Run> = (0..t.losses.len()).filter_map(|s| f.runs.get(&(t.id, s))).collect();
+            let n = runs.len().max(1) as f64;
+            goal_mean.push(runs.iter().map(|r| r.mean).sum::<f64>() / n);
+            goal_max.push(runs.iter().map(|r| r.max).fold(0.0f64, f64::max));
+            loss.push(t.mean_all());
+            keys.push(
+                runs.iter()
+                    .filter(|r| r.failed.is_none())
+                    .map(|r| r.key.as_str())
+                    .collect::<Vec<_>>()
+                    .join(";"),
+            );
+            failed.push(runs.iter().find_map(|r| r.failed.clone()).unwrap_or_default());
+            for (v, x) in values.iter_mut().zip(space.decode(&t.u)) {
+                v.push(x);
+            }
+        }
+    }
+    let mut columns: Vec<Column> = vec![
+        Column::new("strategy".into(), strategy),
+        Column::new("delay".into(), delay),
+        Column::new("search".into(), index),
+        Column::new("trial".into(), trial),
+        Column::new("round".into(), round),
+        Column::new("origin".into(), origin),
+        Column::new("status".into(), status),
+        Column::new("seeds".into(), seeds),
+        Column::new("mean_goal_reach_pct".into(), goal_mean),
+        Column::new("max_goal_reach_pct".into(), goal_max),
+        Column::new("loss".into(), loss),
+    ];
+    for (c, vals) in space.coords.iter().zip(values) {
+        let name = column_name(&c.key);
+        if vals.iter().all(|v| v.as_str().is_some()) {
+            let s: Vec<String> = vals
+                .iter()
+                .map(|v| v.as_str().unwrap_or_default().to_string())
+                .collect();
+            columns.push(Column::new(name.into(), s));
+        } else {
+            let f: Vec<f64> = vals
+                .iter()
+                .map(|v| v.as_float().or(v.as_integer().map(|i| i as f64)).unwrap_or(f64::NAN))
+                .collect();
+            columns.push(Column::new(name.into(), f));
+        }
+    }
+    columns.push(Column::new("failed".into(), failed));
+    columns.push(Column::new("cell_keys".into(), keys));
+    Ok(DataFrame::new_infer_height(columns)?)
+}
+
+/// `memory.spectral_radius` → `spectral_radius`.
+pub fn column_name(key: &str) -> String {
+    key.rsplit('.').next().unwrap_or(key).to_string()
+}
+
+/// Write `evaluations` and `best_per_delay` under `dir`, and the model-based search's
+/// best configuration per delay, with its provenance, to `best` (a TOML file that
+/// experiments can name, so fig 5.7 need not rerun the search).
+pub fn write(dir: &Path, best: &Path, profile: &str, searches: &[Finished]) -> Result<Vec<PathBuf>> {
+    let mut written = crate::aggregate::write(dir, "evaluations", &mut evaluations(searches)?)?;
+    let mut strategy = Vec::new();
+    let mut delay = Vec::new();
+    let mut trial = Vec::new();
+    let mut seeds = Vec::new();
+    let mut loss = Vec::new();
+    let mut text = format!(
+        "# The model-based (SMAC-style) search's incumbent per delay, profile `{profile}`.\n\
+         # Written by `cargo xtask reproduce hpo --profile {profile}`; do not edit by hand.\n\
+         # Provenance: each entry names the cells (results/cells/<key>.json) its loss is\n\
+         # the mean of; their manifests say where, when and by which commit they ran.\n\
+         profile = \"{profile}\"\n"
+    );
+    for f in searches {
+        let Some(inc) = f.search.incumbent() else { continue };
+        strategy.push(f.strategy.name().to_string());
+        delay.push(f.delay as i64);
+        trial.push(inc.id as i64);
+        seeds.push(inc.losses.len() as i64);
+        loss.push(inc.mean_all());
+        if f.strategy == Strategy::Smac && f.index == 0 {
+            let mut entry = Table::new();
+            entry.insert("delay".into(), Value::Integer(f.delay as i64));
+            entry.insert("trial".into(), Value::Integer(inc.id as i64));
+            entry.insert("seeds".into(), Value::Integer(inc.losses.len() as i64));
+            entry.insert("loss".into(), Value::Float(inc.mean_all()));
+            let keys: Vec<Value> = (0..inc.losses.len())
+                .filter_map(|s| f.runs.get(&(inc.id, s)).map(|r| Value::String(r.key.clone())))
+                .collect();
+            entry.insert("cells".into(), Value::Array(keys));
+            entry.insert("settings".into(), Value::Table(f.search.space().settings(&inc.u)));
+            let mut wrap = Table::new();
+            wrap.insert("delay".into(), Value::Array(vec![Value::Table(entry)]));
+            text.push('\n');
+            text.push_str(&toml::to_string(&wrap)?);
+        }
+    }
+    let mut df = DataFrame::new_infer_height(vec![
+        Column::new("strategy".into(), strategy),
+        Column::new("delay".into(), delay),
+        Column::new("trial".into(), trial),
+        Column::new("seeds".into(), seeds),
+        Column::new("loss".into(), loss),
+    ])?;
+    written.extend(crate::aggregate::write(dir, "best_per_delay", &mut df)?);
+    write_atomic(best, text.as_bytes())?;
+    written.push(best.to_path_buf());
+    Ok(written)
+}
