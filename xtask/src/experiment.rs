@@ -232,6 +232,52 @@ pub struct Learning {
     /// (name, declared keys, line) in declaration order.
     learners: Vec<(String, Table, usize)>,
     profiles: BTreeMap<String, Profile>,
+    /// learner → profile → searched settings per delay (learners with `searched`),
+    /// or why they are missing (reported when that profile's cells are asked for, so
+    /// that the search itself can still run).
+    searched: BTreeMap<String, BTreeMap<String, std::result::Result<Searched, String>>>,
+}
+
+/// Settings a search found, per searched delay, as adopted into
+/// `experiments/searched/<search>-<profile>.toml` (`cargo xtask adopt`).
+#[derive(Debug, Clone)]
+pub struct Searched {
+    /// delay → run-config settings (dotted keys).
+    pub by_delay: BTreeMap<usize, Table>,
+}
+
+impl Searched {
+    /// Read an adopted best-per-delay file.
+    pub fn read(path: &Path) -> Result<Searched> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let t: Table = toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let mut by_delay = BTreeMap::new();
+        for entry in t.get("delay").and_then(Value::as_array).into_iter().flatten() {
+            let d = entry
+                .get("delay")
+                .and_then(Value::as_integer)
+                .ok_or_else(|| anyhow!("{}: a [[delay]] without an integer `delay`", path.display()))?;
+            let settings = entry
+                .get("settings")
+                .and_then(Value::as_table)
+                .cloned()
+                .ok_or_else(|| anyhow!("{}: delay {d} has no [delay.settings]", path.display()))?;
+            by_delay.insert(d as usize, settings);
+        }
+        if by_delay.is_empty() {
+            bail!("{}: no [[delay]] entries", path.display());
+        }
+        Ok(Searched { by_delay })
+    }
+
+    /// The settings searched at the delay nearest to `delay` (ties: the smaller).
+    pub fn nearest(&self, delay: usize) -> (usize, &Table) {
+        self.by_delay
+            .iter()
+            .min_by_key(|(d, _)| (d.abs_diff(delay), **d))
+            .map(|(d, t)| (*d, t))
+            .expect("non-empty")
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -380,7 +426,9 @@ impl Experiment {
             body,
         };
         for p in PROFILES {
-            experiment.cells(p)?;
+            if experiment.missing_searched(p).is_none() {
+                experiment.cells(p)?;
+            }
         }
         Ok(experiment)
     }
@@ -452,6 +500,16 @@ impl Experiment {
             base: search.base,
             profiles,
         })
+    }
+
+    /// Why the cells of `profile` cannot be built yet: a learner's searched settings
+    /// have not been adopted (`cargo xtask adopt`).
+    pub fn missing_searched(&self, profile: &str) -> Option<&str> {
+        let Body::Learning(l) = &self.body else { return None };
+        l.searched
+            .values()
+            .filter_map(|m| m.get(profile))
+            .find_map(|r| r.as_ref().err().map(String::as_str))
     }
 
     /// The objective's base config and the profile `profile` of a search experiment.
@@ -545,10 +603,40 @@ impl Experiment {
                 );
             }
         }
+        // Learners whose reservoir comes from a search: `searched = "<search>"` reads
+        // experiments/searched/<search>-<profile>.toml for every profile naming them.
+        let mut searched = BTreeMap::new();
+        for (name, table, line) in &mut learners {
+            let Some(v) = table.remove("searched") else { continue };
+            let Value::String(search) = v else {
+                bail!("{file}:{line}: learner `{name}`: `searched` names a search target, e.g. \"hpo\"");
+            };
+            let dir = path.parent().unwrap_or(Path::new(".")).join("searched");
+            let mut per_profile = BTreeMap::new();
+            for (pname, p) in &profiles {
+                if !p.learners.contains(name) {
+                    continue;
+                }
+                let f = dir.join(format!("{search}-{pname}.toml"));
+                let found = if f.exists() {
+                    Ok(Searched::read(&f)?)
+                } else {
+                    Err(format!(
+                        "{file}:{line}: learner `{name}` takes its reservoir from {}, which does not exist; \
+                         make it with `cargo xtask reproduce {search} --profile {pname}` and \
+                         `cargo xtask adopt {search} --profile {pname}`, or leave `{name}` out of profile `{pname}`",
+                        f.display()
+                    ))
+                };
+                per_profile.insert(pname.clone(), found);
+            }
+            searched.insert(name.clone(), per_profile);
+        }
         Ok(Learning {
             base,
             learners,
             profiles,
+            searched,
         })
     }
 
@@ -574,6 +662,11 @@ impl Experiment {
                     };
                     let mut declared = l.base.clone();
                     merge(&mut declared, table);
+                    match l.searched.get(name).and_then(|m| m.get(profile)) {
+                        Some(Ok(found)) => merge(&mut declared, found.nearest(delay).1),
+                        Some(Err(missing)) => bail!("{missing}"),
+                        None => {}
+                    }
                     merge(&mut declared, &p.set);
                     if let Some(o) = p.overrides.get(name) {
                         merge(&mut declared, o);
@@ -664,6 +757,47 @@ set = { episodes = 2, readout = { epochs = 3 } }
 [profile.quick.override.esfq]
 memory = { size = 4 }
 "#;
+
+    #[test]
+    fn a_searched_learner_takes_the_nearest_searched_delay_and_names_a_missing_file() {
+        let text = GOOD.replace(
+            "name = \"nfq\"\nmemory = { kind = \"delay_line\" }",
+            "name = \"nfq\"\nmemory = { kind = \"reservoir\", size = 5 }\nsearched = \"hpo\"",
+        );
+        let path = write_in("searched", "good", &text);
+        // No adopted file for `full` (the only profile naming `nfq`): the file loads,
+        // and asking for the cells names the file and the commands that make it.
+        let e = Experiment::load(&path).unwrap();
+        let err = e.cells("full").unwrap_err().to_string();
+        assert!(
+            err.contains("searched/hpo-full.toml") && err.contains("cargo xtask adopt hpo --profile full"),
+            "{err}"
+        );
+        assert!(e.missing_searched("full").is_some() && e.missing_searched("default").is_none());
+        let dir = path.parent().unwrap().join("searched");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("hpo-full.toml"),
+            "profile = \"full\"\n[[delay]]\ndelay = 1\n[delay.settings]\n\"memory.spectral_radius\" = 0.11\n\
+             [[delay]]\ndelay = 5\n[delay.settings]\n\"memory.spectral_radius\" = 0.55\n",
+        )
+        .unwrap();
+        let e = Experiment::load(&path).unwrap();
+        let cells = e.cells("full").unwrap();
+        let rho = |d: usize| {
+            cells
+                .iter()
+                .find(|c| c.identity.learner == "nfq" && c.identity.delay == d)
+                .map(|c| match &c.config.memory {
+                    esfq::memory::MemoryConfig::Reservoir(p) => p.spectral_radius,
+                    _ => f64::NAN,
+                })
+                .unwrap()
+        };
+        // Delay 2 is nearer to 1 than to 5.
+        assert_eq!((rho(1), rho(2)), (0.11, 0.11));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn cells_expand_learners_delays_and_seeds_with_merged_overrides() {

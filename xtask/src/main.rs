@@ -78,6 +78,16 @@ enum Command {
     },
     /// Print the performance figures: micro benchmarks, whole runs, an 8-cell sweep.
     Bench,
+    /// Copy a search's best configuration per delay from results/<target>/<profile>/
+    /// into experiments/searched/<target>-<profile>.toml, where learners declared
+    /// with `searched = "<target>"` read it: a deliberate step, committed with the
+    /// cells it names.
+    Adopt {
+        /// The search target (e.g. `hpo`).
+        target: String,
+        #[arg(long, default_value = "default", value_parser = PROFILES)]
+        profile: String,
+    },
     /// Recompute cached cells from the config stored in each file and compare the
     /// results bitwise (wall times aside): a check of reproducibility across
     /// machines, commits or float types.
@@ -162,6 +172,7 @@ fn main() -> Result<()> {
         Command::Bench => bench::run(&repo()),
         Command::BenchRun { config } => bench::run_one(&config),
         Command::Verify { files, precision } => verify(&files, precision.as_deref()),
+        Command::Adopt { target, profile } => adopt(&cli.experiments, &cli.results, &target, &profile),
     }
 }
 
@@ -288,6 +299,8 @@ fn list(exp_dir: &Path) -> Result<()> {
                         })
                         .sum();
                     Ok(format!("{n}*"))
+                } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
+                    Ok("-".to_string())
                 } else {
                     cells_of(&exps, p).map(|c| c.len().to_string())
                 }
@@ -301,7 +314,7 @@ fn list(exp_dir: &Path) -> Result<()> {
     }
     println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
     println!(
-        "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds)\n\nexperiments:"
+        "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds;\n -: needs a search's results adopted first, see `cargo xtask adopt`)\n\nexperiments:"
     );
     for e in all.values() {
         println!("  {:<20} {}", e.name, e.description);
@@ -377,6 +390,27 @@ fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
     eprintln!(
         "{removed} cells {} (no declared experiment names them)",
         if dry_run { "would be removed" } else { "removed" }
+    );
+    Ok(())
+}
+
+fn adopt(exp_dir: &Path, results: &Path, target: &str, profile: &str) -> Result<()> {
+    let from = results.join(target).join(profile).join("best_per_delay.toml");
+    if !from.exists() {
+        bail!(
+            "{} does not exist: run `cargo xtask reproduce {target} --profile {profile}` first",
+            from.display()
+        );
+    }
+    let found = experiment::Searched::read(&from)?;
+    let to = exp_dir.join("searched").join(format!("{target}-{profile}.toml"));
+    cache::write_atomic(&to, &std::fs::read(&from)?)?;
+    eprintln!(
+        "adopted {} ({} delays: {:?}) as {}",
+        from.display(),
+        found.by_delay.len(),
+        found.by_delay.keys().collect::<Vec<_>>(),
+        to.display()
     );
     Ok(())
 }

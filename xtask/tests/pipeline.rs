@@ -67,7 +67,7 @@ fn cell_files(results: &Path) -> Vec<PathBuf> {
     }
 }
 
-const QUICK_CELLS: usize = 10; // 5 learners × 2 delays × 1 seed
+const QUICK_CELLS: usize = 12; // 6 learners × 2 delays × 1 seed
 
 #[test]
 fn quick_fig5_7_gives_identical_tables_for_jobs_1_and_2() {
@@ -93,7 +93,7 @@ fn quick_fig5_7_gives_identical_tables_for_jobs_1_and_2() {
     );
     // A second run finds everything cached.
     let again = run(&a, &["reproduce", "fig5.7", "--profile", "quick"]);
-    assert!(String::from_utf8_lossy(&again.stderr).contains("all 10 cells cached"));
+    assert!(String::from_utf8_lossy(&again.stderr).contains(&format!("all {QUICK_CELLS} cells cached")));
 }
 
 #[test]
@@ -120,7 +120,7 @@ fn killed_run_resumes_to_the_identical_result_and_damaged_cells_are_recomputed()
     let resumed = run(&dir, &["reproduce", "fig5.7", "--profile", "quick", "--jobs", "2"]);
     let msg = String::from_utf8_lossy(&resumed.stderr).into_owned();
     assert!(
-        msg.contains(&format!("{} of 10 cells to compute", QUICK_CELLS - survived)),
+        msg.contains(&format!("{} of {QUICK_CELLS} cells to compute", QUICK_CELLS - survived)),
         "{msg}"
     );
     assert_eq!(tables(&dir), tables(&reference));
@@ -139,7 +139,7 @@ fn killed_run_resumes_to_the_identical_result_and_damaged_cells_are_recomputed()
         msg.contains("not a cell file") && msg.contains("checksum mismatch"),
         "{msg}"
     );
-    assert!(msg.contains("2 of 10 cells to compute"), "{msg}");
+    assert!(msg.contains(&format!("2 of {QUICK_CELLS} cells to compute")), "{msg}");
     assert_eq!(tables(&dir), tables(&reference));
 }
 
@@ -168,7 +168,7 @@ fn plan_and_run_cell_in_separate_processes_and_shuffled_order_match_reproduce() 
         .unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("out of range"));
     let merged = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
-    assert!(String::from_utf8_lossy(&merged.stderr).contains("all 10 cells cached"));
+    assert!(String::from_utf8_lossy(&merged.stderr).contains(&format!("all {QUICK_CELLS} cells cached")));
     assert_eq!(tables(&dir), tables(&reference));
 }
 
@@ -178,9 +178,9 @@ fn list_counts_cells_per_profile() {
     let text = String::from_utf8(out.stdout).unwrap();
     let fig57 = text.lines().find(|l| l.starts_with("fig5.7 ")).expect("fig5.7 listed");
     let counts: Vec<&str> = fig57.split_whitespace().skip(1).take(3).collect();
-    assert_eq!(counts, ["10", "36", "1500"], "{fig57}");
+    assert_eq!(counts, ["12", "48", "1500"], "{fig57}");
     let hpo = text.lines().find(|l| l.starts_with("hpo ")).expect("hpo listed");
-    assert!(hpo.contains(" 8* ") && hpo.contains(" 144* "), "{hpo}");
+    assert!(hpo.contains(" 8* ") && hpo.contains(" 288* "), "{hpo}");
 }
 
 #[test]
@@ -239,7 +239,7 @@ fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
     let out = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
     let msg = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(
-        msg.contains("stored run config differs") && msg.contains("1 of 10 cells to compute"),
+        msg.contains("stored run config differs") && msg.contains(&format!("1 of {QUICK_CELLS} cells to compute")),
         "{msg}"
     );
 }

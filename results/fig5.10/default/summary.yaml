@@ -44,6 +44,48 @@ episodes_to_80:
     mean_first_episode_80: null
     min_first_episode_80: null
     max_first_episode_80: null
+  - learner: esfq-searched
+    delay: 1
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-searched
+    delay: 3
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-searched
+    delay: 5
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-searched
+    delay: 10
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-searched
+    delay: 20
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-searched
+    delay: 27
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
   - learner: esfq-washout-1
     delay: 1
     seeds: 2

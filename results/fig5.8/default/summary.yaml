@@ -38,6 +38,42 @@ max_goal_reach:
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 1
+    seeds: 2
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 2.12
+  - learner: esfq-searched
+    delay: 3
+    seeds: 2
+    max_over_seeds: 4.00
+    mean_over_seeds: 4.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 5
+    seeds: 2
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.00
+    std_over_seeds: 1.41
+  - learner: esfq-searched
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
   - learner: esfq-washout-1
     delay: 1
     seeds: 2
