@@ -8,8 +8,8 @@
 //! ```
 
 use esfq::config::TestConfig;
-use esfq::evaluation::TestSet;
-use esfq::plant::{Delayed, Plant, Region};
+use esfq::evaluation::{TestSet, lost_before_first_action};
+use esfq::plant::Plant;
 
 fn main() {
     let test = TestConfig::default();
@@ -18,17 +18,8 @@ fn main() {
         let plant = Plant::by_name(name).expect("known plant");
         let tests = TestSet::draw(&plant, test.size, test.seed);
         for delay in 0..=30 {
-            let lost = tests
-                .starts
-                .iter()
-                .filter(|s| {
-                    let mut env = Delayed::new(plant.clone(), delay, 0.0);
-                    env.reset(s);
-                    // d cycles run under the queued null action, whatever is chosen now.
-                    (0..delay).any(|_| env.step(0.0).region == Region::Failure)
-                })
-                .count();
-            println!("{name},{delay},{:.0}", 100.0 * lost as f64 / tests.starts.len() as f64);
+            let lost = lost_before_first_action(&plant, &tests, delay, 0.0);
+            println!("{name},{delay},{lost:.0}");
         }
     }
 }

@@ -103,6 +103,26 @@ pub struct Trace {
     pub end: Region,
 }
 
+/// Share [%] of the test starts that leave the working region during the first
+/// `delay` cycles, which run under the queued `null_action` whatever the controller
+/// chooses: no controller can bring these to the goal, so 100 minus this bounds
+/// every learner's goal reach from above (spec §8).
+pub fn lost_before_first_action(plant: &Plant, tests: &TestSet, delay: usize, null_action: f64) -> f64 {
+    if tests.starts.is_empty() {
+        return 0.0;
+    }
+    let lost = tests
+        .starts
+        .iter()
+        .filter(|s| {
+            let mut env = crate::plant::Delayed::new(plant.clone(), delay, null_action);
+            env.reset(s);
+            (0..delay).any(|_| env.step(null_action).region == crate::plant::Region::Failure)
+        })
+        .count();
+    100.0 * lost as f64 / tests.starts.len() as f64
+}
+
 /// Run the greedy policy from every start of `tests` for `cycles` cycles, all
 /// episodes in lockstep (one readout evaluation per cycle for the whole batch).
 pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Costs) -> TestResult {
@@ -215,6 +235,22 @@ fn rollout(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn starts_lost_during_the_delay_grow_with_it_and_bound_goal_reach() {
+        let plant = Plant::by_name("cartpole").unwrap();
+        let tests = TestSet::draw(&plant, 100, 2015);
+        let lost: Vec<f64> = (0..=30)
+            .map(|d| lost_before_first_action(&plant, &tests, d, 0.0))
+            .collect();
+        assert_eq!(lost[0], 0.0);
+        assert!(lost.windows(2).all(|w| w[0] <= w[1]), "{lost:?}");
+        // Measured: 4 % at d = 5, 57 % at d = 10, every start by d = 28.
+        assert_eq!((lost[5], lost[10], lost[30]), (4.0, 57.0, 100.0));
+        let car = Plant::by_name("mountain-car").unwrap();
+        let t = TestSet::draw(&car, 100, 2015);
+        assert_eq!(lost_before_first_action(&car, &t, 30, 0.0), 0.0);
+    }
 
     #[test]
     fn trace_replays_the_test_run_it_records() {

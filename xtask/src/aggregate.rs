@@ -261,6 +261,33 @@ pub fn search_space(params: &[ParameterDecl]) -> Result<DataFrame> {
     )?)
 }
 
+/// For every delay from the smallest to the largest of `cells` (so that the line
+/// is exact between the delays run; plant, test set and null action of the nearest
+/// cell at or below it): the share of test starts still in the working region when
+/// the first chosen action acts, 100 − `esfq::evaluation::lost_before_first_action`.
+pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    let mut seen = std::collections::BTreeMap::new();
+    for (cell, _) in cells {
+        seen.entry(cell.identity.delay).or_insert(&cell.config);
+    }
+    let (mut delay, mut plant, mut reachable) = (Vec::new(), Vec::new(), Vec::new());
+    let (lo, hi) = match (seen.keys().next(), seen.keys().next_back()) {
+        (Some(&lo), Some(&hi)) => (lo, hi),
+        _ => (0, 0),
+    };
+    for d in lo..=hi {
+        let Some((_, &config)) = seen.range(..=d).next_back() else {
+            continue;
+        };
+        let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
+        let lost = esfq::evaluation::lost_before_first_action(&config.plant, &tests, d, config.null_action);
+        delay.push(d as i64);
+        plant.push(config.plant.name().to_string());
+        reachable.push(100.0 - lost);
+    }
+    Ok(df!("delay" => delay, "plant" => plant, "reachable_pct" => reachable)?)
+}
+
 /// Write a frame as `<dir>/<name>.csv` and `.parquet`.
 pub fn write(dir: &Path, name: &str, df: &mut DataFrame) -> Result<Vec<PathBuf>> {
     let csv = dir.join(format!("{name}.csv"));
@@ -286,9 +313,12 @@ pub fn write_tables(
     experiments: &[&Experiment],
 ) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
-    let needs_cells = tables
-        .iter()
-        .any(|t| !matches!(t, Table::Matrices | Table::SearchSpace | Table::Evaluations));
+    let needs_cells = tables.iter().any(|t| {
+        !matches!(
+            t,
+            Table::Matrices | Table::SearchSpace | Table::Evaluations | Table::UpperBound
+        )
+    });
     let (episodes, seeds) = if needs_cells {
         let e = episodes_frame(cells)?;
         let s = per_seed(&e)?;
@@ -325,6 +355,7 @@ pub fn write_tables(
             }
             // Written by the search driver (`crate::hpo::write`) before aggregation.
             Table::Evaluations => {}
+            Table::UpperBound => written.extend(write(dir, "upper_bound", &mut upper_bound(cells)?)?),
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
                 let (mut long, mut summary) = matrices(&decls)?;

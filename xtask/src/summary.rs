@@ -61,6 +61,10 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
     writeln!(out, "profile: {profile}")?;
     match target.name {
         "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision" => {
+            if matches!(target.name, "fig5.7" | "fig5.8") {
+                let b = read_table(dir, "upper_bound")?;
+                rows(&mut out, &b, "upper_bound", &["delay", "plant", "reachable_pct"])?;
+            }
             let df = read_table(dir, "max_goal_reach")?;
             rows(
                 &mut out,

@@ -36,6 +36,9 @@ pub enum Table {
     /// Every configuration the searches evaluated, and the best per delay (the
     /// search runs first; `crate::hpo`).
     Evaluations,
+    /// Per delay: the share of test starts not already lost before the first chosen
+    /// action acts, the ceiling of every learner's goal reach.
+    UpperBound,
 }
 
 use Table::*;
@@ -94,13 +97,13 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.7",
         description: "maximum goal reach against delay: ESFQ vs delay-line NFQ and baselines",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed, MaxGoalReach],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound],
     },
     Target {
         name: "fig5.8",
         description: "mean ± std over seeds of the maximum goal reach against delay",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed, MaxGoalReach],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound],
     },
     Target {
         name: "fig5.9",

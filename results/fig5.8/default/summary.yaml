@@ -1,6 +1,88 @@
 # fig5.8 (default profile): the numbers its figure shows; floats to 2 decimals
 target: fig5.8
 profile: default
+upper_bound:
+  - delay: 1
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 2
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 3
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 4
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 5
+    plant: cartpole
+    reachable_pct: 96.00
+  - delay: 6
+    plant: cartpole
+    reachable_pct: 86.00
+  - delay: 7
+    plant: cartpole
+    reachable_pct: 70.00
+  - delay: 8
+    plant: cartpole
+    reachable_pct: 58.00
+  - delay: 9
+    plant: cartpole
+    reachable_pct: 49.00
+  - delay: 10
+    plant: cartpole
+    reachable_pct: 43.00
+  - delay: 11
+    plant: cartpole
+    reachable_pct: 32.00
+  - delay: 12
+    plant: cartpole
+    reachable_pct: 27.00
+  - delay: 13
+    plant: cartpole
+    reachable_pct: 21.00
+  - delay: 14
+    plant: cartpole
+    reachable_pct: 17.00
+  - delay: 15
+    plant: cartpole
+    reachable_pct: 11.00
+  - delay: 16
+    plant: cartpole
+    reachable_pct: 9.00
+  - delay: 17
+    plant: cartpole
+    reachable_pct: 7.00
+  - delay: 18
+    plant: cartpole
+    reachable_pct: 5.00
+  - delay: 19
+    plant: cartpole
+    reachable_pct: 2.00
+  - delay: 20
+    plant: cartpole
+    reachable_pct: 2.00
+  - delay: 21
+    plant: cartpole
+    reachable_pct: 1.00
+  - delay: 22
+    plant: cartpole
+    reachable_pct: 1.00
+  - delay: 23
+    plant: cartpole
+    reachable_pct: 1.00
+  - delay: 24
+    plant: cartpole
+    reachable_pct: 1.00
+  - delay: 25
+    plant: cartpole
+    reachable_pct: 1.00
+  - delay: 26
+    plant: cartpole
+    reachable_pct: 1.00
+  - delay: 27
+    plant: cartpole
+    reachable_pct: 1.00
 max_goal_reach:
   - learner: esfq
     delay: 1

@@ -9,6 +9,8 @@ pub(super) struct ByDelay {
     /// learner → (delay, value, optional ± half-width)
     pub(super) series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>>,
     pub(super) x_max: f64,
+    /// (delay, reachable %): the ceiling set by starts lost during the delay.
+    pub(super) bound: Vec<(f64, f64)>,
 }
 
 impl Figure for ByDelay {
@@ -23,6 +25,13 @@ impl Figure for ByDelay {
             "action delay d [cycles]",
             self.y_desc.as_str(),
         )?;
+        if !self.bound.is_empty() {
+            let style = BLACK.stroke_width(2);
+            chart
+                .draw_series(DashedLineSeries::new(self.bound.iter().copied(), 8, 6, style))?
+                .label("upper bound: starts not lost during the delay")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+        }
         for (i, (learner, points)) in self.series.iter().enumerate() {
             line_with_error_bars(&mut chart, points, learner, colour(i))?;
         }

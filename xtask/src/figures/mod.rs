@@ -228,7 +228,18 @@ fn by_delay(df: &DataFrame, value: &str, err: Option<&str>, title: String, y_des
         y_desc: y_desc.into(),
         series,
         x_max,
+        bound: Vec::new(),
     })
+}
+
+/// The upper-bound line of fig 5.7 and 5.8: (delay, reachable %).
+fn bound(table_dir: &Path) -> Result<Vec<(f64, f64)>> {
+    let df = read_table(table_dir, "upper_bound")?;
+    let (d, r) = (ints(&df, "delay")?, floats(&df, "reachable_pct")?);
+    Ok(d.iter()
+        .zip(&r)
+        .map(|(d, r)| (d.unwrap_or(0) as f64, r.unwrap_or(0.0)))
+        .collect())
 }
 
 /// The delay fig 5.9 shows: 27 if present, else the largest one run.
@@ -321,14 +332,15 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
     let (files, tables): (Vec<PathBuf>, Vec<&str>) = match target.name {
         "fig5.7" => {
             let df = read_table(table_dir, "max_goal_reach")?;
-            let f = by_delay(
+            let mut f = by_delay(
                 &df,
                 "max_over_seeds",
                 None,
                 title("best run's max goal reach", &seeds_label(&df)?),
                 "max over seeds and episodes of goal reach [%]",
             )?;
-            (render(&f, &stem)?, vec!["max_goal_reach"])
+            f.bound = bound(table_dir)?;
+            (render(&f, &stem)?, vec!["max_goal_reach", "upper_bound"])
         }
         "large-reservoir" => {
             let df = read_table(table_dir, "max_goal_reach")?;
@@ -360,14 +372,19 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         }
         "fig5.8" | "ridge-pendulum" | "input-scaling" => {
             let df = read_table(table_dir, "max_goal_reach")?;
-            let f = by_delay(
+            let mut f = by_delay(
                 &df,
                 "mean_over_seeds",
                 Some("std_over_seeds"),
                 title("max goal reach, mean ± std", &seeds_label(&df)?),
                 "max over episodes of goal reach [%]",
             )?;
-            (render(&f, &stem)?, vec!["max_goal_reach"])
+            let mut used = vec!["max_goal_reach"];
+            if target.name == "fig5.8" {
+                f.bound = bound(table_dir)?;
+                used.push("upper_bound");
+            }
+            (render(&f, &stem)?, used)
         }
         "fig5.4" | "fig5.5" | "fig5.6" => {
             let df = read_table(table_dir, "evaluations")?;
@@ -697,6 +714,10 @@ mod tests {
         )
         .unwrap();
         write(dir, "evaluations", &mut evaluations).unwrap();
+        let mut bound = df!("delay" => [1i64, 27], "plant" => ["cartpole", "cartpole"].map(String::from).to_vec(),
+            "reachable_pct" => [100.0, 0.0])
+        .unwrap();
+        write(dir, "upper_bound", &mut bound).unwrap();
     }
 
     #[test]
