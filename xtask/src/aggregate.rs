@@ -356,6 +356,11 @@ pub fn write_tables(
             // Written by the search driver (`crate::hpo::write`) before aggregation.
             Table::Evaluations => {}
             Table::UpperBound => written.extend(write(dir, "upper_bound", &mut upper_bound(cells)?)?),
+            Table::Bootstrap => {
+                let (mut means, mut diffs) = crate::stats::bootstrap(seeds.as_ref().expect("built"))?;
+                written.extend(write(dir, "bootstrap_means", &mut means)?);
+                written.extend(write(dir, "bootstrap_differences", &mut diffs)?);
+            }
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
                 let (mut long, mut summary) = matrices(&decls)?;

@@ -15,6 +15,7 @@ mod figures;
 mod hpo;
 mod run;
 mod search;
+mod stats;
 mod summary;
 mod targets;
 

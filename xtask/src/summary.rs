@@ -65,6 +65,29 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 let b = read_table(dir, "upper_bound")?;
                 rows(&mut out, &b, "upper_bound", &["delay", "plant", "reachable_pct"])?;
             }
+            if target.name == "fig5.8" {
+                let m = read_table(dir, "bootstrap_means")?;
+                rows(
+                    &mut out,
+                    &m,
+                    "bootstrap_means",
+                    &[
+                        "learner",
+                        "delay",
+                        "seeds",
+                        "mean_max_goal_reach_pct",
+                        "ci95_low",
+                        "ci95_high",
+                    ],
+                )?;
+                let d = read_table(dir, "bootstrap_differences")?;
+                rows(
+                    &mut out,
+                    &d,
+                    "bootstrap_differences",
+                    &["learner", "versus", "delay", "difference_pct", "ci95_low", "ci95_high"],
+                )?;
+            }
             let df = read_table(dir, "max_goal_reach")?;
             rows(
                 &mut out,

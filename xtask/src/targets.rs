@@ -39,6 +39,9 @@ pub enum Table {
     /// Per delay: the share of test starts not already lost before the first chosen
     /// action acts, the ceiling of every learner's goal reach.
     UpperBound,
+    /// Bootstrap 95 % intervals over seeds of each learner's mean max goal reach and of
+    /// its difference to delay-line NFQ (`crate::stats`).
+    Bootstrap,
 }
 
 use Table::*;
@@ -103,7 +106,7 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.8",
         description: "mean ± std over seeds of the maximum goal reach against delay",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Bootstrap],
     },
     Target {
         name: "fig5.9",

@@ -83,6 +83,260 @@ upper_bound:
   - delay: 27
     plant: cartpole
     reachable_pct: 1.00
+bootstrap_means:
+  - learner: esfq
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 6.00
+    ci95_high: 7.00
+  - learner: esfq
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 7.00
+    ci95_low: 6.00
+    ci95_high: 8.00
+  - learner: esfq
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 3.50
+    ci95_low: 3.00
+    ci95_high: 4.00
+  - learner: esfq
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 5.00
+    ci95_high: 8.00
+  - learner: esfq-searched
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 4.00
+    ci95_low: 4.00
+    ci95_high: 4.00
+  - learner: esfq-searched
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 2.00
+    ci95_low: 1.00
+    ci95_high: 3.00
+  - learner: esfq-searched
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 6.00
+    ci95_low: 5.00
+    ci95_high: 7.00
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 6.00
+    ci95_low: 4.00
+    ci95_high: 8.00
+  - learner: esfq-washout-1
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 3.50
+    ci95_low: 3.00
+    ci95_high: 4.00
+  - learner: esfq-washout-1
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 9.50
+    ci95_low: 9.00
+    ci95_high: 10.00
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 8.50
+    ci95_low: 8.00
+    ci95_high: 9.00
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 6.00
+    ci95_high: 7.00
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+bootstrap_differences:
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -3.00
+    ci95_low: -4.00
+    ci95_high: -2.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -1.50
+    ci95_low: -3.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -3.00
+    ci95_low: -4.00
+    ci95_high: -2.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: -1.00
+    ci95_low: -1.00
+    ci95_high: -1.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -3.00
+    ci95_low: -5.00
+    ci95_high: -1.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -4.50
+    ci95_low: -5.00
+    ci95_high: -4.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -4.50
+    ci95_low: -6.00
+    ci95_high: -3.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -3.50
+    ci95_low: -5.00
+    ci95_high: -2.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -2.50
+    ci95_low: -5.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -3.00
+    ci95_low: -4.00
+    ci95_high: -2.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 1
