@@ -13,6 +13,7 @@ mod cache;
 mod experiment;
 mod figures;
 mod hpo;
+mod paper;
 mod run;
 mod search;
 mod stats;
@@ -79,6 +80,8 @@ enum Command {
     },
     /// Print the performance figures: micro benchmarks, whole runs, an 8-cell sweep.
     Bench,
+    /// Regenerate the write-up in paper/ from paper/src/ and results/.
+    Paper,
     /// Copy a search's best configuration per delay from results/<target>/<profile>/
     /// into experiments/searched/<target>-<profile>.toml, where learners declared
     /// with `searched = "<target>"` read it: a deliberate step, committed with the
@@ -173,6 +176,12 @@ fn main() -> Result<()> {
         Command::Bench => bench::run(&repo()),
         Command::BenchRun { config } => bench::run_one(&config),
         Command::Verify { files, precision } => verify(&files, precision.as_deref()),
+        Command::Paper => {
+            for f in paper::run(&repo(), &cli.results, &repo().join("paper"))? {
+                eprintln!("wrote {}", f.display());
+            }
+            Ok(())
+        }
         Command::Adopt { target, profile } => adopt(&cli.experiments, &cli.results, &target, &profile),
     }
 }

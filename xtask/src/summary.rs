@@ -60,12 +60,13 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
     writeln!(out, "target: {}", target.name)?;
     writeln!(out, "profile: {profile}")?;
     match target.name {
-        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision" => {
-            if matches!(target.name, "fig5.7" | "fig5.8") {
+        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision"
+        | "narrow-starts" => {
+            if matches!(target.name, "fig5.7" | "fig5.8" | "narrow-starts") {
                 let b = read_table(dir, "upper_bound")?;
                 rows(&mut out, &b, "upper_bound", &["delay", "plant", "reachable_pct"])?;
             }
-            if target.name == "fig5.8" {
+            if matches!(target.name, "fig5.8" | "narrow-starts") {
                 let m = read_table(dir, "bootstrap_means")?;
                 rows(
                     &mut out,

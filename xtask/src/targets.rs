@@ -145,6 +145,12 @@ pub const TARGETS: &[Target] = &[
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
     },
     Target {
+        name: "narrow-starts",
+        description: "ESFQ vs NFQ from near-upright starts, where the thesis' claims are physically possible",
+        experiments: &["narrow-starts"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Bootstrap],
+    },
+    Target {
         name: "precision",
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],

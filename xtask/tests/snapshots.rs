@@ -64,5 +64,6 @@ snapshot_tests! {
     large_reservoir => "large-reservoir",
     input_scaling => "input-scaling",
     precision => "precision",
+    narrow_starts => "narrow-starts",
     hpo => "hpo",
 }

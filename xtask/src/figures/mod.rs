@@ -318,6 +318,7 @@ pub fn has_figure(name: &str) -> bool {
             | "large-reservoir"
             | "input-scaling"
             | "precision"
+            | "narrow-starts"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -370,7 +371,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             };
             (render(&f, &stem)?, vec!["max_goal_reach"])
         }
-        "fig5.8" | "ridge-pendulum" | "input-scaling" => {
+        "fig5.8" | "ridge-pendulum" | "input-scaling" | "narrow-starts" => {
             let df = read_table(table_dir, "max_goal_reach")?;
             let mut f = by_delay(
                 &df,
@@ -380,7 +381,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 "max over episodes of goal reach [%]",
             )?;
             let mut used = vec!["max_goal_reach"];
-            if target.name == "fig5.8" {
+            if matches!(target.name, "fig5.8" | "narrow-starts") {
                 f.bound = bound(table_dir)?;
                 used.push("upper_bound");
             }

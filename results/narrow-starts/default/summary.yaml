@@ -1,0 +1,376 @@
+# narrow-starts (default profile): the numbers its figure shows; floats to 2 decimals
+target: narrow-starts
+profile: default
+upper_bound:
+  - delay: 1
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 2
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 3
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 4
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 5
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 6
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 7
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 8
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 9
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 10
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 11
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 12
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 13
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 14
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 15
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 16
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 17
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 18
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 19
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 20
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 21
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 22
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 23
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 24
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 25
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 26
+    plant: cartpole
+    reachable_pct: 100.00
+  - delay: 27
+    plant: cartpole
+    reachable_pct: 100.00
+bootstrap_means:
+  - learner: esfq
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 15.50
+    ci95_low: 13.00
+    ci95_high: 18.00
+  - learner: esfq
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 4.50
+    ci95_low: 0.00
+    ci95_high: 9.00
+  - learner: esfq
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 12.00
+    ci95_low: 12.00
+    ci95_high: 12.00
+  - learner: esfq
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 6.00
+    ci95_high: 7.00
+  - learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 10.00
+    ci95_low: 7.00
+    ci95_high: 13.00
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 16.00
+    ci95_low: 11.00
+    ci95_high: 21.00
+  - learner: esfq-washout-1
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 10.50
+    ci95_low: 8.00
+    ci95_high: 13.00
+  - learner: esfq-washout-1
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 3.00
+    ci95_low: 0.00
+    ci95_high: 6.00
+  - learner: esfq-washout-1
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 11.50
+    ci95_low: 11.00
+    ci95_high: 12.00
+  - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 8.00
+    ci95_low: 8.00
+    ci95_high: 8.00
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 10.50
+    ci95_low: 10.00
+    ci95_high: 11.00
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 6.00
+    ci95_low: 5.00
+    ci95_high: 7.00
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 6.00
+    ci95_high: 7.00
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 3.50
+    ci95_low: 3.00
+    ci95_high: 4.00
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 10.00
+    ci95_low: 10.00
+    ci95_high: 10.00
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 5.00
+    ci95_low: 5.00
+    ci95_high: 5.00
+bootstrap_differences:
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -10.50
+    ci95_low: -11.00
+    ci95_high: -10.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -5.00
+    ci95_low: -6.00
+    ci95_high: -4.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 9.00
+    ci95_low: 6.00
+    ci95_high: 12.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 1.00
+    ci95_low: -4.00
+    ci95_high: 6.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 2.00
+    ci95_low: 2.00
+    ci95_high: 2.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 1.50
+    ci95_low: 1.00
+    ci95_high: 2.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -0.50
+    ci95_low: -4.00
+    ci95_high: 3.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 10.00
+    ci95_low: 4.00
+    ci95_high: 16.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 4.00
+    ci95_low: 1.00
+    ci95_high: 7.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.50
+    ci95_low: -4.00
+    ci95_high: 3.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 1.50
+    ci95_low: 1.00
+    ci95_high: 2.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 3.00
+    ci95_low: 3.00
+    ci95_high: 3.00
+max_goal_reach:
+  - learner: esfq
+    delay: 1
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 3
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 5
+    seeds: 2
+    max_over_seeds: 18.00
+    mean_over_seeds: 15.50
+    std_over_seeds: 3.54
+  - learner: esfq
+    delay: 10
+    seeds: 2
+    max_over_seeds: 9.00
+    mean_over_seeds: 4.50
+    std_over_seeds: 6.36
+  - learner: esfq
+    delay: 20
+    seeds: 2
+    max_over_seeds: 12.00
+    mean_over_seeds: 12.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 27
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 0.71
+  - learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.00
+    std_over_seeds: 4.24
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    max_over_seeds: 21.00
+    mean_over_seeds: 16.00
+    std_over_seeds: 7.07
+  - learner: esfq-washout-1
+    delay: 5
+    seeds: 2
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.50
+    std_over_seeds: 3.54
+  - learner: esfq-washout-1
+    delay: 10
+    seeds: 2
+    max_over_seeds: 6.00
+    mean_over_seeds: 3.00
+    std_over_seeds: 4.24
+  - learner: esfq-washout-1
+    delay: 20
+    seeds: 2
+    max_over_seeds: 12.00
+    mean_over_seeds: 11.50
+    std_over_seeds: 0.71
+  - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    max_over_seeds: 8.00
+    mean_over_seeds: 8.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 2
+    max_over_seeds: 11.00
+    mean_over_seeds: 10.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.00
+    std_over_seeds: 1.41
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 2
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 2
+    max_over_seeds: 10.00
+    mean_over_seeds: 10.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 2
+    max_over_seeds: 5.00
+    mean_over_seeds: 5.00
+    std_over_seeds: 0.00
