@@ -1,97 +1,32 @@
-//! A first look at what a controller that knows the model and the delay can do on the
-//! cart-pole (spec §8; the pipeline's oracle is issue 7's). At every cycle it predicts,
-//! with the exact model, the state at which the force chosen now will act (the current
-//! state advanced through the d forces still in the queue), and applies bang-bang LQR
-//! there: ±10 N by the sign of −K·ŝ, K from the discrete Riccati equation of the plant
-//! linearised upright. Prints goal-reach % on the 100 test starts per delay.
+//! What controllers that know the model and the delay can do on the cart-pole's 100
+//! test starts (spec §8; `esfq::oracle`): the bang-bang LQR controller with prediction
+//! through the delay, the beam search over force sequences, and the ceiling set by the
+//! starts lost during the delay. One CSV row per delay.
 //!
 //! ```text
-//! cargo run --release --example oracle_bang_bang
+//! cargo run --release --example oracle_bang_bang [beam width, default 256]
 //! ```
 
 use esfq::config::TestConfig;
-use esfq::evaluation::TestSet;
-use esfq::plant::{CartPole, Delayed, Dynamics, Plant, Region};
-use nalgebra::{Matrix4, Vector4};
-
-/// LQR gain of the cart-pole linearised about upright, discretised at its control cycle.
-fn lqr_gain(p: &CartPole) -> Vector4<f64> {
-    let (m, mp, l, g) = (p.cart_mass + p.pole_mass, p.pole_mass, p.half_length, p.gravity);
-    let denom = (4.0 / 3.0) * m * l - mp * l;
-    // θ̈ = (M g θ − u) / denom, ẍ = (u − m_p l θ̈) / M, state [θ, θ̇, x, ẋ]
-    let a = Matrix4::new(
-        0.0,
-        1.0,
-        0.0,
-        0.0, //
-        m * g / denom,
-        0.0,
-        0.0,
-        0.0, //
-        0.0,
-        0.0,
-        0.0,
-        1.0, //
-        -mp * l * (m * g / denom) / m,
-        0.0,
-        0.0,
-        0.0,
-    );
-    let b = Vector4::new(0.0, -1.0 / denom, 0.0, (1.0 + mp * l / denom) / m);
-    let dt = p.dt;
-    let ad = Matrix4::identity() + a * dt + a * a * (dt * dt / 2.0);
-    let bd = b * dt + a * b * (dt * dt / 2.0);
-    let q = Matrix4::from_diagonal(&Vector4::new(100.0, 1.0, 10.0, 1.0));
-    let r = 0.01;
-    let mut pm = q;
-    for _ in 0..5000 {
-        let s = r + (bd.transpose() * pm * bd)[0];
-        let k = (bd.transpose() * pm * ad) / s;
-        pm = q + ad.transpose() * pm * ad - (ad.transpose() * pm * bd) * k;
-    }
-    let s = r + (bd.transpose() * pm * bd)[0];
-    ((bd.transpose() * pm * ad) / s).transpose()
-}
+use esfq::evaluation::{TestSet, lost_before_first_action};
+use esfq::oracle::{bang_bang_lqr, beam_search, goal_reach};
+use esfq::plant::Plant;
 
 fn main() {
-    let cp = CartPole::default();
-    let k = lqr_gain(&cp);
-    let plant = Plant::CartPole(cp.clone());
-    let tests = TestSet::draw(&plant, TestConfig::default().size, TestConfig::default().seed);
-    println!("delay,goal_reach_pct,failure_pct");
-    for delay in [0usize, 1, 2, 3, 5, 7, 10, 15, 20, 25, 27, 30] {
-        let mut goals = 0;
-        let mut fails = 0;
-        for start in &tests.starts {
-            let mut env = Delayed::new(plant.clone(), delay, 0.0);
-            env.reset(start);
-            for _ in 0..200 {
-                // Predict where the force chosen now will act.
-                let mut s = [0.0; 4];
-                s.copy_from_slice(env.state());
-                for f in env.delay().pending() {
-                    cp.step(&mut s, f);
-                }
-                let u = -(k[0] * s[0] + k[1] * s[1] + k[2] * s[2] + k[3] * s[3]);
-                let force = if u >= 0.0 { 10.0 } else { -10.0 };
-                match env.step(force).region {
-                    Region::Goal => {
-                        goals += 1;
-                        break;
-                    }
-                    Region::Failure => {
-                        fails += 1;
-                        break;
-                    }
-                    Region::Working => {}
-                }
-            }
-        }
-        let n = tests.starts.len() as f64;
-        println!(
-            "{delay},{:.0},{:.0}",
-            100.0 * goals as f64 / n,
-            100.0 * fails as f64 / n
-        );
+    let width: usize = std::env::args()
+        .nth(1)
+        .map_or(256, |a| a.parse().expect("a beam width"));
+    let plant = Plant::by_name("cartpole").expect("known plant");
+    let test = TestConfig::default();
+    let tests = TestSet::draw(&plant, test.size, test.seed);
+    println!("delay,bang_bang_lqr_pct,beam_search_pct,ceiling_pct");
+    for delay in 0..=30 {
+        let bang = goal_reach(&plant, &tests, delay, 0.0, 200, bang_bang_lqr).expect("cart-pole");
+        let beam = goal_reach(&plant, &tests, delay, 0.0, 200, |c, s, d, n, t| {
+            beam_search(c, s, d, n, t, width)
+        })
+        .expect("cart-pole");
+        let ceiling = 100.0 - lost_before_first_action(&plant, &tests, delay, 0.0);
+        println!("{delay},{bang:.0},{beam:.0},{ceiling:.0}");
     }
 }

@@ -9,6 +9,7 @@
 //! - [`memory`]: what a learner sees of the past (reservoir, delay line, augmented state);
 //! - [`learner`]: growing-batch fitted-Q iteration (ESFQ and the NFQ baselines);
 //! - [`evaluation`]: the fixed test set and greedy test rollouts;
+//! - [`oracle`]: controllers that know the model and the delay (a yardstick);
 //! - [`config`]: the one validated configuration of a learning run.
 //!
 //! The library does no file I/O; the `esfq` binary and `xtask` do.
@@ -20,6 +21,7 @@ pub mod evaluation;
 pub mod learner;
 mod linalg;
 pub mod memory;
+pub mod oracle;
 pub mod plant;
 pub mod readout;
 pub mod rng;

@@ -261,31 +261,52 @@ pub fn search_space(params: &[ParameterDecl]) -> Result<DataFrame> {
     )?)
 }
 
-/// For every delay from the smallest to the largest of `cells` (so that the line
-/// is exact between the delays run; plant, test set and null action of the nearest
-/// cell at or below it): the share of test starts still in the working region when
-/// the first chosen action acts, 100 − `esfq::evaluation::lost_before_first_action`.
+/// For every delay from the smallest to the largest of `cells` (so that the lines are
+/// exact between the delays run; plant, test set, null action and episode length of
+/// the nearest cell at or below it), three bounds on the goal reach [%] any controller
+/// can have: `reachable_pct`, the test starts still in the working region when the
+/// first chosen action acts (from above); `oracle_beam_pct`, the starts a beam search
+/// with the exact model brings to the goal, and `oracle_bang_bang_pct`, those the
+/// bang-bang LQR controller with prediction through the delay does (both from below;
+/// `esfq::oracle`, cart-pole only, else empty). Delays are computed in parallel; each
+/// is a pure function of its inputs.
 pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    use rayon::prelude::*;
+    /// Beam width of the search oracle (1024 gives the same numbers on the thesis' test set).
+    const BEAM: usize = 256;
     let mut seen = std::collections::BTreeMap::new();
     for (cell, _) in cells {
         seen.entry(cell.identity.delay).or_insert(&cell.config);
     }
-    let (mut delay, mut plant, mut reachable) = (Vec::new(), Vec::new(), Vec::new());
     let (lo, hi) = match (seen.keys().next(), seen.keys().next_back()) {
         (Some(&lo), Some(&hi)) => (lo, hi),
         _ => (0, 0),
     };
-    for d in lo..=hi {
-        let Some((_, &config)) = seen.range(..=d).next_back() else {
-            continue;
-        };
-        let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
-        let lost = esfq::evaluation::lost_before_first_action(&config.plant, &tests, d, config.null_action);
-        delay.push(d as i64);
-        plant.push(config.plant.name().to_string());
-        reachable.push(100.0 - lost);
-    }
-    Ok(df!("delay" => delay, "plant" => plant, "reachable_pct" => reachable)?)
+    let jobs: Vec<(usize, &esfq::config::RunConfig)> = (lo..=hi)
+        .filter_map(|d| seen.range(..=d).next_back().map(|(_, c)| (d, *c)))
+        .collect();
+    /// (delay, plant, reachable, beam oracle, bang-bang oracle)
+    type Row = (i64, String, f64, Option<f64>, Option<f64>);
+    let rows: Vec<Row> = jobs
+        .par_iter()
+        .map(|&(d, config)| {
+            let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
+            let (null, cycles) = (config.null_action, config.cycles());
+            let lost = esfq::evaluation::lost_before_first_action(&config.plant, &tests, d, null);
+            let beam = esfq::oracle::goal_reach(&config.plant, &tests, d, null, cycles, |c, s, d, n, t| {
+                esfq::oracle::beam_search(c, s, d, n, t, BEAM)
+            });
+            let bang = esfq::oracle::goal_reach(&config.plant, &tests, d, null, cycles, esfq::oracle::bang_bang_lqr);
+            (d as i64, config.plant.name().to_string(), 100.0 - lost, beam, bang)
+        })
+        .collect();
+    Ok(df!(
+        "delay" => rows.iter().map(|r| r.0).collect::<Vec<_>>(),
+        "plant" => rows.iter().map(|r| r.1.clone()).collect::<Vec<_>>(),
+        "reachable_pct" => rows.iter().map(|r| r.2).collect::<Vec<_>>(),
+        "oracle_beam_pct" => rows.iter().map(|r| r.3).collect::<Vec<_>>(),
+        "oracle_bang_bang_pct" => rows.iter().map(|r| r.4).collect::<Vec<_>>(),
+    )?)
 }
 
 /// Write a frame as `<dir>/<name>.csv` and `.parquet`.

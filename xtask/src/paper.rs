@@ -157,6 +157,15 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         .copied()
         .filter(|&d| ceil_at(d).is_ok_and(|c| c < 90.0))
         .collect();
+    let oracle_at = |d: i64| -> Result<Option<f64>> {
+        let rows = ceiling.rows(&[("delay", &d.to_string())])?;
+        rows.first().map_or(Ok(None), |&row| ceiling.f("oracle_beam_pct", row))
+    };
+    let oracle90: Vec<i64> = delays
+        .iter()
+        .copied()
+        .filter(|&d| oracle_at(d).is_ok_and(|o| o.is_some_and(|o| o >= 90.0)))
+        .collect();
     let best_esfq = esfq.iter().map(|p| p.1).fold(0.0, f64::max);
     out.push(Claim {
         section: "Fig 5.7",
@@ -174,9 +183,11 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
             Verdict::NotReproduced
         },
         why: format!(
-            "best {} at any delay; at d ≥ {} no controller can exceed 90 % (starts lost during the delay)",
+            "best {} at any delay; at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
+             a model-based oracle reaches ≥ 90 % at d = {:?}",
             pct(best_esfq),
-            below90.first().map_or("—".to_string(), |d| d.to_string())
+            below90.first().map_or("—".to_string(), |d| d.to_string()),
+            oracle90
         ),
     });
     let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();

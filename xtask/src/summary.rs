@@ -64,7 +64,18 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
         | "narrow-starts" => {
             if matches!(target.name, "fig5.7" | "fig5.8" | "narrow-starts") {
                 let b = read_table(dir, "upper_bound")?;
-                rows(&mut out, &b, "upper_bound", &["delay", "plant", "reachable_pct"])?;
+                rows(
+                    &mut out,
+                    &b,
+                    "upper_bound",
+                    &[
+                        "delay",
+                        "plant",
+                        "reachable_pct",
+                        "oracle_beam_pct",
+                        "oracle_bang_bang_pct",
+                    ],
+                )?;
             }
             if matches!(target.name, "fig5.8" | "narrow-starts") {
                 let m = read_table(dir, "bootstrap_means")?;

@@ -5,84 +5,138 @@ upper_bound:
   - delay: 1
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 99.00
+    oracle_bang_bang_pct: 75.00
   - delay: 2
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 90.00
+    oracle_bang_bang_pct: 65.00
   - delay: 3
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 74.00
+    oracle_bang_bang_pct: 52.00
   - delay: 4
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 59.00
+    oracle_bang_bang_pct: 45.00
   - delay: 5
     plant: cartpole
     reachable_pct: 96.00
+    oracle_beam_pct: 49.00
+    oracle_bang_bang_pct: 38.00
   - delay: 6
     plant: cartpole
     reachable_pct: 86.00
+    oracle_beam_pct: 41.00
+    oracle_bang_bang_pct: 31.00
   - delay: 7
     plant: cartpole
     reachable_pct: 70.00
+    oracle_beam_pct: 34.00
+    oracle_bang_bang_pct: 23.00
   - delay: 8
     plant: cartpole
     reachable_pct: 58.00
+    oracle_beam_pct: 28.00
+    oracle_bang_bang_pct: 17.00
   - delay: 9
     plant: cartpole
     reachable_pct: 49.00
+    oracle_beam_pct: 21.00
+    oracle_bang_bang_pct: 17.00
   - delay: 10
     plant: cartpole
     reachable_pct: 43.00
+    oracle_beam_pct: 17.00
+    oracle_bang_bang_pct: 9.00
   - delay: 11
     plant: cartpole
     reachable_pct: 32.00
+    oracle_beam_pct: 12.00
+    oracle_bang_bang_pct: 7.00
   - delay: 12
     plant: cartpole
     reachable_pct: 27.00
+    oracle_beam_pct: 9.00
+    oracle_bang_bang_pct: 6.00
   - delay: 13
     plant: cartpole
     reachable_pct: 21.00
+    oracle_beam_pct: 7.00
+    oracle_bang_bang_pct: 3.00
   - delay: 14
     plant: cartpole
     reachable_pct: 17.00
+    oracle_beam_pct: 5.00
+    oracle_bang_bang_pct: 2.00
   - delay: 15
     plant: cartpole
     reachable_pct: 11.00
+    oracle_beam_pct: 3.00
+    oracle_bang_bang_pct: 1.00
   - delay: 16
     plant: cartpole
     reachable_pct: 9.00
+    oracle_beam_pct: 2.00
+    oracle_bang_bang_pct: 1.00
   - delay: 17
     plant: cartpole
     reachable_pct: 7.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
   - delay: 18
     plant: cartpole
     reachable_pct: 5.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
   - delay: 19
     plant: cartpole
     reachable_pct: 2.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
   - delay: 20
     plant: cartpole
     reachable_pct: 2.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
   - delay: 21
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
   - delay: 22
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
   - delay: 23
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 0.00
   - delay: 24
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
   - delay: 25
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
   - delay: 26
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
   - delay: 27
     plant: cartpole
     reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 1

@@ -5,84 +5,138 @@ upper_bound:
   - delay: 1
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 2
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 3
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 4
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 5
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 6
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 7
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 8
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 9
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 10
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 11
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 12
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 13
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 14
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 15
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 16
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 17
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 18
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 19
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 20
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 21
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 22
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 23
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 24
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 100.00
   - delay: 25
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 98.00
   - delay: 26
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 100.00
+    oracle_bang_bang_pct: 92.00
   - delay: 27
     plant: cartpole
     reachable_pct: 100.00
+    oracle_beam_pct: 99.00
+    oracle_bang_bang_pct: 75.00
 bootstrap_means:
   - learner: esfq
     delay: 1

@@ -11,6 +11,9 @@ pub(super) struct ByDelay {
     pub(super) x_max: f64,
     /// (delay, reachable %): the ceiling set by starts lost during the delay.
     pub(super) bound: Vec<(f64, f64)>,
+    /// (delay, %): what a beam search with the exact model reaches (a lower bound on
+    /// the true ceiling).
+    pub(super) oracle: Vec<(f64, f64)>,
 }
 
 impl Figure for ByDelay {
@@ -30,6 +33,13 @@ impl Figure for ByDelay {
             chart
                 .draw_series(DashedLineSeries::new(self.bound.iter().copied(), 8, 6, style))?
                 .label("upper bound: starts not lost during the delay")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+        }
+        if !self.oracle.is_empty() {
+            let style = RGBColor(90, 90, 90).stroke_width(2);
+            chart
+                .draw_series(DashedLineSeries::new(self.oracle.iter().copied(), 2, 4, style))?
+                .label("oracle: beam search with the exact model")
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
         }
         for (i, (learner, points)) in self.series.iter().enumerate() {

@@ -229,17 +229,25 @@ fn by_delay(df: &DataFrame, value: &str, err: Option<&str>, title: String, y_des
         series,
         x_max,
         bound: Vec::new(),
+        oracle: Vec::new(),
     })
 }
 
-/// The upper-bound line of fig 5.7 and 5.8: (delay, reachable %).
-fn bound(table_dir: &Path) -> Result<Vec<(f64, f64)>> {
+/// Points of a line, (x, y).
+type Line = Vec<(f64, f64)>;
+
+/// The bound lines of fig 5.7 and 5.8, (delay, %): the ceiling (starts not lost during
+/// the delay) and the oracle's reach (empty where the table has none).
+fn bounds(table_dir: &Path) -> Result<(Line, Line)> {
     let df = read_table(table_dir, "upper_bound")?;
-    let (d, r) = (ints(&df, "delay")?, floats(&df, "reachable_pct")?);
-    Ok(d.iter()
-        .zip(&r)
-        .map(|(d, r)| (d.unwrap_or(0) as f64, r.unwrap_or(0.0)))
-        .collect())
+    let d = ints(&df, "delay")?;
+    let line = |col: &str| -> Result<Vec<(f64, f64)>> {
+        Ok(d.iter()
+            .zip(floats(&df, col)?)
+            .filter_map(|(d, v)| v.map(|v| (d.unwrap_or(0) as f64, v)))
+            .collect())
+    };
+    Ok((line("reachable_pct")?, line("oracle_beam_pct")?))
 }
 
 /// The delay fig 5.9 shows: 27 if present, else the largest one run.
@@ -340,7 +348,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 title("best run's max goal reach", &seeds_label(&df)?),
                 "max over seeds and episodes of goal reach [%]",
             )?;
-            f.bound = bound(table_dir)?;
+            (f.bound, f.oracle) = bounds(table_dir)?;
             (render(&f, &stem)?, vec!["max_goal_reach", "upper_bound"])
         }
         "large-reservoir" => {
@@ -382,7 +390,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             )?;
             let mut used = vec!["max_goal_reach"];
             if matches!(target.name, "fig5.8" | "narrow-starts") {
-                f.bound = bound(table_dir)?;
+                (f.bound, f.oracle) = bounds(table_dir)?;
                 used.push("upper_bound");
             }
             (render(&f, &stem)?, used)
@@ -716,7 +724,7 @@ mod tests {
         .unwrap();
         write(dir, "evaluations", &mut evaluations).unwrap();
         let mut bound = df!("delay" => [1i64, 27], "plant" => ["cartpole", "cartpole"].map(String::from).to_vec(),
-            "reachable_pct" => [100.0, 0.0])
+            "reachable_pct" => [100.0, 0.0], "oracle_beam_pct" => [99.0, 0.0])
         .unwrap();
         write(dir, "upper_bound", &mut bound).unwrap();
     }
