@@ -16,6 +16,7 @@ mod hpo;
 mod paper;
 mod run;
 mod search;
+mod slurm;
 mod stats;
 mod summary;
 mod targets;
@@ -82,6 +83,25 @@ enum Command {
     Bench,
     /// Regenerate the write-up in paper/ from paper/src/ and results/.
     Paper,
+    /// Write a Slurm job array for a target's missing cells (one `run-cell` per task)
+    /// and a dependent merge job (`reproduce`); print the `sbatch` commands, or submit.
+    Slurm {
+        target: String,
+        #[arg(long, default_value = "default", value_parser = PROFILES)]
+        profile: String,
+        /// Partition for both jobs (default: the cluster's default).
+        #[arg(long)]
+        partition: Option<String>,
+        /// Most array tasks running at once (`--array=…%K`).
+        #[arg(long, default_value_t = 64)]
+        max_parallel: usize,
+        /// Time limit per task, in Slurm's format.
+        #[arg(long, default_value = "02:00:00")]
+        time: String,
+        /// Submit with sbatch instead of printing the commands.
+        #[arg(long)]
+        submit: bool,
+    },
     /// Copy a search's best configuration per delay from results/<target>/<profile>/
     /// into experiments/searched/<target>-<profile>.toml, where learners declared
     /// with `searched = "<target>"` read it: a deliberate step, committed with the
@@ -176,6 +196,29 @@ fn main() -> Result<()> {
         Command::Bench => bench::run(&repo()),
         Command::BenchRun { config } => bench::run_one(&config),
         Command::Verify { files, precision } => verify(&files, precision.as_deref()),
+        Command::Slurm {
+            target,
+            profile,
+            partition,
+            max_parallel,
+            time,
+            submit,
+        } => {
+            let (plan_path, n) = write_plan(&cli.experiments, &cli.results, &target, &profile, None)?;
+            let job = slurm::Job {
+                target: &target,
+                profile: &profile,
+                plan: &plan_path,
+                cells: n,
+                partition: partition.as_deref(),
+                max_parallel,
+                time: &time,
+                experiments: &cli.experiments,
+                results: &cli.results,
+                figures: &cli.figures,
+            };
+            slurm::run(&job, submit)
+        }
         Command::Paper => {
             for f in paper::run(&repo(), &cli.results, &repo().join("paper"))? {
                 eprintln!("wrote {}", f.display());
@@ -333,6 +376,24 @@ fn list(exp_dir: &Path) -> Result<()> {
 }
 
 fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<PathBuf>) -> Result<()> {
+    let (path, n) = write_plan(exp_dir, results, name, profile, out)?;
+    println!("{}", path.display());
+    eprintln!(
+        "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",
+        path.display(),
+        n.saturating_sub(1)
+    );
+    Ok(())
+}
+
+/// Write the plan of `name`'s missing cells; returns its path and the number of cells.
+fn write_plan(
+    exp_dir: &Path,
+    results: &Path,
+    name: &str,
+    profile: &str,
+    out: Option<PathBuf>,
+) -> Result<(PathBuf, usize)> {
     let all = experiment::load_all(exp_dir)?;
     let cache = Cache::new(results);
     let mut seen = BTreeSet::new();
@@ -353,13 +414,7 @@ fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<P
         cells: missing,
     };
     cache::write_atomic(&path, serde_json::to_string_pretty(&plan)?.as_bytes())?;
-    println!("{}", path.display());
-    eprintln!(
-        "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",
-        path.display(),
-        n.saturating_sub(1)
-    );
-    Ok(())
+    Ok((path, n))
 }
 
 fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
