@@ -403,7 +403,15 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 "fig5.5" => "where the searched values fell",
                 _ => "goal reach against each parameter",
             };
-            let t = format!("{} · {what} · profile {profile}\n{}", target.name, e.rule);
+            let seeds: Vec<i64> = ints(&df, "seeds")?.into_iter().flatten().collect();
+            let (lo, hi) = (
+                seeds.iter().copied().min().unwrap_or(0),
+                seeds.iter().copied().max().unwrap_or(0),
+            );
+            let t = format!(
+                "{} · {what} · profile {profile}, each configuration on {lo}–{hi} seeds\n{}",
+                target.name, e.rule
+            );
             let files = match target.name {
                 "fig5.4" => render(&search::Correlations::new(t, &e), &stem)?,
                 "fig5.5" => render(&search::Histograms::new(t, &e), &stem)?,
@@ -716,6 +724,7 @@ mod tests {
         let mut evaluations = df!(
             "strategy" => ["smac", "smac", "random", "random"].map(String::from).to_vec(),
             "delay" => [1i64, 1, 5, 5], "search" => [0i64, 0, 0, 0], "trial" => [0i64, 1, 0, 1],
+            "seeds" => [1i64, 2, 1, 3],
             "mean_goal_reach_pct" => [5.0, 12.0, 3.0, 4.0], "max_goal_reach_pct" => [20.0, 85.0, 9.0, 11.0],
             "loss" => [95.0, 88.0, 97.0, 96.0], "spectral_radius" => [0.1, 0.5, 0.9, 0.3],
             "leaking_rate" => [0.2, 0.4, 0.6, 0.8], "size" => [10.0, 20.0, 50.0, 200.0],
