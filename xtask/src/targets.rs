@@ -151,6 +151,12 @@ pub const TARGETS: &[Target] = &[
         tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Bootstrap],
     },
     Target {
+        name: "nfq-sanity",
+        description: "memoryless NFQ on the undelayed cart-pole: does the baseline learn at all? (not in the thesis)",
+        experiments: &["nfq-sanity"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+    },
+    Target {
         name: "precision",
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],

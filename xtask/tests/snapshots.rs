@@ -65,5 +65,6 @@ snapshot_tests! {
     input_scaling => "input-scaling",
     precision => "precision",
     narrow_starts => "narrow-starts",
+    nfq_sanity => "nfq-sanity",
     hpo => "hpo",
 }

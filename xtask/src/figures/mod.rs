@@ -327,6 +327,7 @@ pub fn has_figure(name: &str) -> bool {
             | "input-scaling"
             | "precision"
             | "narrow-starts"
+            | "nfq-sanity"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -458,7 +459,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             };
             (render(&f, &stem)?, vec!["evaluations"])
         }
-        "precision" => {
+        "precision" | "nfq-sanity" => {
             let df = read_table(table_dir, "learning_curves")?;
             let mut delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
             delays.sort_unstable();
@@ -480,8 +481,13 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 p.y_max = y_max;
                 p.legend = i == 0;
             }
+            let what = if target.name == "precision" {
+                "learning curves, f32 kernel vs f64 reference, mean ± std"
+            } else {
+                "memoryless NFQ without delay: learning curve, mean ± std"
+            };
             let f = CurvePanels {
-                title: title("learning curves, f32 kernel vs f64 reference, mean ± std", &seeds),
+                title: title(what, &seeds),
                 panels,
             };
             (render(&f, &stem)?, vec!["learning_curves"])

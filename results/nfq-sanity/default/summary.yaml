@@ -1,0 +1,40 @@
+# nfq-sanity (default profile): the numbers its figure shows; floats to 2 decimals
+target: nfq-sanity
+profile: default
+per_seed:
+  - learner: nfq-memoryless
+    delay: 0
+    seed: 0
+    max_goal_reach_pct: 50.00
+    final_goal_reach_pct: 16.00
+    first_episode_80: null
+  - learner: nfq-memoryless
+    delay: 0
+    seed: 1
+    max_goal_reach_pct: 98.00
+    final_goal_reach_pct: 42.00
+    first_episode_80: 119
+  - learner: nfq-memoryless
+    delay: 0
+    seed: 2
+    max_goal_reach_pct: 99.00
+    final_goal_reach_pct: 90.00
+    first_episode_80: null
+  - learner: nfq-memoryless
+    delay: 0
+    seed: 3
+    max_goal_reach_pct: 89.00
+    final_goal_reach_pct: 4.00
+    first_episode_80: 114
+  - learner: nfq-memoryless
+    delay: 0
+    seed: 4
+    max_goal_reach_pct: 93.00
+    final_goal_reach_pct: 6.00
+    first_episode_80: null
+  - learner: nfq-memoryless
+    delay: 0
+    seed: 5
+    max_goal_reach_pct: 40.00
+    final_goal_reach_pct: 5.00
+    first_episode_80: null
