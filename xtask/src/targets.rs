@@ -157,6 +157,12 @@ pub const TARGETS: &[Target] = &[
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
     },
     Target {
+        name: "exploration",
+        description: "augmented-state NFQ with and without epsilon-greedy exploration (not in the thesis)",
+        experiments: &["exploration"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+    },
+    Target {
         name: "precision",
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],

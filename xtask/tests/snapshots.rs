@@ -66,5 +66,6 @@ snapshot_tests! {
     precision => "precision",
     narrow_starts => "narrow-starts",
     nfq_sanity => "nfq-sanity",
+    exploration => "exploration",
     hpo => "hpo",
 }

@@ -328,6 +328,7 @@ pub fn has_figure(name: &str) -> bool {
             | "precision"
             | "narrow-starts"
             | "nfq-sanity"
+            | "exploration"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -459,7 +460,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             };
             (render(&f, &stem)?, vec!["evaluations"])
         }
-        "precision" | "nfq-sanity" => {
+        "precision" | "nfq-sanity" | "exploration" => {
             let df = read_table(table_dir, "learning_curves")?;
             let mut delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
             delays.sort_unstable();
@@ -481,10 +482,10 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 p.y_max = y_max;
                 p.legend = i == 0;
             }
-            let what = if target.name == "precision" {
-                "learning curves, f32 kernel vs f64 reference, mean ± std"
-            } else {
-                "memoryless NFQ without delay: learning curve, mean ± std"
+            let what = match target.name {
+                "precision" => "learning curves, f32 kernel vs f64 reference, mean ± std",
+                "exploration" => "augmented-state NFQ, greedy vs ε = 0.1: learning curves, mean ± std",
+                _ => "memoryless NFQ without delay: learning curve, mean ± std",
             };
             let f = CurvePanels {
                 title: title(what, &seeds),
