@@ -484,7 +484,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             }
             let what = match target.name {
                 "precision" => "learning curves, f32 kernel vs f64 reference, mean ± std",
-                "exploration" => "augmented-state NFQ, greedy vs ε = 0.1: learning curves, mean ± std",
+                "exploration" => "augmented NFQ, greedy vs ε = 0.1, mean ± std",
                 _ => "memoryless NFQ without delay: learning curve, mean ± std",
             };
             let f = CurvePanels {
