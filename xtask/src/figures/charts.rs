@@ -194,7 +194,7 @@ impl Figure for SearchProgress {
             "best mean goal reach so far [%]",
         )?;
         for (i, (name, pts)) in self.series.iter().enumerate() {
-            // Same colour per delay; model-based solid, random dashed.
+            // Same colour per delay; model-based thick, random thin.
             let c = colour(i / 2);
             let style = c.stroke_width(if name.starts_with("smac") { 3 } else { 1 });
             chart
