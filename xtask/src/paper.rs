@@ -214,7 +214,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         } else {
             Verdict::NotReproduced
         },
-        why: "NFQ is not high at small delays to begin with (threshold 80 %)".into(),
+        why: "partly if NFQ's best run is ≥ 80 % at every d ≤ 10, else not reproduced".into(),
     });
     let diffs = r.table("fig5.8", profile, "bootstrap_differences")?;
     let (mut better, mut worse, mut open) = (0, 0, 0);
@@ -276,7 +276,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         } else {
             Verdict::Partly
         },
-        why: "no run reaches 80 %, so there is no time to compare".into(),
+        why: "not reproduced if no ESFQ run reaches 80 % within 120 episodes, else partly".into(),
     });
     let (nh, na) = reached("nfq-delay-line", 15)?;
     out.push(Claim {
@@ -291,7 +291,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         } else {
             Verdict::Partly
         },
-        why: "confirmed trivially: at these delays no learner can, the ceiling is near 0".into(),
+        why: "confirmed if no NFQ run at d > 15 reaches 80 % (compare the ceiling there, fig 5.7)".into(),
     });
     let mc = r.table("fig5.11", profile, "per_seed")?;
     let mut best_mc: f64 = 0.0;
@@ -343,7 +343,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         } else {
             Verdict::NotReproduced
         },
-        why: "fails = best run below 20 %; the MLP readout fails here too".into(),
+        why: "fails = best ridge run below 20 %".into(),
     });
     let lr = r.table("large-reservoir", profile, "max_goal_reach")?;
     let (mut best_by_n, mut largest): (Vec<(f64, f64)>, f64) = (Vec::new(), 0.0);
