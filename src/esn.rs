@@ -90,6 +90,14 @@ pub struct ReservoirParams {
     /// trajectory drive the reservoir but give no training pattern, so the readout never
     /// learns from a state that still remembers x(0) = 0. Default 10 (5 % of 200 cycles).
     pub washout: usize,
+    /// Not in the thesis (its Fig 4.2 gives the action to the readout only): also feed
+    /// the action chosen in the previous cycle into the reservoir, u(t) = s_t ⊕ a_{t−1}
+    /// (scaled; the null action before the first choice). Under a delay the actions
+    /// still in flight are what makes the state Markov; without this input the
+    /// reservoir can only infer them from the states. Default false (left out of the
+    /// serialised config then, so that the cache keys of earlier cells stay valid).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub action_feedback: bool,
 }
 
 impl Default for ReservoirParams {
@@ -104,6 +112,7 @@ impl Default for ReservoirParams {
             reservoir_sparsity: 0.5,
             init: ReservoirInit::Normal,
             washout: 10,
+            action_feedback: false,
         }
     }
 }

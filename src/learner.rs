@@ -332,3 +332,63 @@ impl Learner {
         (policy, &self.test_set, &self.config)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every stored pattern (z_t, a_t, c_t, z_{t+1}) of a delayed episode must be what
+    /// the delayed plant did: replaying the stored actions through a fresh delayed plant
+    /// from the stored first state gives the stored next states, costs and terminal
+    /// flags, and the action in flight recorded in z_{t+1} is a_t. Run at d = 1 and 3
+    /// with the augmented state, whose features expose both the state and the pending
+    /// actions, and at d = 2 with the delay line.
+    #[test]
+    fn delayed_episodes_are_stored_as_the_plant_ran_them() {
+        for (delay, memory) in [(1, "augmented_state"), (3, "augmented_state"), (2, "delay_line")] {
+            let config = RunConfig::from_toml(&format!(
+                "delay = {delay}\nepisodes = 3\nepsilon = 0.5\n[plant]\nkind = \"cartpole\"\n\
+                 [memory]\nkind = \"{memory}\"\n[readout]\nkind = \"mlp\"\nepochs = 5\n"
+            ))
+            .unwrap();
+            let mut learner = Learner::new(&config).unwrap();
+            for episode in 1..=3 {
+                learner.episode(episode).unwrap();
+            }
+            let (n, f) = (learner.plant.state_dim(), learner.memory.feature_dim());
+            let scale = learner.plant.input_scale().to_vec();
+            let actions = learner.plant.actions().to_vec();
+            let row = |i: usize| &learner.rows[i * f..(i + 1) * f];
+            // A pattern whose row does not follow the previous one's starts an episode
+            // (the washout is 0, and each episode also stores its final next state).
+            let mut env = Delayed::new(learner.plant.clone(), delay, config.null_action);
+            let mut pending = std::collections::VecDeque::new();
+            let mut episodes = 0;
+            for (k, &(r, a)) in learner.patterns.iter().enumerate() {
+                if k == 0 || learner.patterns[k - 1].0 + 1 != r {
+                    let s0: Vec<f64> = row(r)[..n].iter().zip(&scale).map(|(x, s)| x / s).collect();
+                    env.reset(&s0);
+                    pending = std::iter::repeat_n(config.null_action, delay).collect();
+                    episodes += 1;
+                }
+                let tr = env.step(actions[a]);
+                pending.push_back(actions[a]);
+                assert_eq!(tr.applied_force, pending.pop_front().unwrap());
+                let next = row(r + 1);
+                for (j, (&x, &s)) in env.state().iter().zip(&scale).enumerate() {
+                    assert!(
+                        (next[j] - x * s).abs() <= 1e-12 * (1.0 + x.abs()),
+                        "d = {delay}, pattern {k}: z_(t+1) is not the state the plant reached"
+                    );
+                }
+                if memory == "augmented_state" {
+                    let in_flight: Vec<f64> = pending.iter().rev().map(|p| p / learner.max_force).collect();
+                    assert_eq!(&next[n..], &in_flight[..], "d = {delay}: z_(t+1) holds a_t, a_(t-1), …");
+                }
+                assert_eq!(learner.costs[k], config.costs.of(tr.region), "pattern {k}");
+                assert_eq!(learner.terminal[k], tr.region.is_terminal(), "pattern {k}");
+            }
+            assert_eq!(episodes, 3, "d = {delay}: three episodes");
+        }
+    }
+}

@@ -89,6 +89,8 @@ pub struct Memory {
 pub struct Tracker {
     features: Vec<f64>,
     scratch: Vec<f64>,
+    /// The reservoir's inputs s ⊕ a, when the action is fed back.
+    inputs: Vec<f64>,
     batch: usize,
 }
 
@@ -111,7 +113,11 @@ impl Memory {
         config.validate()?;
         let (kind, washout) = match config {
             MemoryConfig::Reservoir(reservoir) => (
-                Kind::Reservoir(Reservoir::generate(reservoir, state_dim, seed)?),
+                Kind::Reservoir(Reservoir::generate(
+                    reservoir,
+                    state_dim + usize::from(reservoir.action_feedback),
+                    seed,
+                )?),
                 reservoir.washout,
             ),
             MemoryConfig::DelayLine { length } => (Kind::DelayLine(length.unwrap_or(delay)), 0),
@@ -155,9 +161,14 @@ impl Memory {
         let mut t = Tracker {
             features: vec![0.0; batch * f],
             scratch: vec![0.0; batch * f],
+            inputs: Vec::new(),
             batch,
         };
         match &self.kind {
+            Kind::Reservoir(r) if r.input_dim() > m => {
+                let nulls = vec![self.null_action; batch];
+                self.feed_back(r, &mut t, starts, &nulls);
+            }
             Kind::Reservoir(r) => r.step_batch(&mut t.features, starts, &mut t.scratch),
             Kind::DelayLine(l) => {
                 for (row, s) in t.features.chunks_exact_mut(f).zip(starts.chunks_exact(m)) {
@@ -181,6 +192,7 @@ impl Memory {
     pub fn observe(&self, t: &mut Tracker, states: &[f64], actions: &[f64]) {
         let (m, f) = (self.state_dim, self.feature_dim());
         match &self.kind {
+            Kind::Reservoir(r) if r.input_dim() > m => self.feed_back(r, t, states, actions),
             Kind::Reservoir(r) => r.step_batch(&mut t.features, states, &mut t.scratch),
             Kind::DelayLine(_) => {
                 for (row, s) in t.features.chunks_exact_mut(f).zip(states.chunks_exact(m)) {
@@ -198,6 +210,19 @@ impl Memory {
                 }
             }
         }
+    }
+}
+
+impl Memory {
+    /// One reservoir step on inputs s ⊕ a (`action_feedback`).
+    fn feed_back(&self, r: &Reservoir, t: &mut Tracker, states: &[f64], actions: &[f64]) {
+        let m = self.state_dim;
+        t.inputs.clear();
+        for (s, &a) in states.chunks_exact(m).zip(actions) {
+            t.inputs.extend_from_slice(s);
+            t.inputs.push(a);
+        }
+        r.step_batch(&mut t.features, &t.inputs, &mut t.scratch);
     }
 }
 
@@ -232,6 +257,34 @@ mod tests {
         assert_eq!(t.features(), &[2.0, 1.0, -0.5]);
         mem.observe(&mut t, &[3.0], &[-1.0]);
         assert_eq!(t.features(), &[3.0, -1.0, 1.0]);
+    }
+
+    #[test]
+    fn action_feedback_feeds_the_chosen_action_into_the_reservoir() {
+        let cfg = MemoryConfig::Reservoir(ReservoirParams {
+            action_feedback: true,
+            ..ReservoirParams::default()
+        });
+        let mem = Memory::new(&cfg, 2, 1, -0.25, 4).unwrap();
+        let r = mem.reservoir().unwrap();
+        assert_eq!(r.input_dim(), 3);
+        let mut t = mem.start(&[0.1, 0.2, -0.3, 0.4]);
+        mem.observe(&mut t, &[0.5, 0.6, 0.7, -0.8], &[1.0, -1.0]);
+        // Episode 0 saw (0.1, 0.2, null) then (0.5, 0.6, +1): the same as a lone run.
+        let single = r.run(&[0.1, 0.2, -0.25, 0.5, 0.6, 1.0]);
+        let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-14);
+        assert!(close(&single[20..], &t.features()[..20]));
+        // The action changes the state: the same states with the other action differ.
+        let other = r.run(&[0.1, 0.2, -0.25, 0.5, 0.6, -1.0]);
+        assert!(!close(&other[20..], &t.features()[..20]));
+        // Off by default, and then absent from the serialised config (cache keys).
+        let plain = serde_json::to_string(&MemoryConfig::default()).unwrap();
+        assert!(!plain.contains("action_feedback"), "{plain}");
+        assert!(
+            serde_json::to_string(&cfg)
+                .unwrap()
+                .contains("\"action_feedback\":true")
+        );
     }
 
     #[test]

@@ -309,21 +309,34 @@ pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
     )?)
 }
 
-/// Write a frame as `<dir>/<name>.csv` and `.parquet`.
+/// Tables longer than this get no CSV mirror: the full profile's per-episode table
+/// (≈ 360 000 rows) would be ≈ 35 MB of text per target, 20× its Parquet file.
+pub const CSV_MAX_ROWS: usize = 50_000;
+
+/// Write `df` as `<name>.parquet`, and as `<name>.csv` when it is at most
+/// [`CSV_MAX_ROWS`] long.
 pub fn write(dir: &Path, name: &str, df: &mut DataFrame) -> Result<Vec<PathBuf>> {
     let csv = dir.join(format!("{name}.csv"));
-    let mut bytes = Vec::new();
-    CsvWriter::new(&mut bytes)
-        .finish(df)
-        .map_err(|e| anyhow::anyhow!("encoding {}: {e}", csv.display()))?;
-    write_atomic(&csv, &bytes)?;
+    let mut written = Vec::new();
+    if df.height() <= CSV_MAX_ROWS {
+        let mut bytes = Vec::new();
+        CsvWriter::new(&mut bytes)
+            .finish(df)
+            .map_err(|e| anyhow::anyhow!("encoding {}: {e}", csv.display()))?;
+        write_atomic(&csv, &bytes)?;
+        written.push(csv);
+    } else if csv.exists() {
+        // A stale mirror from a smaller run would contradict the Parquet file.
+        std::fs::remove_file(&csv).map_err(|e| anyhow::anyhow!("removing {}: {e}", csv.display()))?;
+    }
     let pq = dir.join(format!("{name}.parquet"));
     let mut bytes = Vec::new();
     ParquetWriter::new(&mut bytes)
         .finish(df)
         .map_err(|e| anyhow::anyhow!("encoding {}: {e}", pq.display()))?;
     write_atomic(&pq, &bytes)?;
-    Ok(vec![csv, pq])
+    written.push(pq);
+    Ok(written)
 }
 
 /// Build and write every table `tables` asks for.
@@ -391,4 +404,31 @@ pub fn write_tables(
         }
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_tables_get_no_csv_mirror_and_a_stale_one_is_removed() {
+        let dir = std::env::temp_dir().join(format!("xtask-aggregate-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut short = df!("x" => vec![1.0f64; 3]).unwrap();
+        let files = write(&dir, "t", &mut short).unwrap();
+        assert_eq!(files.len(), 2);
+        assert!(dir.join("t.csv").exists());
+        let mut long = df!("x" => vec![1.0f64; CSV_MAX_ROWS + 1]).unwrap();
+        let files = write(&dir, "t", &mut long).unwrap();
+        assert_eq!(files, vec![dir.join("t.parquet")]);
+        assert!(
+            !dir.join("t.csv").exists(),
+            "the short run's CSV would contradict the Parquet"
+        );
+        assert_eq!(
+            crate::figures::read_table(&dir, "t").unwrap().height(),
+            CSV_MAX_ROWS + 1
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
 }

@@ -175,6 +175,10 @@ struct ProfileDecl {
     delays: Vec<usize>,
     seeds: u64,
     learners: Option<Vec<String>>,
+    /// The profile whose adopted search results this profile's searched learners use
+    /// (default: this profile), e.g. a full sweep using the default-profile search.
+    #[serde(default)]
+    searched_from: Option<String>,
     #[serde(default)]
     set: Table,
     #[serde(default, rename = "override")]
@@ -285,6 +289,7 @@ struct Profile {
     delays: Vec<usize>,
     seeds: u64,
     learners: Vec<String>,
+    searched_from: Option<String>,
     set: Table,
     overrides: BTreeMap<String, Table>,
     line: usize,
@@ -575,6 +580,14 @@ impl Experiment {
             let chosen = p
                 .learners
                 .unwrap_or_else(|| names.iter().map(|s| s.to_string()).collect());
+            if let Some(from) = &p.searched_from
+                && !PROFILES.contains(&from.as_str())
+            {
+                bail!(
+                    "{file}:{line}: profile `{pname}`: searched_from = \"{from}\" is not a profile (allowed: {})",
+                    PROFILES.join(", ")
+                );
+            }
             for l in chosen.iter().chain(p.overrides.keys()) {
                 if !names.contains(&l.as_str()) {
                     bail!(
@@ -589,6 +602,7 @@ impl Experiment {
                     delays: p.delays,
                     seeds: p.seeds,
                     learners: chosen,
+                    searched_from: p.searched_from,
                     set: p.set,
                     overrides: p.overrides,
                     line,
@@ -617,14 +631,15 @@ impl Experiment {
                 if !p.learners.contains(name) {
                     continue;
                 }
-                let f = dir.join(format!("{search}-{pname}.toml"));
+                let from = p.searched_from.as_deref().unwrap_or(pname);
+                let f = dir.join(format!("{search}-{from}.toml"));
                 let found = if f.exists() {
                     Ok(Searched::read(&f)?)
                 } else {
                     Err(format!(
                         "{file}:{line}: learner `{name}` takes its reservoir from {}, which does not exist; \
-                         make it with `cargo xtask reproduce {search} --profile {pname}` and \
-                         `cargo xtask adopt {search} --profile {pname}`, or leave `{name}` out of profile `{pname}`",
+                         make it with `cargo xtask reproduce {search} --profile {from}` and \
+                         `cargo xtask adopt {search} --profile {from}`, or leave `{name}` out of profile `{pname}`",
                         f.display()
                     ))
                 };
@@ -797,6 +812,47 @@ memory = { size = 4 }
         // Delay 2 is nearer to 1 than to 5.
         assert_eq!((rho(1), rho(2)), (0.11, 0.11));
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn searched_from_takes_another_profiles_search_and_must_name_a_profile() {
+        let text = GOOD
+            .replace(
+                "name = \"nfq\"\nmemory = { kind = \"delay_line\" }",
+                "name = \"nfq\"\nmemory = { kind = \"reservoir\", size = 5 }\nsearched = \"hpo\"",
+            )
+            .replace("[profile.full]\n", "[profile.full]\nsearched_from = \"default\"\n");
+        let path = write_in("searched-from", "good", &text);
+        let e = Experiment::load(&path).unwrap();
+        let err = e.cells("full").unwrap_err().to_string();
+        assert!(
+            err.contains("searched/hpo-default.toml") && err.contains("cargo xtask adopt hpo --profile default"),
+            "{err}"
+        );
+        let dir = path.parent().unwrap().join("searched");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("hpo-default.toml"),
+            "profile = \"default\"\n[[delay]]\ndelay = 1\n[delay.settings]\n\"memory.spectral_radius\" = 0.23\n",
+        )
+        .unwrap();
+        let cells = Experiment::load(&path).unwrap().cells("full").unwrap();
+        let nfq: Vec<f64> = cells
+            .iter()
+            .filter(|c| c.identity.learner == "nfq")
+            .map(|c| match &c.config.memory {
+                esfq::memory::MemoryConfig::Reservoir(p) => p.spectral_radius,
+                _ => f64::NAN,
+            })
+            .collect();
+        assert!(!nfq.is_empty() && nfq.iter().all(|&r| r == 0.23), "{nfq:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+
+        let bad = text.replace("searched_from = \"default\"", "searched_from = \"fulll\"");
+        let err = Experiment::load(&write_in("searched-from-bad", "good", &bad))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("searched_from") && err.contains("quick"), "{err}");
     }
 
     #[test]

@@ -2,11 +2,22 @@
 //! `paper/src/` and the tables in `results/`, so that no result is typed by hand.
 //!
 //! A source is Markdown with placeholders:
-//! - `{{claims PROFILE}}`: the claims table (spec §8), every "ours" cell computed by
-//!   [`claims`] from the result tables of that profile, with its verdict;
+//! - `{{claims PROFILE [TARGET=PROFILE …]}}`: the claims table (spec §8), every "ours"
+//!   cell computed by [`claims`] from the result tables of that profile (or, per target,
+//!   of the one named), with its verdict and the profile it was read from;
+//! - `{{verdict ID PROFILE [TARGET=PROFILE …]}}`: one claim's verdict and rule, for the
+//!   section that discusses it;
+//! - `{{assert TARGET/PROFILE/TABLE COLUMN OP BOUND KEY=VALUE …}}`: expands to nothing,
+//!   but fails the generation when a matching row breaks `COLUMN OP BOUND`; it guards a
+//!   sentence that states a result in words ("no run reaches 80 %");
 //! - `{{value TARGET/PROFILE/TABLE COLUMN DECIMALS KEY=VALUE …}}`: one number, the
 //!   column of the single row matching every KEY=VALUE;
+//! - `{{max …}}`, `{{min …}}`: as `value`, the largest or smallest over every matching row;
+//! - `{{pivot TARGET/PROFILE/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS KEY=VALUE …}}`: a
+//!   Markdown table of VALUE, one row per ROW_KEY and one column per COLUMN_KEY;
 //! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked.
+//!
+//! A filter's value may list alternatives, `delay=1|5|10`.
 //!
 //! The thesis' numbers in the claims table are quoted from the thesis (they are its
 //! claims); ours come only from the tables (tested by replacing every result with a
@@ -52,20 +63,26 @@ impl Tab {
         let mut out = Vec::new();
         'row: for i in 0..self.df.height() {
             for (c, v) in filter {
-                let cell =
-                    Context::with_context(self.df.column(c), || format!("{}: no column {c}", self.what))?.get(i)?;
-                let text = match cell {
-                    AnyValue::String(s) => s.to_string(),
-                    AnyValue::StringOwned(s) => s.to_string(),
-                    other => other.to_string(),
-                };
-                if text != *v {
+                let text = self.text(c, i)?;
+                // `a|b|c` matches any of the alternatives.
+                if !v.split('|').any(|alt| alt == text) {
                     continue 'row;
                 }
             }
             out.push(i);
         }
         Ok(out)
+    }
+
+    /// A cell as text (strings as they are, numbers as polars prints them).
+    pub fn text(&self, col: &str, row: usize) -> Result<String> {
+        let cell =
+            Context::with_context(self.df.column(col), || format!("{}: no column {col}", self.what))?.get(row)?;
+        Ok(match cell {
+            AnyValue::String(s) => s.to_string(),
+            AnyValue::StringOwned(s) => s.to_string(),
+            other => other.to_string(),
+        })
     }
 
     /// A float (or integer) cell; None for a null.
@@ -121,6 +138,10 @@ impl Verdict {
 
 /// One row of the claims table.
 pub struct Claim {
+    /// Short name for `{{verdict ID …}}`.
+    pub id: &'static str,
+    /// The profile its numbers come from.
+    pub profile: String,
     pub section: &'static str,
     pub claim: &'static str,
     pub thesis: &'static str,
@@ -139,11 +160,59 @@ fn range(v: &[(i64, f64)]) -> String {
     format!("{}–{}", pct(lo), pct(hi))
 }
 
-/// Every claim of spec §8 measured on `profile`'s tables.
-pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
+/// Which profile's tables each target is read from: a default and per-target
+/// exceptions, written `default fig5.7=full fig5.8=full` in a placeholder.
+#[derive(Debug, Clone)]
+pub struct Profiles {
+    default: String,
+    by_target: Vec<(String, String)>,
+}
+
+impl Profiles {
+    /// Every target from one profile.
+    #[cfg(test)]
+    pub fn all(profile: &str) -> Profiles {
+        Profiles {
+            default: profile.to_string(),
+            by_target: Vec::new(),
+        }
+    }
+
+    /// Parse `DEFAULT [TARGET=PROFILE …]`.
+    pub fn parse(words: &[&str]) -> Result<Profiles> {
+        let [default, rest @ ..] = words else {
+            bail!("wants a profile, then TARGET=PROFILE exceptions, e.g. `default fig5.7=full`");
+        };
+        if default.contains('=') {
+            bail!("the first word must be the default profile, not `{default}`");
+        }
+        let mut by_target = Vec::new();
+        for w in rest {
+            let (t, p) = w
+                .split_once('=')
+                .ok_or_else(|| anyhow!("`{w}` is not TARGET=PROFILE"))?;
+            by_target.push((t.to_string(), p.to_string()));
+        }
+        Ok(Profiles {
+            default: default.to_string(),
+            by_target,
+        })
+    }
+
+    /// The profile `target` is read from.
+    pub fn of(&self, target: &str) -> &str {
+        self.by_target
+            .iter()
+            .find(|(t, _)| t == target)
+            .map_or(self.default.as_str(), |(_, p)| p.as_str())
+    }
+}
+
+/// Every claim of spec §8 measured on the tables `p` names.
+pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let mut out = Vec::new();
-    let max = r.table("fig5.7", profile, "max_goal_reach")?;
-    let ceiling = r.table("fig5.7", profile, "upper_bound")?;
+    let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
+    let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
     let esfq = max.by_delay("esfq", "max_over_seeds")?;
     let nfq = max.by_delay("nfq-delay-line", "max_over_seeds")?;
     let delays: Vec<i64> = esfq.iter().map(|p| p.0).collect();
@@ -168,6 +237,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         .collect();
     let best_esfq = esfq.iter().map(|p| p.1).fold(0.0, f64::max);
     out.push(Claim {
+        id: "fig5.7-esfq",
+        profile: p.of("fig5.7").to_string(),
         section: "Fig 5.7",
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
@@ -193,6 +264,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
     let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();
     let nfq_high: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 > 10).collect();
     out.push(Claim {
+        id: "fig5.7-nfq",
+        profile: p.of("fig5.7").to_string(),
         section: "Fig 5.7",
         claim: "delay-line NFQ holds up to delay 10, then falls to about 40 %",
         thesis: "high up to d = 10, ≈ 40 % beyond",
@@ -216,7 +289,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         },
         why: "partly if NFQ's best run is ≥ 80 % at every d ≤ 10, else not reproduced".into(),
     });
-    let diffs = r.table("fig5.8", profile, "bootstrap_differences")?;
+    let diffs = r.table("fig5.8", p.of("fig5.8"), "bootstrap_differences")?;
     let (mut better, mut worse, mut open) = (0, 0, 0);
     for row in diffs.rows(&[("learner", "esfq")])? {
         let (lo, hi) = (
@@ -231,12 +304,14 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
             open += 1;
         }
     }
-    let seeds = r.table("fig5.8", profile, "bootstrap_means")?;
+    let seeds = r.table("fig5.8", p.of("fig5.8"), "bootstrap_means")?;
     let n_seeds = seeds
         .rows(&[("learner", "esfq")])?
         .first()
         .map_or(Ok(None), |&i| seeds.f("seeds", i))?;
     out.push(Claim {
+        id: "fig5.8",
+        profile: p.of("fig5.8").to_string(),
         section: "Fig 5.8",
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
@@ -254,7 +329,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         },
         why: "verdict from the intervals of the difference, not from the means".into(),
     });
-    let to80 = r.table("fig5.10", profile, "episodes_to_80")?;
+    let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
     let reached = |learner: &str, min_delay: i64| -> Result<(f64, f64)> {
         let (mut hit, mut all) = (0.0, 0.0);
         for row in to80.rows(&[("learner", learner)])? {
@@ -267,6 +342,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
     };
     let (eh, ea) = reached("esfq", 0)?;
     out.push(Claim {
+        id: "fig5.10-esfq",
+        profile: p.of("fig5.10").to_string(),
         section: "Fig 5.10",
         claim: "ESFQ needs about 100 episodes on average to reach 80 %",
         thesis: "≈ 100 episodes",
@@ -279,21 +356,35 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         why: "not reproduced if no ESFQ run reaches 80 % within 120 episodes, else partly".into(),
     });
     let (nh, na) = reached("nfq-delay-line", 15)?;
+    // Above d = 15 the ceiling may already forbid 80 % to every controller; then the
+    // claim says nothing about NFQ.
+    let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
+    let mut ceiling_above15: f64 = 0.0;
+    for row in 0..bound.frame().height() {
+        if bound.f("delay", row)?.unwrap_or(0.0) > 15.0 {
+            ceiling_above15 = ceiling_above15.max(bound.f("reachable_pct", row)?.unwrap_or(0.0));
+        }
+    }
     out.push(Claim {
+        id: "fig5.10-nfq",
+        profile: p.of("fig5.10").to_string(),
         section: "Fig 5.10",
         claim: "delay-line NFQ never reaches 80 % for most delays above 15",
         thesis: "never, for most d > 15",
-        ours: format!("{nh:.0} of {na:.0} NFQ runs at d > 15 reach 80 %"),
-        verdict: if na == 0.0 {
+        ours: format!(
+            "{nh:.0} of {na:.0} NFQ runs at d > 15 reach 80 %; ceiling there ≤ {}",
+            pct(ceiling_above15)
+        ),
+        verdict: if na == 0.0 || ceiling_above15 < 80.0 {
             Verdict::NotTestable
         } else if nh == 0.0 {
             Verdict::Confirmed
         } else {
             Verdict::Partly
         },
-        why: "confirmed if no NFQ run at d > 15 reaches 80 % (compare the ceiling there, fig 5.7)".into(),
+        why: "not testable where the ceiling at d > 15 is below 80 % (no controller could); else confirmed if no NFQ run reaches 80 %".into(),
     });
-    let mc = r.table("fig5.11", profile, "per_seed")?;
+    let mc = r.table("fig5.11", p.of("fig5.11"), "per_seed")?;
     let mut best_mc: f64 = 0.0;
     let mut first80: Vec<f64> = Vec::new();
     for row in 0..mc.frame().height() {
@@ -303,6 +394,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         }
     }
     out.push(Claim {
+        id: "fig5.11",
+        profile: p.of("fig5.11").to_string(),
         section: "§5.5.1, Fig 5.11",
         claim: "ridge ESFQ on the mountain car, delay 2, reaches 100 % after 17 episodes",
         thesis: "100 % after 17 episodes",
@@ -326,7 +419,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         },
         why: "confirmed at 100 %, partly at ≥ 80 %".into(),
     });
-    let rp = r.table("ridge-pendulum", profile, "max_goal_reach")?;
+    let rp = r.table("ridge-pendulum", p.of("ridge-pendulum"), "max_goal_reach")?;
     let ridge = rp.by_delay("esfq-ridge", "max_over_seeds")?;
     let mlp = rp.by_delay("esfq", "max_over_seeds")?;
     let (rb, mb) = (
@@ -334,6 +427,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         mlp.iter().map(|p| p.1).fold(0.0, f64::max),
     );
     out.push(Claim {
+        id: "ridge-pendulum",
+        profile: p.of("ridge-pendulum").to_string(),
         section: "§5.5.2",
         claim: "a ridge readout fails on the pendulum",
         thesis: "fails (title only)",
@@ -345,7 +440,7 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         },
         why: "fails = best ridge run below 20 %".into(),
     });
-    let lr = r.table("large-reservoir", profile, "max_goal_reach")?;
+    let lr = r.table("large-reservoir", p.of("large-reservoir"), "max_goal_reach")?;
     let (mut best_by_n, mut largest): (Vec<(f64, f64)>, f64) = (Vec::new(), 0.0);
     for row in 0..lr.frame().height() {
         let n = lr.f("reservoir_size", row)?.unwrap_or(0.0);
@@ -359,6 +454,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         .map(|p| p.1)
         .fold(0.0, f64::max);
     out.push(Claim {
+        id: "large-reservoir",
+        profile: p.of("large-reservoir").to_string(),
         section: "§5.5.3",
         claim: "a very large reservoir with a linear readout does not rescue ESFQ",
         thesis: "does not (title only)",
@@ -370,10 +467,12 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         },
         why: "rescue = best run ≥ 20 %".into(),
     });
-    let e = Evaluations::read(r.table("hpo", profile, "evaluations")?.frame())?;
+    let e = Evaluations::read(r.table("hpo", p.of("hpo"), "evaluations")?.frame())?;
     let n = e.selected.len();
     let hit = e.columns["max_goal_reach_pct"].iter().filter(|&&m| m >= 80.0).count();
     out.push(Claim {
+        id: "fig5.5",
+        profile: p.of("hpo").to_string(),
         section: "Fig 5.5",
         claim: "1561 of 5600 searched configurations reached > 80 %",
         thesis: "1561 of 5600 (28 %)",
@@ -387,6 +486,8 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
     });
     let fallback = hit < crate::figures::search::MIN_SUCCESSES;
     out.push(Claim {
+        id: "fig5.4",
+        profile: p.of("hpo").to_string(),
         section: "§5.3.2, Fig 5.4",
         claim: "among successful configurations: leaking rate and spectral radius weakly inversely correlated, and more (spec §8)",
         thesis: "signs of seven correlations",
@@ -398,26 +499,272 @@ pub fn claims(r: &Results, profile: &str) -> Result<Vec<Claim>> {
         verdict: if fallback { Verdict::NotTestable } else { Verdict::Partly },
         why: "the correlations are defined over configurations that reached 80 %".into(),
     });
+    // Fig 5.6's count: logistic units among the successful configurations.
+    let ev = r.table("hpo", p.of("hpo"), "evaluations")?;
+    let act: Vec<String> = ev
+        .frame()
+        .column("activation")?
+        .str()?
+        .iter()
+        .map(|a| a.unwrap_or("").to_string())
+        .collect();
+    let logistic = |sel: &dyn Fn(usize) -> bool| {
+        let n = (0..act.len()).filter(|&i| sel(i)).count();
+        let l = (0..act.len()).filter(|&i| sel(i) && act[i] == "logistic").count();
+        (l, n)
+    };
+    let (ls, ns) = logistic(&|i| e.selected[i]);
+    let (la, na) = logistic(&|_| true);
+    out.push(Claim {
+        id: "fig5.6",
+        profile: p.of("hpo").to_string(),
+        section: "Fig 5.6",
+        claim: "logistic units in nearly all successful configurations",
+        thesis: "1514 of 1561 (97 %)",
+        ours: format!(
+            "{ls} of {ns} {} ({}), vs {la} of {na} of all ({})",
+            if fallback { "of the best quarter" } else { "successful" },
+            pct(100.0 * ls as f64 / ns.max(1) as f64),
+            pct(100.0 * la as f64 / na.max(1) as f64)
+        ),
+        verdict: if fallback {
+            Verdict::NotTestable
+        } else if ls as f64 >= 0.9 * ns as f64 {
+            Verdict::Confirmed
+        } else {
+            Verdict::NotReproduced
+        },
+        why: "needs configurations that reached 80 %; confirmed if ≥ 90 % of them are logistic".into(),
+    });
+    // Fig 5.9: where the ceiling at d = 27 leaves something to learn, compare the mean
+    // learning curves after episode 60.
+    let curves = r.table("fig5.9", p.of("fig5.9"), "learning_curves")?;
+    let late = |learner: &str| -> Result<Option<f64>> {
+        let mut v = Vec::new();
+        for row in curves.rows(&[("learner", learner), ("delay", "27")])? {
+            let ep = curves.f("episode", row)?.unwrap_or(0.0);
+            if (61.0..=120.0).contains(&ep) {
+                v.push(curves.f("mean_goal_reach_pct", row)?.unwrap_or(f64::NAN));
+            }
+        }
+        Ok((!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64))
+    };
+    let ceiling27 = {
+        let t = r.table("fig5.7", p.of("fig5.9"), "upper_bound")?;
+        let rows = t.rows(&[("delay", "27")])?;
+        rows.first().map_or(Ok(None), |&row| t.f("reachable_pct", row))?
+    };
+    let (le, ln) = (late("esfq")?, late("nfq-delay-line")?);
+    let fmt = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{x:.1} %"));
+    out.push(Claim {
+        id: "fig5.9",
+        profile: p.of("fig5.9").to_string(),
+        section: "Fig 5.9",
+        claim: "at delay 27, NFQ leads early; after about 60 episodes ESFQ keeps improving and passes it",
+        thesis: "NFQ ahead early, ESFQ ahead later",
+        ours: format!(
+            "ceiling at d = 27: {}; mean goal reach over episodes 61–120: ESFQ {}, NFQ {}",
+            fmt(ceiling27),
+            fmt(le),
+            fmt(ln)
+        ),
+        verdict: match (ceiling27, le, ln) {
+            (Some(c), _, _) if c < 10.0 => Verdict::NotTestable,
+            (_, Some(a), Some(b)) if a > b => Verdict::Confirmed,
+            _ => Verdict::NotReproduced,
+        },
+        why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean over episodes 61–120 is above NFQ's".into(),
+    });
+    // The central claim again, from near-upright starts where the oracle shows it possible.
+    let narrow = r.table("narrow-starts", p.of("narrow-starts"), "max_goal_reach")?;
+    let ne = narrow.by_delay("esfq", "max_over_seeds")?;
+    let best_narrow = ne.iter().map(|p| p.1).fold(0.0, f64::max);
+    let nu = r.table("narrow-starts", p.of("narrow-starts"), "upper_bound")?;
+    let mut oracle_min = f64::INFINITY;
+    for row in 0..nu.frame().height() {
+        oracle_min = oracle_min.min(nu.f("oracle_beam_pct", row)?.unwrap_or(f64::NAN));
+    }
+    out.push(Claim {
+        id: "fig5.7-narrow",
+        profile: p.of("narrow-starts").to_string(),
+        section: "Fig 5.7, near-upright starts (ours)",
+        claim: "the same claim where it is physically possible: θ₀ ~ U[−0.003, 0.003] rad",
+        thesis: "> 90 % at every delay",
+        ours: format!(
+            "ESFQ {} over d = {:?}; the oracle reaches ≥ {} at every delay",
+            range(&ne),
+            ne.iter().map(|p| p.0).collect::<Vec<_>>(),
+            pct(oracle_min)
+        ),
+        verdict: if ne.iter().all(|p| p.1 > 90.0) {
+            Verdict::Confirmed
+        } else if best_narrow > 90.0 {
+            Verdict::Partly
+        } else {
+            Verdict::NotReproduced
+        },
+        why: "confirmed if ESFQ's best run is > 90 % at every delay, partly if at some".into(),
+    });
     Ok(out)
 }
 
 /// The claims table in Markdown.
-pub fn claims_table(r: &Results, profile: &str) -> Result<String> {
-    let mut s = format!(
-        "| where | claim | thesis | ours (profile `{profile}`) | verdict | rule |\n|---|---|---|---|---|---|\n"
-    );
-    for c in claims(r, profile)? {
+pub fn claims_table(r: &Results, p: &Profiles) -> Result<String> {
+    let mut s =
+        "| where | claim | thesis | ours | profile | verdict | rule |\n|---|---|---|---|---|---|---|\n".to_string();
+    for c in claims(r, p)? {
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | `{}` | {} | {} |\n",
             c.section,
             c.claim,
             c.thesis,
             c.ours,
+            c.profile,
             c.verdict.text(),
             c.why
         ));
     }
     Ok(s)
+}
+
+/// One claim's verdict, for the section that discusses it.
+fn verdict(r: &Results, id: &str, p: &Profiles) -> Result<String> {
+    let all = claims(r, p)?;
+    let ids: Vec<&str> = all.iter().map(|c| c.id).collect();
+    let c = all
+        .into_iter()
+        .find(|c| c.id == id)
+        .ok_or_else(|| anyhow!("no claim `{id}` (claims: {})", ids.join(", ")))?;
+    Ok(format!(
+        "**Verdict: {}.** {} (profile `{}`; rule: {}.)",
+        c.verdict.text(),
+        c.ours,
+        c.profile,
+        c.why
+    ))
+}
+
+/// `{{assert …}}`: a sentence of prose states a fact about the results in words; the
+/// assertion makes `cargo xtask paper` fail, naming it, once the results stop saying it.
+fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, filters: &[&str]) -> Result<String> {
+    let (t, rows) = matching(r, path, filters)?;
+    let bound: f64 = bound.parse().map_err(|_| anyhow!("bound `{bound}` is not a number"))?;
+    let holds = |x: f64| -> Result<bool> {
+        Ok(match op {
+            "<" => x < bound,
+            "<=" => x <= bound,
+            ">" => x > bound,
+            ">=" => x >= bound,
+            "==" => x == bound,
+            _ => bail!("comparison `{op}` (allowed: <, <=, >, >=, ==)"),
+        })
+    };
+    for row in rows {
+        let x = t.f(column, row)?.unwrap_or(f64::NAN);
+        if !holds(x)? {
+            bail!(
+                "the text around this assertion says every {column} of {path} {filters:?} is {op} {bound}, \
+                 but row {row} holds {x}: the results changed, revisit the sentence"
+            );
+        }
+    }
+    Ok(String::new())
+}
+
+/// `{{pivot …}}`: a Markdown table with one row per value of `row_key` and one column
+/// per value of `col_key` (each in order of first appearance), holding `value`, or
+/// for `value` = `COLUMN[LOW,HIGH]` the value with its interval, `6.5 [6.0, 7.0]`.
+fn pivot(
+    r: &Results,
+    path: &str,
+    row_key: &str,
+    col_key: &str,
+    value: &str,
+    decimals: &str,
+    filters: &[&str],
+) -> Result<String> {
+    let (t, rows) = matching(r, path, filters)?;
+    let d = parse_decimals(decimals)?;
+    // `mean[low,high]`: the value with its interval.
+    let (main, interval) = match value.split_once('[') {
+        Some((m, rest)) => {
+            let inner = rest
+                .strip_suffix(']')
+                .ok_or_else(|| anyhow!("`{value}`: an interval is written COLUMN[LOW,HIGH]"))?;
+            let (lo, hi) = inner
+                .split_once(',')
+                .ok_or_else(|| anyhow!("`{value}`: an interval is written COLUMN[LOW,HIGH]"))?;
+            (m, Some((lo, hi)))
+        }
+        None => (value, None),
+    };
+    let (mut keys, mut cols): (Vec<String>, Vec<String>) = (Vec::new(), Vec::new());
+    let mut cells = std::collections::BTreeMap::new();
+    for &row in &rows {
+        let (k, c) = (t.text(row_key, row)?, t.text(col_key, row)?);
+        if !keys.contains(&k) {
+            keys.push(k.clone());
+        }
+        if !cols.contains(&c) {
+            cols.push(c.clone());
+        }
+        let num = |col: &str| -> Result<String> { Ok(t.f(col, row)?.map_or("—".into(), |v| format!("{v:.d$}"))) };
+        let v = match interval {
+            None => num(value)?,
+            Some((lo, hi)) => format!("{} [{}, {}]", num(main)?, num(lo)?, num(hi)?),
+        };
+        if cells.insert((k.clone(), c.clone()), v).is_some() {
+            bail!("{path} {filters:?}: two rows for {row_key} = {k}, {col_key} = {c}");
+        }
+    }
+    let mut out = format!(
+        "| {row_key} | {} |\n|---|{}\n",
+        cols.join(" | "),
+        "---|".repeat(cols.len())
+    );
+    for k in &keys {
+        let line: Vec<&str> = cols
+            .iter()
+            .map(|c| cells.get(&(k.clone(), c.clone())).map_or("", String::as_str))
+            .collect();
+        out.push_str(&format!("| {k} | {} |\n", line.join(" | ")));
+    }
+    Ok(out)
+}
+
+/// The table at `path` and its rows matching `filters`, at least one.
+fn matching(r: &Results, path: &str, filters: &[&str]) -> Result<(Tab, Vec<usize>)> {
+    let (target, profile, table) = split_path(path)?;
+    let t = r.table(target, profile, table)?;
+    let rows = t.rows(&parse_filters(filters)?)?;
+    if rows.is_empty() {
+        bail!("{path} {filters:?}: no row matches");
+    }
+    Ok((t, rows))
+}
+
+fn parse_decimals(decimals: &str) -> Result<usize> {
+    decimals
+        .parse()
+        .map_err(|_| anyhow!("decimals `{decimals}` is not an integer"))
+}
+
+fn split_path(path: &str) -> Result<(&str, &str, &str)> {
+    let parts: Vec<&str> = path.split('/').collect();
+    let [target, profile, table] = parts.as_slice() else {
+        bail!("wants TARGET/PROFILE/TABLE, got {path}");
+    };
+    Ok((target, profile, table))
+}
+
+fn parse_filters<'a>(filters: &[&'a str]) -> Result<Vec<(&'a str, &'a str)>> {
+    filters
+        .iter()
+        .map(|kv| {
+            kv.split_once('=')
+                .ok_or_else(|| anyhow!("filter {kv} is not KEY=VALUE"))
+        })
+        .collect()
 }
 
 /// Expand every placeholder of `source`.
@@ -445,33 +792,45 @@ pub fn render(source: &str, r: &Results) -> Result<String> {
 fn expand(inner: &str, r: &Results) -> Result<String> {
     let words: Vec<&str> = inner.split_whitespace().collect();
     match words.as_slice() {
-        ["claims", profile] => claims_table(r, profile),
+        ["claims", profiles @ ..] => claims_table(r, &Profiles::parse(profiles)?),
+        ["verdict", id, profiles @ ..] => verdict(r, id, &Profiles::parse(profiles)?),
+        ["assert", path, column, op, bound, filters @ ..] => assert_rows(r, path, column, op, bound, filters),
+        [agg @ ("max" | "min"), path, column, decimals, filters @ ..] => {
+            let (t, rows) = matching(r, path, filters)?;
+            let d = parse_decimals(decimals)?;
+            let mut vals = Vec::new();
+            for row in rows {
+                vals.extend(t.f(column, row)?);
+            }
+            let v = if *agg == "max" {
+                vals.iter().copied().reduce(f64::max)
+            } else {
+                vals.iter().copied().reduce(f64::min)
+            };
+            Ok(v.map_or("—".into(), |v| format!("{v:.d$}")))
+        }
+        ["pivot", path, row_key, col_key, value, decimals, filters @ ..] => {
+            pivot(r, path, row_key, col_key, value, decimals, filters)
+        }
         ["figure", target, profile] => Ok(format!(
             "![{target}, profile {profile}](../figures/{target}-{profile}.png)"
         )),
         ["value", path, column, decimals, filters @ ..] => {
-            let parts: Vec<&str> = path.split('/').collect();
-            let [target, profile, table] = parts.as_slice() else {
-                bail!("`value` wants TARGET/PROFILE/TABLE, got {path}");
-            };
+            let (target, profile, table) = split_path(path)?;
             let t = r.table(target, profile, table)?;
-            let f: Vec<(&str, &str)> = filters
-                .iter()
-                .map(|kv| {
-                    kv.split_once('=')
-                        .ok_or_else(|| anyhow!("filter {kv} is not KEY=VALUE"))
-                })
-                .collect::<Result<_>>()?;
+            let f = parse_filters(filters)?;
             let rows = t.rows(&f)?;
             let [row] = rows.as_slice() else {
                 bail!("{path} {filters:?}: {} rows match, need exactly one", rows.len());
             };
-            let d: usize = decimals
-                .parse()
-                .map_err(|_| anyhow!("decimals `{decimals}` is not an integer"))?;
+            let d = parse_decimals(decimals)?;
             Ok(t.f(column, *row)?.map_or("—".into(), |v| format!("{v:.d$}")))
         }
-        _ => bail!("unknown placeholder (allowed: claims P | figure T P | value T/P/TABLE COLUMN DECIMALS K=V…)"),
+        _ => bail!(
+            "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | figure T P | \
+             value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
+             pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V…)"
+        ),
     }
 }
 
@@ -510,16 +869,16 @@ mod tests {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
     }
 
-    /// Copy every default-profile table of `results/` with every float replaced by
-    /// `sentinel`.
-    fn sentinel_results(to: &Path, sentinel: f64) {
+    /// Copy the default-profile tables of `results/` (of `only` that target, if given)
+    /// into `to`, under profile `as_profile`, with every float replaced by `sentinel`.
+    fn sentinel_results(to: &Path, sentinel: Option<f64>, only: Option<&str>, as_profile: &str) {
         let from = repo().join("results");
         for target in std::fs::read_dir(&from).unwrap().flatten() {
             let dir = target.path().join("default");
-            if !dir.is_dir() {
+            if !dir.is_dir() || only.is_some_and(|o| target.file_name() != o) {
                 continue;
             }
-            let dest = to.join(target.file_name()).join("default");
+            let dest = to.join(target.file_name()).join(as_profile);
             std::fs::create_dir_all(&dest).unwrap();
             for f in std::fs::read_dir(&dir).unwrap().flatten() {
                 let p = f.path();
@@ -536,9 +895,10 @@ mod tests {
                     .map(|c| (c.name().to_string(), c.dtype().clone()))
                     .collect();
                 let n = df.height();
-                for (name, dtype) in columns {
+                for (name, dtype) in columns.into_iter().filter(|_| sentinel.is_some()) {
                     if dtype == DataType::Float64 {
-                        df.with_column(Column::new(name.into(), vec![sentinel; n])).unwrap();
+                        df.with_column(Column::new(name.into(), vec![sentinel.unwrap(); n]))
+                            .unwrap();
                     } else if dtype.is_integer() && !keys.contains(&name.as_str()) {
                         df.with_column(Column::new(name.into(), vec![7i64; n])).unwrap();
                     }
@@ -549,12 +909,35 @@ mod tests {
     }
 
     #[test]
+    fn a_per_target_profile_reads_that_profiles_tables_and_says_so() {
+        let tmp = std::env::temp_dir().join(format!("xtask-paper-profiles-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&tmp);
+        sentinel_results(&tmp, None, None, "default");
+        sentinel_results(&tmp, Some(95.5), Some("fig5.8"), "full");
+        let r = Results::new(&tmp);
+        let plain = claims(&r, &Profiles::all("default")).unwrap();
+        let mixed = claims(&r, &Profiles::parse(&["default", "fig5.8=full"]).unwrap()).unwrap();
+        for (a, b) in plain.iter().zip(&mixed) {
+            if a.id == "fig5.8" {
+                assert_ne!(a.ours, b.ours);
+                assert_eq!(b.profile, "full");
+            } else {
+                assert_eq!((&a.ours, a.profile.as_str()), (&b.ours, "default"), "{}", a.id);
+            }
+        }
+        let table = claims_table(&r, &Profiles::parse(&["default", "fig5.8=full"]).unwrap()).unwrap();
+        assert!(table.contains("| `full` |") && table.contains("| `default` |"));
+        assert!(Profiles::parse(&["fig5.8=full"]).is_err() && Profiles::parse(&["default", "full"]).is_err());
+        std::fs::remove_dir_all(&tmp).ok();
+    }
+
+    #[test]
     fn every_ours_cell_of_the_claims_table_follows_the_results() {
-        let real = claims(&Results::new(&repo().join("results")), "default").unwrap();
+        let real = claims(&Results::new(&repo().join("results")), &Profiles::all("default")).unwrap();
         let tmp = std::env::temp_dir().join(format!("xtask-paper-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&tmp);
-        sentinel_results(&tmp, 95.5);
-        let fake = claims(&Results::new(&tmp), "default").unwrap();
+        sentinel_results(&tmp, Some(95.5), None, "default");
+        let fake = claims(&Results::new(&tmp), &Profiles::all("default")).unwrap();
         assert_eq!(real.len(), fake.len());
         for (a, b) in real.iter().zip(&fake) {
             assert_ne!(
@@ -597,5 +980,49 @@ mod tests {
         assert!(e.contains("rows match, need exactly one"), "{e}");
         let e = format!("{:#}", render("{{nonsense}}", &r).unwrap_err());
         assert!(e.contains("unknown placeholder"), "{e}");
+        // An assertion that holds vanishes; one that fails names the sentence's fact.
+        let ok = "{{assert fig5.7/default/upper_bound reachable_pct <= 100}}";
+        assert_eq!(render(&format!("a{ok}b"), &r).unwrap(), "ab");
+        let e = format!(
+            "{:#}",
+            render("{{assert fig5.7/default/upper_bound reachable_pct > 50 delay=10}}", &r).unwrap_err()
+        );
+        assert!(e.contains("revisit the sentence") && e.contains("43"), "{e}");
+        let e = format!(
+            "{:#}",
+            render("{{assert fig5.7/default/upper_bound reachable_pct ~ 5}}", &r).unwrap_err()
+        );
+        assert!(e.contains("allowed: <"), "{e}");
+        // A pivot lays one value out by two keys; alternatives in a filter select rows.
+        let t = render(
+            "{{pivot fig5.7/default/max_goal_reach delay learner max_over_seeds 0 delay=1|10 learner=esfq|nfq-delay-line}}",
+            &r,
+        )
+        .unwrap();
+        let lines: Vec<&str> = t.lines().collect();
+        assert_eq!(lines[0], "| delay | esfq | nfq-delay-line |");
+        assert_eq!(lines.len(), 4, "{t}");
+        assert!(lines[2].starts_with("| 1 | ") && lines[3].starts_with("| 10 | "), "{t}");
+        let t = render(
+            "{{pivot fig5.8/default/bootstrap_means delay learner mean_max_goal_reach_pct[ci95_low,ci95_high] 1 delay=1 learner=esfq}}",
+            &r,
+        )
+        .unwrap();
+        let row = t.lines().nth(2).unwrap();
+        assert!(
+            row.starts_with("| 1 | ") && row.contains(" [") && row.ends_with("] |"),
+            "{t}"
+        );
+        let m = render(
+            "{{max fig5.7/default/upper_bound reachable_pct 0}} {{min fig5.7/default/upper_bound reachable_pct 0}}",
+            &r,
+        )
+        .unwrap();
+        assert_eq!(m, "100 1");
+        // A verdict is the claims table's, with its profile.
+        let v = render("{{verdict fig5.7-esfq default}}", &r).unwrap();
+        assert!(v.starts_with("**Verdict: ") && v.contains("profile `default`"), "{v}");
+        let e = format!("{:#}", render("{{verdict nope default}}", &r).unwrap_err());
+        assert!(e.contains("fig5.7-esfq"), "{e}");
     }
 }

@@ -1,0 +1,3217 @@
+# fig5.8 (full profile): the numbers its figure shows; floats to 2 decimals
+target: fig5.8
+profile: full
+upper_bound:
+  - delay: 1
+    plant: cartpole
+    reachable_pct: 100.00
+    oracle_beam_pct: 99.00
+    oracle_bang_bang_pct: 75.00
+  - delay: 2
+    plant: cartpole
+    reachable_pct: 100.00
+    oracle_beam_pct: 90.00
+    oracle_bang_bang_pct: 65.00
+  - delay: 3
+    plant: cartpole
+    reachable_pct: 100.00
+    oracle_beam_pct: 74.00
+    oracle_bang_bang_pct: 52.00
+  - delay: 4
+    plant: cartpole
+    reachable_pct: 100.00
+    oracle_beam_pct: 59.00
+    oracle_bang_bang_pct: 45.00
+  - delay: 5
+    plant: cartpole
+    reachable_pct: 96.00
+    oracle_beam_pct: 49.00
+    oracle_bang_bang_pct: 38.00
+  - delay: 6
+    plant: cartpole
+    reachable_pct: 86.00
+    oracle_beam_pct: 41.00
+    oracle_bang_bang_pct: 31.00
+  - delay: 7
+    plant: cartpole
+    reachable_pct: 70.00
+    oracle_beam_pct: 34.00
+    oracle_bang_bang_pct: 23.00
+  - delay: 8
+    plant: cartpole
+    reachable_pct: 58.00
+    oracle_beam_pct: 28.00
+    oracle_bang_bang_pct: 17.00
+  - delay: 9
+    plant: cartpole
+    reachable_pct: 49.00
+    oracle_beam_pct: 21.00
+    oracle_bang_bang_pct: 17.00
+  - delay: 10
+    plant: cartpole
+    reachable_pct: 43.00
+    oracle_beam_pct: 17.00
+    oracle_bang_bang_pct: 9.00
+  - delay: 11
+    plant: cartpole
+    reachable_pct: 32.00
+    oracle_beam_pct: 12.00
+    oracle_bang_bang_pct: 7.00
+  - delay: 12
+    plant: cartpole
+    reachable_pct: 27.00
+    oracle_beam_pct: 9.00
+    oracle_bang_bang_pct: 6.00
+  - delay: 13
+    plant: cartpole
+    reachable_pct: 21.00
+    oracle_beam_pct: 7.00
+    oracle_bang_bang_pct: 3.00
+  - delay: 14
+    plant: cartpole
+    reachable_pct: 17.00
+    oracle_beam_pct: 5.00
+    oracle_bang_bang_pct: 2.00
+  - delay: 15
+    plant: cartpole
+    reachable_pct: 11.00
+    oracle_beam_pct: 3.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 16
+    plant: cartpole
+    reachable_pct: 9.00
+    oracle_beam_pct: 2.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 17
+    plant: cartpole
+    reachable_pct: 7.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 18
+    plant: cartpole
+    reachable_pct: 5.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 19
+    plant: cartpole
+    reachable_pct: 2.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 20
+    plant: cartpole
+    reachable_pct: 2.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 21
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 22
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 1.00
+  - delay: 23
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 1.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 24
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 25
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 26
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 27
+    plant: cartpole
+    reachable_pct: 1.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 28
+    plant: cartpole
+    reachable_pct: 0.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 29
+    plant: cartpole
+    reachable_pct: 0.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+  - delay: 30
+    plant: cartpole
+    reachable_pct: 0.00
+    oracle_beam_pct: 0.00
+    oracle_bang_bang_pct: 0.00
+bootstrap_means:
+  - learner: esfq
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 8.50
+    ci95_low: 7.30
+    ci95_high: 9.60
+  - learner: esfq
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 6.00
+    ci95_low: 5.00
+    ci95_high: 7.20
+  - learner: esfq
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 6.20
+    ci95_low: 5.30
+    ci95_high: 7.00
+  - learner: esfq
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 4.40
+    ci95_low: 3.70
+    ci95_high: 5.10
+  - learner: esfq
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 3.90
+    ci95_low: 3.40
+    ci95_high: 4.40
+  - learner: esfq
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 3.70
+    ci95_low: 3.20
+    ci95_high: 4.20
+  - learner: esfq
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 2.90
+    ci95_low: 2.70
+    ci95_high: 3.00
+  - learner: esfq
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 1.30
+    ci95_low: 1.00
+    ci95_high: 1.60
+  - learner: esfq
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 1.30
+    ci95_low: 1.00
+    ci95_high: 1.60
+  - learner: esfq
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: esfq
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: esfq
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 0.30
+  - learner: esfq
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 6.70
+    ci95_low: 5.90
+    ci95_high: 7.40
+  - learner: esfq-searched
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 5.30
+    ci95_low: 4.60
+    ci95_high: 6.10
+  - learner: esfq-searched
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 3.70
+    ci95_low: 2.70
+    ci95_high: 4.60
+  - learner: esfq-searched
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 2.90
+    ci95_low: 2.30
+    ci95_high: 3.70
+  - learner: esfq-searched
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 2.60
+    ci95_low: 2.00
+    ci95_high: 3.00
+  - learner: esfq-searched
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 2.60
+    ci95_low: 2.00
+    ci95_high: 3.00
+  - learner: esfq-searched
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 3.00
+    ci95_low: 3.00
+    ci95_high: 3.00
+  - learner: esfq-searched
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 1.90
+    ci95_low: 1.70
+    ci95_high: 2.00
+  - learner: esfq-searched
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 2.10
+    ci95_low: 2.00
+    ci95_high: 2.30
+  - learner: esfq-searched
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 1.30
+    ci95_low: 1.00
+    ci95_high: 1.60
+  - learner: esfq-searched
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 2.10
+    ci95_low: 2.00
+    ci95_high: 2.30
+  - learner: esfq-searched
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 1.10
+    ci95_low: 1.00
+    ci95_high: 1.30
+  - learner: esfq-searched
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-searched
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: esfq-searched
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: esfq-searched
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 9.10
+    ci95_low: 7.00
+    ci95_high: 11.90
+  - learner: esfq-washout-1
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 4.90
+    ci95_high: 8.10
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 6.80
+    ci95_low: 5.70
+    ci95_high: 8.10
+  - learner: esfq-washout-1
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 5.40
+    ci95_low: 4.80
+    ci95_high: 6.00
+  - learner: esfq-washout-1
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 3.70
+    ci95_low: 3.20
+    ci95_high: 4.20
+  - learner: esfq-washout-1
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 4.10
+    ci95_low: 3.60
+    ci95_high: 4.60
+  - learner: esfq-washout-1
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 2.90
+    ci95_low: 2.40
+    ci95_high: 3.30
+  - learner: esfq-washout-1
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 1.30
+    ci95_low: 0.70
+    ci95_high: 1.90
+  - learner: esfq-washout-1
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 1.40
+    ci95_low: 1.10
+    ci95_high: 1.70
+  - learner: esfq-washout-1
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-washout-1
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 1.20
+    ci95_low: 1.00
+    ci95_high: 1.50
+  - learner: esfq-washout-1
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.40
+    ci95_low: 0.10
+    ci95_high: 0.70
+  - learner: esfq-washout-1
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-washout-1
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: esfq-washout-1
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: esfq-washout-1
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 28.40
+    ci95_low: 18.60
+    ci95_high: 39.50
+  - learner: nfq-augmented
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 30.80
+    ci95_low: 15.70
+    ci95_high: 48.20
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 13.70
+    ci95_low: 9.30
+    ci95_high: 21.40
+  - learner: nfq-augmented
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 10.20
+    ci95_low: 8.00
+    ci95_high: 12.70
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 6.70
+    ci95_low: 5.80
+    ci95_high: 7.70
+  - learner: nfq-augmented
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 5.40
+    ci95_low: 4.50
+    ci95_high: 6.20
+  - learner: nfq-augmented
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 4.40
+    ci95_low: 3.80
+    ci95_high: 5.10
+  - learner: nfq-augmented
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 2.00
+    ci95_low: 1.60
+    ci95_high: 2.40
+  - learner: nfq-augmented
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 2.00
+    ci95_low: 2.00
+    ci95_high: 2.00
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 1.50
+    ci95_low: 1.10
+    ci95_high: 1.90
+  - learner: nfq-augmented
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 1.30
+    ci95_low: 0.90
+    ci95_high: 1.70
+  - learner: nfq-augmented
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 0.60
+    ci95_low: 0.30
+    ci95_high: 0.90
+  - learner: nfq-augmented
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 10.60
+    ci95_low: 9.80
+    ci95_high: 11.50
+  - learner: nfq-delay-line
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 7.30
+    ci95_low: 6.60
+    ci95_high: 8.00
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 8.20
+    ci95_low: 7.60
+    ci95_high: 8.70
+  - learner: nfq-delay-line
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 6.90
+    ci95_low: 6.40
+    ci95_high: 7.50
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 6.20
+    ci95_low: 5.80
+    ci95_high: 6.60
+  - learner: nfq-delay-line
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 5.50
+    ci95_low: 5.10
+    ci95_high: 5.90
+  - learner: nfq-delay-line
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 4.00
+    ci95_low: 3.60
+    ci95_high: 4.40
+  - learner: nfq-delay-line
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 2.10
+    ci95_low: 1.80
+    ci95_high: 2.40
+  - learner: nfq-delay-line
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 2.00
+    ci95_low: 1.70
+    ci95_high: 2.30
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 1.60
+    ci95_low: 1.30
+    ci95_high: 1.90
+  - learner: nfq-delay-line
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 1.50
+    ci95_low: 1.20
+    ci95_high: 1.80
+  - learner: nfq-delay-line
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 1.10
+    ci95_low: 1.00
+    ci95_high: 1.30
+  - learner: nfq-delay-line
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 0.40
+    ci95_low: 0.10
+    ci95_high: 0.70
+  - learner: nfq-delay-line
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: nfq-delay-line
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: nfq-delay-line
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: nfq-delay-line
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: nfq-delay-line
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 11.60
+    ci95_low: 10.20
+    ci95_high: 12.90
+  - learner: nfq-memoryless
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 7.70
+    ci95_low: 7.00
+    ci95_high: 8.60
+  - learner: nfq-memoryless
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 7.20
+    ci95_low: 6.20
+    ci95_high: 8.20
+  - learner: nfq-memoryless
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 5.90
+    ci95_high: 7.20
+  - learner: nfq-memoryless
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 5.20
+    ci95_low: 4.30
+    ci95_high: 6.10
+  - learner: nfq-memoryless
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 5.20
+    ci95_low: 4.80
+    ci95_high: 5.70
+  - learner: nfq-memoryless
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 3.70
+    ci95_low: 3.20
+    ci95_high: 4.20
+  - learner: nfq-memoryless
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 2.30
+    ci95_low: 2.00
+    ci95_high: 2.60
+  - learner: nfq-memoryless
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 2.00
+    ci95_low: 2.00
+    ci95_high: 2.00
+  - learner: nfq-memoryless
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 1.30
+    ci95_low: 1.00
+    ci95_high: 1.60
+  - learner: nfq-memoryless
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 1.70
+    ci95_low: 1.40
+    ci95_high: 2.00
+  - learner: nfq-memoryless
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 1.10
+    ci95_low: 1.00
+    ci95_high: 1.30
+  - learner: nfq-memoryless
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: nfq-memoryless
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: nfq-memoryless
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: nfq-memoryless
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.80
+    ci95_low: 0.50
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+bootstrap_differences:
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -2.10
+    ci95_low: -3.60
+    ci95_high: -0.70
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: -1.30
+    ci95_low: -2.50
+    ci95_high: 0.10
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -2.00
+    ci95_low: -3.10
+    ci95_high: -0.90
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: -2.50
+    ci95_low: -3.40
+    ci95_high: -1.60
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -2.30
+    ci95_low: -2.90
+    ci95_high: -1.60
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: -1.80
+    ci95_low: -2.40
+    ci95_high: -1.20
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: -1.10
+    ci95_low: -1.50
+    ci95_high: -0.70
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: -0.80
+    ci95_low: -1.20
+    ci95_high: -0.40
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: -0.70
+    ci95_low: -1.10
+    ci95_high: -0.30
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -1.10
+    ci95_low: -1.50
+    ci95_high: -0.70
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: -0.50
+    ci95_low: -0.80
+    ci95_high: -0.20
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: -0.10
+    ci95_low: -0.30
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 0.50
+    ci95_low: 0.10
+    ci95_high: 0.80
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: -0.30
+    ci95_low: -0.60
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: -0.30
+    ci95_low: -0.60
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: -0.50
+    ci95_low: -0.80
+    ci95_high: -0.20
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: -0.80
+    ci95_low: -1.00
+    ci95_high: -0.50
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: -0.10
+    ci95_low: -0.40
+    ci95_high: 0.20
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: -0.90
+    ci95_low: -1.00
+    ci95_high: -0.70
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: -0.90
+    ci95_low: -1.00
+    ci95_high: -0.70
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -3.90
+    ci95_low: -5.10
+    ci95_high: -2.80
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: -2.00
+    ci95_low: -3.00
+    ci95_high: -0.90
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -4.50
+    ci95_low: -5.60
+    ci95_high: -3.40
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: -4.00
+    ci95_low: -4.90
+    ci95_high: -3.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -3.60
+    ci95_low: -4.30
+    ci95_high: -3.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: -2.90
+    ci95_low: -3.60
+    ci95_high: -2.30
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: -1.00
+    ci95_low: -1.40
+    ci95_high: -0.60
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: -0.20
+    ci95_low: -0.60
+    ci95_high: 0.20
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: 0.10
+    ci95_low: -0.20
+    ci95_high: 0.40
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.10
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: 0.60
+    ci95_low: 0.30
+    ci95_high: 1.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: -0.30
+    ci95_high: 0.30
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 0.60
+    ci95_low: 0.30
+    ci95_high: 0.90
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 0.30
+    ci95_low: -0.10
+    ci95_high: 0.70
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: -0.10
+    ci95_low: -0.50
+    ci95_high: 0.30
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: -0.40
+    ci95_high: 0.40
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: -0.50
+    ci95_low: -0.80
+    ci95_high: -0.10
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 0.30
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: -0.20
+    ci95_low: -0.50
+    ci95_high: 0.10
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -1.50
+    ci95_low: -3.80
+    ci95_high: 1.40
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: -0.80
+    ci95_low: -2.60
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -1.40
+    ci95_low: -2.70
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: -1.50
+    ci95_low: -2.40
+    ci95_high: -0.70
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -2.50
+    ci95_low: -3.10
+    ci95_high: -1.90
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: -1.40
+    ci95_low: -2.10
+    ci95_high: -0.70
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: -1.10
+    ci95_low: -1.70
+    ci95_high: -0.50
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: -0.80
+    ci95_low: -1.40
+    ci95_high: -0.10
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: -0.60
+    ci95_low: -1.00
+    ci95_high: -0.20
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -1.40
+    ci95_low: -1.80
+    ci95_high: -1.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.10
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: -0.40
+    ci95_low: -0.80
+    ci95_high: -0.10
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 0.40
+    ci95_low: 0.00
+    ci95_high: 0.80
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: -0.30
+    ci95_low: -0.60
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: 0.10
+    ci95_low: -0.30
+    ci95_high: 0.50
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.10
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: -0.80
+    ci95_low: -1.00
+    ci95_high: -0.50
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: -0.40
+    ci95_low: -0.70
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: -0.70
+    ci95_low: -1.00
+    ci95_high: -0.40
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: -0.90
+    ci95_low: -1.00
+    ci95_high: -0.70
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 17.80
+    ci95_low: 8.00
+    ci95_high: 29.10
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: 23.50
+    ci95_low: 8.50
+    ci95_high: 41.10
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 5.50
+    ci95_low: 0.90
+    ci95_high: 13.30
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: 3.30
+    ci95_low: 1.00
+    ci95_high: 5.90
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 0.50
+    ci95_low: -0.50
+    ci95_high: 1.60
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: -0.10
+    ci95_low: -1.10
+    ci95_high: 0.80
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: 0.40
+    ci95_low: -0.30
+    ci95_high: 1.20
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: -0.10
+    ci95_low: -0.60
+    ci95_high: 0.40
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: -0.30
+    ci95_high: 0.30
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.10
+    ci95_low: -0.60
+    ci95_high: 0.40
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: -0.20
+    ci95_low: -0.70
+    ci95_high: 0.30
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: -0.10
+    ci95_low: -0.30
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: 0.40
+    ci95_low: 0.00
+    ci95_high: 0.80
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: 0.60
+    ci95_low: 0.20
+    ci95_high: 0.90
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: 0.40
+    ci95_low: 0.00
+    ci95_high: 0.70
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: -0.10
+    ci95_low: -0.40
+    ci95_high: 0.20
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: -0.20
+    ci95_low: -0.50
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: -0.20
+    ci95_low: -0.50
+    ci95_high: 0.10
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 1.00
+    ci95_low: -0.70
+    ci95_high: 2.60
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: 0.40
+    ci95_low: -0.60
+    ci95_high: 1.60
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -1.00
+    ci95_low: -2.20
+    ci95_high: 0.20
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: -0.40
+    ci95_low: -1.20
+    ci95_high: 0.50
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -1.00
+    ci95_low: -2.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: -0.30
+    ci95_low: -0.90
+    ci95_high: 0.40
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: -0.30
+    ci95_low: -0.90
+    ci95_high: 0.30
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: -0.30
+    ci95_high: 0.30
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.10
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: -0.30
+    ci95_high: 0.30
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 0.60
+    ci95_low: 0.30
+    ci95_high: 0.90
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 0.30
+    ci95_low: -0.10
+    ci95_high: 0.70
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: -0.40
+    ci95_high: 0.40
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: 0.20
+    ci95_low: -0.20
+    ci95_high: 0.60
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.10
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: -0.30
+    ci95_high: 0.30
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 0.30
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 0.30
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+max_goal_reach:
+  - learner: esfq
+    delay: 1
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 8.50
+    std_over_seeds: 1.90
+  - learner: esfq
+    delay: 2
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 6.00
+    std_over_seeds: 1.83
+  - learner: esfq
+    delay: 3
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.20
+    std_over_seeds: 1.48
+  - learner: esfq
+    delay: 4
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 4.40
+    std_over_seeds: 1.17
+  - learner: esfq
+    delay: 5
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 3.90
+    std_over_seeds: 0.88
+  - learner: esfq
+    delay: 6
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 3.70
+    std_over_seeds: 0.82
+  - learner: esfq
+    delay: 7
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.90
+    std_over_seeds: 0.32
+  - learner: esfq
+    delay: 8
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.30
+    std_over_seeds: 0.48
+  - learner: esfq
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.30
+    std_over_seeds: 0.48
+  - learner: esfq
+    delay: 10
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: esfq
+    delay: 11
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: esfq
+    delay: 15
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 16
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 17
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 18
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: esfq
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.10
+    std_over_seeds: 0.32
+  - learner: esfq
+    delay: 21
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 1
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.70
+    std_over_seeds: 1.34
+  - learner: esfq-searched
+    delay: 2
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.30
+    std_over_seeds: 1.25
+  - learner: esfq-searched
+    delay: 3
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 3.70
+    std_over_seeds: 1.64
+  - learner: esfq-searched
+    delay: 4
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 2.90
+    std_over_seeds: 1.29
+  - learner: esfq-searched
+    delay: 5
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.60
+    std_over_seeds: 0.84
+  - learner: esfq-searched
+    delay: 6
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.60
+    std_over_seeds: 0.84
+  - learner: esfq-searched
+    delay: 7
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 3.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 8
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.90
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 9
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.10
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.30
+    std_over_seeds: 0.48
+  - learner: esfq-searched
+    delay: 11
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.10
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 12
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.10
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: esfq-searched
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-searched
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: esfq-searched
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: esfq-searched
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: esfq-searched
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: esfq-searched
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-searched
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 1
+    seeds: 10
+    max_over_seeds: 20.00
+    mean_over_seeds: 9.10
+    std_over_seeds: 4.25
+  - learner: esfq-washout-1
+    delay: 2
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 2.72
+  - learner: esfq-washout-1
+    delay: 3
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 6.80
+    std_over_seeds: 2.04
+  - learner: esfq-washout-1
+    delay: 4
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.07
+  - learner: esfq-washout-1
+    delay: 5
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 3.70
+    std_over_seeds: 0.82
+  - learner: esfq-washout-1
+    delay: 6
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 4.10
+    std_over_seeds: 0.88
+  - learner: esfq-washout-1
+    delay: 7
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 2.90
+    std_over_seeds: 0.74
+  - learner: esfq-washout-1
+    delay: 8
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 1.30
+    std_over_seeds: 0.95
+  - learner: esfq-washout-1
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.40
+    std_over_seeds: 0.52
+  - learner: esfq-washout-1
+    delay: 10
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-washout-1
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.20
+    std_over_seeds: 0.42
+  - learner: esfq-washout-1
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: esfq-washout-1
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: esfq-washout-1
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: esfq-washout-1
+    delay: 15
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+  - learner: esfq-washout-1
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-washout-1
+    delay: 18
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: esfq-washout-1
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: esfq-washout-1
+    delay: 21
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-washout-1
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 10
+    max_over_seeds: 63.00
+    mean_over_seeds: 28.40
+    std_over_seeds: 17.94
+  - learner: nfq-augmented
+    delay: 2
+    seeds: 10
+    max_over_seeds: 83.00
+    mean_over_seeds: 30.80
+    std_over_seeds: 28.20
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 10
+    max_over_seeds: 47.00
+    mean_over_seeds: 13.70
+    std_over_seeds: 11.81
+  - learner: nfq-augmented
+    delay: 4
+    seeds: 10
+    max_over_seeds: 19.00
+    mean_over_seeds: 10.20
+    std_over_seeds: 4.02
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 6.70
+    std_over_seeds: 1.64
+  - learner: nfq-augmented
+    delay: 6
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.43
+  - learner: nfq-augmented
+    delay: 7
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 4.40
+    std_over_seeds: 1.17
+  - learner: nfq-augmented
+    delay: 8
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.00
+    std_over_seeds: 0.67
+  - learner: nfq-augmented
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 2.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.50
+    std_over_seeds: 0.71
+  - learner: nfq-augmented
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.30
+    std_over_seeds: 0.67
+  - learner: nfq-augmented
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+  - learner: nfq-augmented
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: nfq-augmented
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: nfq-augmented
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: nfq-augmented
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: nfq-augmented
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: nfq-augmented
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+  - learner: nfq-augmented
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 1
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.60
+    std_over_seeds: 1.51
+  - learner: nfq-delay-line
+    delay: 2
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 7.30
+    std_over_seeds: 1.25
+  - learner: nfq-delay-line
+    delay: 3
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 8.20
+    std_over_seeds: 1.03
+  - learner: nfq-delay-line
+    delay: 4
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 6.90
+    std_over_seeds: 0.99
+  - learner: nfq-delay-line
+    delay: 5
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.20
+    std_over_seeds: 0.63
+  - learner: nfq-delay-line
+    delay: 6
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 5.50
+    std_over_seeds: 0.71
+  - learner: nfq-delay-line
+    delay: 7
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 4.00
+    std_over_seeds: 0.67
+  - learner: nfq-delay-line
+    delay: 8
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.10
+    std_over_seeds: 0.57
+  - learner: nfq-delay-line
+    delay: 9
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.00
+    std_over_seeds: 0.47
+  - learner: nfq-delay-line
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.60
+    std_over_seeds: 0.52
+  - learner: nfq-delay-line
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.50
+    std_over_seeds: 0.53
+  - learner: nfq-delay-line
+    delay: 12
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.10
+    std_over_seeds: 0.32
+  - learner: nfq-delay-line
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+  - learner: nfq-delay-line
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: nfq-delay-line
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: nfq-delay-line
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: nfq-delay-line
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: nfq-delay-line
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: nfq-delay-line
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: nfq-delay-line
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: nfq-delay-line
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-delay-line
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 1
+    seeds: 10
+    max_over_seeds: 15.00
+    mean_over_seeds: 11.60
+    std_over_seeds: 2.32
+  - learner: nfq-memoryless
+    delay: 2
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 7.70
+    std_over_seeds: 1.42
+  - learner: nfq-memoryless
+    delay: 3
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.20
+    std_over_seeds: 1.69
+  - learner: nfq-memoryless
+    delay: 4
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 1.08
+  - learner: nfq-memoryless
+    delay: 5
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.20
+    std_over_seeds: 1.55
+  - learner: nfq-memoryless
+    delay: 6
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.20
+    std_over_seeds: 0.79
+  - learner: nfq-memoryless
+    delay: 7
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 3.70
+    std_over_seeds: 0.82
+  - learner: nfq-memoryless
+    delay: 8
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.30
+    std_over_seeds: 0.48
+  - learner: nfq-memoryless
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 2.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.30
+    std_over_seeds: 0.48
+  - learner: nfq-memoryless
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.70
+    std_over_seeds: 0.48
+  - learner: nfq-memoryless
+    delay: 12
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.10
+    std_over_seeds: 0.32
+  - learner: nfq-memoryless
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: nfq-memoryless
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: nfq-memoryless
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: nfq-memoryless
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: nfq-memoryless
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+  - learner: nfq-memoryless
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-memoryless
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
