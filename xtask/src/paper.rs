@@ -154,6 +154,29 @@ fn pct(x: f64) -> String {
     format!("{x:.0} %")
 }
 
+/// Delays as text, runs of consecutive ones as ranges: `1–5, 10, 20`; `—` for none.
+fn delay_list(d: &[i64]) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < d.len() {
+        let mut j = i;
+        while j + 1 < d.len() && d[j + 1] == d[j] + 1 {
+            j += 1;
+        }
+        parts.push(match j - i {
+            0 => d[i].to_string(),
+            1 => format!("{}, {}", d[i], d[j]),
+            _ => format!("{}–{}", d[i], d[j]),
+        });
+        i = j + 1;
+    }
+    if parts.is_empty() {
+        "—".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
 fn range(v: &[(i64, f64)]) -> String {
     let lo = v.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
     let hi = v.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
@@ -243,9 +266,9 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} over d = {:?}; ceiling below 90 % from d = {}",
+            "ESFQ {} over d = {}; ceiling below 90 % from d = {}",
             range(&esfq),
-            delays,
+            delay_list(&delays),
             below90.first().map_or("—".to_string(), |d| d.to_string())
         ),
         verdict: if best_esfq > 90.0 {
@@ -255,10 +278,10 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         },
         why: format!(
             "best {} at any delay; at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
-             a model-based oracle reaches ≥ 90 % at d = {:?}",
+             a model-based oracle reaches ≥ 90 % at d = {}",
             pct(best_esfq),
             below90.first().map_or("—".to_string(), |d| d.to_string()),
-            oracle90
+            delay_list(&oracle90)
         ),
     });
     let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();
@@ -289,9 +312,21 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         },
         why: "partly if NFQ's best run is ≥ 80 % at every d ≤ 10, else not reproduced".into(),
     });
+    // Only delays where the ceiling leaves at least 10 % of the starts to win count:
+    // elsewhere both means sit at 0–1 % and an interval off 0 is noise (with 30
+    // delays and 95 % intervals, one or two land off 0 by chance alone).
     let diffs = r.table("fig5.8", p.of("fig5.8"), "bootstrap_differences")?;
+    let bound58 = r.table("fig5.7", p.of("fig5.8"), "upper_bound")?;
     let (mut better, mut worse, mut open) = (0, 0, 0);
     for row in diffs.rows(&[("learner", "esfq")])? {
+        let d = diffs.text("delay", row)?;
+        let ceiling = match bound58.rows(&[("delay", &d)])?.first() {
+            Some(&b) => bound58.f("reachable_pct", b)?.unwrap_or(0.0),
+            None => bail!("fig5.7 upper_bound: no row for delay {d}"),
+        };
+        if ceiling < 10.0 {
+            continue;
+        }
         let (lo, hi) = (
             diffs.f("ci95_low", row)?.unwrap_or(0.0),
             diffs.f("ci95_high", row)?.unwrap_or(0.0),
@@ -309,6 +344,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         .rows(&[("learner", "esfq")])?
         .first()
         .map_or(Ok(None), |&i| seeds.f("seeds", i))?;
+    let informative = better + worse + open;
     out.push(Claim {
         id: "fig5.8",
         profile: p.of("fig5.8").to_string(),
@@ -316,18 +352,17 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
         ours: format!(
-            "ESFQ − NFQ, 95 % bootstrap interval over {} seeds: above 0 at {better}, below 0 at {worse}, containing 0 at {open} of {} delays",
+            "ESFQ − NFQ, 95 % bootstrap interval over {} seeds, at the {informative} delays whose ceiling is ≥ 10 %: above 0 at {better}, below 0 at {worse}, containing 0 at {open}",
             n_seeds.map_or("?".into(), |s| format!("{s:.0}")),
-            better + worse + open
         ),
-        verdict: if better + worse + open > 0 && better == better + worse + open {
+        verdict: if informative > 0 && better == informative {
             Verdict::Confirmed
-        } else if better > 0 {
+        } else if better > worse {
             Verdict::Partly
         } else {
             Verdict::NotReproduced
         },
-        why: "verdict from the intervals of the difference, not from the means".into(),
+        why: "from the intervals of the difference at delays with a ceiling ≥ 10 %: confirmed if above 0 at all, partly if above 0 at more than below".into(),
     });
     let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
     let reached = |learner: &str, min_delay: i64| -> Result<(f64, f64)> {
@@ -591,9 +626,9 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "the same claim where it is physically possible: θ₀ ~ U[−0.003, 0.003] rad",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} over d = {:?}; the oracle reaches ≥ {} at every delay",
+            "ESFQ {} over d = {}; the oracle reaches ≥ {} at every delay",
             range(&ne),
-            ne.iter().map(|p| p.0).collect::<Vec<_>>(),
+            delay_list(&ne.iter().map(|p| p.0).collect::<Vec<_>>()),
             pct(oracle_min)
         ),
         verdict: if ne.iter().all(|p| p.1 > 90.0) {
@@ -672,7 +707,8 @@ fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, fil
 }
 
 /// `{{pivot …}}`: a Markdown table with one row per value of `row_key` and one column
-/// per value of `col_key` (each in order of first appearance), holding `value`, or
+/// per value of `col_key` (in order of first appearance; numeric row keys in numeric
+/// order), holding `value`, or
 /// for `value` = `COLUMN[LOW,HIGH]` the value with its interval, `6.5 [6.0, 7.0]`.
 fn pivot(
     r: &Results,
@@ -685,37 +721,41 @@ fn pivot(
 ) -> Result<String> {
     let (t, rows) = matching(r, path, filters)?;
     let d = parse_decimals(decimals)?;
-    // `mean[low,high]`: the value with its interval.
-    let (main, interval) = match value.split_once('[') {
-        Some((m, rest)) => {
-            let inner = rest
-                .strip_suffix(']')
-                .ok_or_else(|| anyhow!("`{value}`: an interval is written COLUMN[LOW,HIGH]"))?;
-            let (lo, hi) = inner
-                .split_once(',')
-                .ok_or_else(|| anyhow!("`{value}`: an interval is written COLUMN[LOW,HIGH]"))?;
-            (m, Some((lo, hi)))
-        }
-        None => (value, None),
+    // With COLUMN_KEY `-`, VALUE lists the columns themselves: `max,mean±std`.
+    let specs: Vec<Spec> = if col_key == "-" {
+        split_specs(value).into_iter().map(Spec::parse).collect::<Result<_>>()?
+    } else {
+        vec![Spec::parse(value)?]
     };
     let (mut keys, mut cols): (Vec<String>, Vec<String>) = (Vec::new(), Vec::new());
+    if col_key == "-" {
+        cols = specs.iter().map(|s| s.main.to_string()).collect();
+    }
     let mut cells = std::collections::BTreeMap::new();
     for &row in &rows {
-        let (k, c) = (t.text(row_key, row)?, t.text(col_key, row)?);
+        let k = t.text(row_key, row)?;
         if !keys.contains(&k) {
             keys.push(k.clone());
         }
-        if !cols.contains(&c) {
-            cols.push(c.clone());
-        }
-        let num = |col: &str| -> Result<String> { Ok(t.f(col, row)?.map_or("—".into(), |v| format!("{v:.d$}"))) };
-        let v = match interval {
-            None => num(value)?,
-            Some((lo, hi)) => format!("{} [{}, {}]", num(main)?, num(lo)?, num(hi)?),
+        let here: Vec<(String, &Spec)> = if col_key == "-" {
+            cols.iter().cloned().zip(&specs).collect()
+        } else {
+            let c = t.text(col_key, row)?;
+            if !cols.contains(&c) {
+                cols.push(c.clone());
+            }
+            vec![(c, &specs[0])]
         };
-        if cells.insert((k.clone(), c.clone()), v).is_some() {
-            bail!("{path} {filters:?}: two rows for {row_key} = {k}, {col_key} = {c}");
+        for (c, spec) in here {
+            let v = spec.render(&t, row, d)?;
+            if cells.insert((k.clone(), c.clone()), v).is_some() {
+                bail!("{path} {filters:?}: two rows for {row_key} = {k}, {col_key} = {c}");
+            }
         }
+    }
+    // Numeric row keys (delays, sizes) in numeric order.
+    if keys.iter().all(|k| k.parse::<f64>().is_ok()) {
+        keys.sort_by(|a, b| a.parse::<f64>().unwrap().total_cmp(&b.parse::<f64>().unwrap()));
     }
     let mut out = format!(
         "| {row_key} | {} |\n|---|{}\n",
@@ -730,6 +770,71 @@ fn pivot(
         out.push_str(&format!("| {k} | {} |\n", line.join(" | ")));
     }
     Ok(out)
+}
+
+/// One pivot cell's content: `COLUMN`, `COLUMN[LOW,HIGH]` (with its interval) or
+/// `COLUMN±SPREAD`.
+struct Spec<'a> {
+    main: &'a str,
+    interval: Option<(&'a str, &'a str)>,
+    spread: Option<&'a str>,
+}
+
+impl<'a> Spec<'a> {
+    fn parse(value: &'a str) -> Result<Spec<'a>> {
+        if let Some((m, rest)) = value.split_once('[') {
+            let bad = || anyhow!("`{value}`: an interval is written COLUMN[LOW,HIGH]");
+            let (lo, hi) = rest
+                .strip_suffix(']')
+                .ok_or_else(bad)?
+                .split_once(',')
+                .ok_or_else(bad)?;
+            return Ok(Spec {
+                main: m,
+                interval: Some((lo, hi)),
+                spread: None,
+            });
+        }
+        if let Some((m, sd)) = value.split_once('±') {
+            return Ok(Spec {
+                main: m,
+                interval: None,
+                spread: Some(sd),
+            });
+        }
+        Ok(Spec {
+            main: value,
+            interval: None,
+            spread: None,
+        })
+    }
+
+    fn render(&self, t: &Tab, row: usize, d: usize) -> Result<String> {
+        let num = |col: &str| -> Result<String> { Ok(t.f(col, row)?.map_or("—".into(), |v| format!("{v:.d$}"))) };
+        Ok(match (self.interval, self.spread) {
+            (Some((lo, hi)), _) => format!("{} [{}, {}]", num(self.main)?, num(lo)?, num(hi)?),
+            (None, Some(sd)) => format!("{} ± {}", num(self.main)?, num(sd)?),
+            (None, None) => num(self.main)?,
+        })
+    }
+}
+
+/// Split `a,b[c,d],e` at the commas outside brackets.
+fn split_specs(value: &str) -> Vec<&str> {
+    let (mut out, mut depth, mut start) = (Vec::new(), 0, 0);
+    for (i, ch) in value.char_indices() {
+        match ch {
+            '[' => depth += 1,
+            ']' => depth -= 1,
+            ',' if depth == 0 => {
+                out.push(&value[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    out.push(&value[start..]);
+    out
 }
 
 /// The table at `path` and its rows matching `filters`, at least one.
@@ -914,6 +1019,8 @@ mod tests {
         let _ = std::fs::remove_dir_all(&tmp);
         sentinel_results(&tmp, None, None, "default");
         sentinel_results(&tmp, Some(95.5), Some("fig5.8"), "full");
+        // fig 5.8's verdict also reads the ceiling, from fig 5.7's tables of its profile.
+        sentinel_results(&tmp, None, Some("fig5.7"), "full");
         let r = Results::new(&tmp);
         let plain = claims(&r, &Profiles::all("default")).unwrap();
         let mixed = claims(&r, &Profiles::parse(&["default", "fig5.8=full"]).unwrap()).unwrap();
@@ -966,6 +1073,13 @@ mod tests {
             );
         }
         std::fs::remove_dir_all(&tmp).ok();
+    }
+
+    #[test]
+    fn delay_lists_fold_runs_into_ranges() {
+        assert_eq!(delay_list(&[1, 2, 3, 4, 5, 10, 20, 21]), "1–5, 10, 20, 21");
+        assert_eq!(delay_list(&[1, 3, 5]), "1, 3, 5");
+        assert_eq!(delay_list(&[]), "—");
     }
 
     #[test]

@@ -152,7 +152,7 @@ pub const TARGETS: &[Target] = &[
     },
     Target {
         name: "nfq-sanity",
-        description: "memoryless NFQ on the undelayed cart-pole: does the baseline learn at all? (not in the thesis)",
+        description: "memoryless NFQ and ESFQ on the undelayed cart-pole: do the learners learn at all? (not in the thesis)",
         experiments: &["nfq-sanity"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
     },

@@ -44,6 +44,48 @@ episodes_to_80:
     mean_first_episode_80: null
     min_first_episode_80: null
     max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
   - learner: esfq-searched
     delay: 1
     seeds: 2
@@ -122,6 +164,48 @@ episodes_to_80:
     min_first_episode_80: null
     max_first_episode_80: null
   - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 2
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: nfq-augmented
     delay: 27
     seeds: 2
     seeds_reached: 0

@@ -212,6 +212,216 @@ episodes_to_80:
     mean_first_episode_80: null
     min_first_episode_80: null
     max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 2
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 4
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 6
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 7
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 8
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 9
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 11
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 12
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 13
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 14
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 15
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 16
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 17
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 18
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 19
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 21
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 22
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 23
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 24
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 25
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 26
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 28
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 29
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-action-feedback
+    delay: 30
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
   - learner: esfq-searched
     delay: 1
     seeds: 10

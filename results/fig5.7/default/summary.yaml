@@ -174,6 +174,42 @@ max_goal_reach:
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 3.54
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 2.12
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    max_over_seeds: 3.00
+    mean_over_seeds: 3.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
   - learner: esfq-searched
     delay: 1
     seeds: 2
@@ -241,6 +277,42 @@ max_goal_reach:
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
   - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    max_over_seeds: 63.00
+    mean_over_seeds: 43.00
+    std_over_seeds: 28.28
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    max_over_seeds: 10.00
+    mean_over_seeds: 9.50
+    std_over_seeds: 0.71
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 2
+    max_over_seeds: 9.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 2.12
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 2
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.50
+    std_over_seeds: 0.71
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
     delay: 27
     seeds: 2
     max_over_seeds: 0.00

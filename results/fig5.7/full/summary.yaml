@@ -333,6 +333,186 @@ max_goal_reach:
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 10
+    max_over_seeds: 15.00
+    mean_over_seeds: 9.80
+    std_over_seeds: 3.43
+  - learner: esfq-action-feedback
+    delay: 2
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.10
+    std_over_seeds: 2.13
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 6.30
+    std_over_seeds: 1.57
+  - learner: esfq-action-feedback
+    delay: 4
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.10
+    std_over_seeds: 1.73
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.50
+    std_over_seeds: 0.53
+  - learner: esfq-action-feedback
+    delay: 6
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 3.90
+    std_over_seeds: 0.88
+  - learner: esfq-action-feedback
+    delay: 7
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 8
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.47
+  - learner: esfq-action-feedback
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.57
+  - learner: esfq-action-feedback
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.57
+  - learner: esfq-action-feedback
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq-action-feedback
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+  - learner: esfq-action-feedback
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.10
+    std_over_seeds: 0.32
+  - learner: esfq-action-feedback
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: esfq-action-feedback
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: esfq-action-feedback
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
   - learner: esfq-searched
     delay: 1
     seeds: 10

@@ -174,6 +174,42 @@ bootstrap_means:
     mean_max_goal_reach_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 7.50
+    ci95_low: 5.00
+    ci95_high: 10.00
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 6.50
+    ci95_low: 5.00
+    ci95_high: 8.00
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 3.00
+    ci95_low: 3.00
+    ci95_high: 3.00
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
   - learner: esfq-searched
     delay: 1
     seeds: 2
@@ -241,6 +277,42 @@ bootstrap_means:
     ci95_low: 1.00
     ci95_high: 1.00
   - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 43.00
+    ci95_low: 23.00
+    ci95_high: 63.00
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 9.50
+    ci95_low: 9.00
+    ci95_high: 10.00
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 7.50
+    ci95_low: 6.00
+    ci95_high: 9.00
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 1.50
+    ci95_low: 1.00
+    ci95_high: 2.00
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 1.00
+    ci95_high: 1.00
+  - learner: nfq-augmented
     delay: 27
     seeds: 2
     mean_max_goal_reach_pct: 0.00
@@ -319,6 +391,42 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -2.00
+    ci95_low: -5.00
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -2.00
+    ci95_low: -4.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -3.50
+    ci95_low: -4.00
+    ci95_high: -3.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 1
@@ -391,6 +499,42 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 33.50
+    ci95_low: 13.00
+    ci95_high: 54.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 1.00
+    ci95_low: 0.00
+    ci95_high: 2.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 1.00
+    ci95_low: -1.00
+    ci95_high: 3.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 0.50
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 1
@@ -423,6 +567,42 @@ max_goal_reach:
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
   - learner: esfq
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 3.54
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.50
+    std_over_seeds: 2.12
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    max_over_seeds: 3.00
+    mean_over_seeds: 3.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+  - learner: esfq-action-feedback
     delay: 27
     seeds: 2
     max_over_seeds: 0.00
@@ -495,6 +675,42 @@ max_goal_reach:
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
   - learner: esfq-washout-1
+    delay: 27
+    seeds: 2
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    max_over_seeds: 63.00
+    mean_over_seeds: 43.00
+    std_over_seeds: 28.28
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    max_over_seeds: 10.00
+    mean_over_seeds: 9.50
+    std_over_seeds: 0.71
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 2
+    max_over_seeds: 9.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 2.12
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 2
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.50
+    std_over_seeds: 0.71
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+  - learner: nfq-augmented
     delay: 27
     seeds: 2
     max_over_seeds: 0.00

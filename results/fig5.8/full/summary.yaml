@@ -333,6 +333,186 @@ bootstrap_means:
     mean_max_goal_reach_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 9.80
+    ci95_low: 7.80
+    ci95_high: 11.80
+  - learner: esfq-action-feedback
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 7.10
+    ci95_low: 5.80
+    ci95_high: 8.30
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 6.30
+    ci95_low: 5.40
+    ci95_high: 7.20
+  - learner: esfq-action-feedback
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 5.10
+    ci95_low: 4.10
+    ci95_high: 6.10
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 3.50
+    ci95_low: 3.20
+    ci95_high: 3.80
+  - learner: esfq-action-feedback
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 3.90
+    ci95_low: 3.40
+    ci95_high: 4.40
+  - learner: esfq-action-feedback
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 3.20
+    ci95_low: 3.00
+    ci95_high: 3.50
+  - learner: esfq-action-feedback
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 0.70
+    ci95_high: 1.30
+  - learner: esfq-action-feedback
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 1.20
+    ci95_low: 1.00
+    ci95_high: 1.50
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.60
+    ci95_high: 1.20
+  - learner: esfq-action-feedback
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.60
+    ci95_high: 1.20
+  - learner: esfq-action-feedback
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-action-feedback
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.40
+    ci95_low: 0.10
+    ci95_high: 0.70
+  - learner: esfq-action-feedback
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 0.30
+  - learner: esfq-action-feedback
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-action-feedback
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-action-feedback
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.30
+    ci95_low: 0.00
+    ci95_high: 0.60
+  - learner: esfq-action-feedback
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 0.60
+    ci95_low: 0.30
+    ci95_high: 0.90
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: esfq-action-feedback
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 0.50
+  - learner: esfq-action-feedback
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
   - learner: esfq-searched
     delay: 1
     seeds: 10
@@ -1414,6 +1594,186 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: -0.80
+    ci95_low: -3.00
+    ci95_high: 1.40
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: -0.20
+    ci95_low: -1.70
+    ci95_high: 1.20
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: -1.90
+    ci95_low: -3.00
+    ci95_high: -0.80
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: -1.80
+    ci95_low: -3.00
+    ci95_high: -0.70
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -2.70
+    ci95_low: -3.20
+    ci95_high: -2.20
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: -1.60
+    ci95_low: -2.20
+    ci95_high: -0.90
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: -0.80
+    ci95_low: -1.30
+    ci95_high: -0.30
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: -1.10
+    ci95_low: -1.50
+    ci95_high: -0.70
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: -0.80
+    ci95_low: -1.10
+    ci95_high: -0.40
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: -0.70
+    ci95_low: -1.10
+    ci95_high: -0.20
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: -0.60
+    ci95_low: -1.10
+    ci95_high: -0.10
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: -0.20
+    ci95_low: -0.50
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: -0.20
+    ci95_low: -0.60
+    ci95_high: 0.20
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: -0.10
+    ci95_low: -0.50
+    ci95_high: 0.30
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: -0.20
+    ci95_low: -0.50
+    ci95_high: 0.10
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: -0.10
+    ci95_low: -0.50
+    ci95_high: 0.30
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.10
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: -0.50
+    ci95_low: -0.80
+    ci95_high: -0.10
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: -0.30
+    ci95_low: -0.60
+    ci95_high: 0.10
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: -0.50
+    ci95_low: -0.80
+    ci95_high: -0.20
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: -0.70
+    ci95_low: -1.00
+    ci95_high: -0.40
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 1
@@ -2310,6 +2670,186 @@ max_goal_reach:
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
   - learner: esfq
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 10
+    max_over_seeds: 15.00
+    mean_over_seeds: 9.80
+    std_over_seeds: 3.43
+  - learner: esfq-action-feedback
+    delay: 2
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.10
+    std_over_seeds: 2.13
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 6.30
+    std_over_seeds: 1.57
+  - learner: esfq-action-feedback
+    delay: 4
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.10
+    std_over_seeds: 1.73
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.50
+    std_over_seeds: 0.53
+  - learner: esfq-action-feedback
+    delay: 6
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 3.90
+    std_over_seeds: 0.88
+  - learner: esfq-action-feedback
+    delay: 7
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 8
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.47
+  - learner: esfq-action-feedback
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.57
+  - learner: esfq-action-feedback
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.57
+  - learner: esfq-action-feedback
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq-action-feedback
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+  - learner: esfq-action-feedback
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.10
+    std_over_seeds: 0.32
+  - learner: esfq-action-feedback
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+  - learner: esfq-action-feedback
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: esfq-action-feedback
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+  - learner: esfq-action-feedback
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+  - learner: esfq-action-feedback
     delay: 30
     seeds: 10
     max_over_seeds: 0.00

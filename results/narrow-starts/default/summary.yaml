@@ -174,6 +174,42 @@ bootstrap_means:
     mean_max_goal_reach_pct: 6.50
     ci95_low: 6.00
     ci95_high: 7.00
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 14.50
+    ci95_low: 5.00
+    ci95_high: 24.00
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 6.00
+    ci95_low: 0.00
+    ci95_high: 12.00
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 10.00
+    ci95_low: 7.00
+    ci95_high: 13.00
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 10.00
+    ci95_low: 9.00
+    ci95_high: 11.00
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 10.50
+    ci95_low: 8.00
+    ci95_high: 13.00
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 7.00
+    ci95_low: 7.00
+    ci95_high: 7.00
   - learner: esfq-washout-1
     delay: 1
     seeds: 2
@@ -209,6 +245,42 @@ bootstrap_means:
     seeds: 2
     mean_max_goal_reach_pct: 8.00
     ci95_low: 8.00
+    ci95_high: 8.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    mean_max_goal_reach_pct: 69.00
+    ci95_low: 45.00
+    ci95_high: 93.00
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    mean_max_goal_reach_pct: 27.00
+    ci95_low: 17.00
+    ci95_high: 37.00
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 2
+    mean_max_goal_reach_pct: 37.00
+    ci95_low: 28.00
+    ci95_high: 46.00
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 2
+    mean_max_goal_reach_pct: 35.00
+    ci95_low: 24.00
+    ci95_high: 46.00
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 2
+    mean_max_goal_reach_pct: 15.00
+    ci95_low: 11.00
+    ci95_high: 19.00
+  - learner: nfq-augmented
+    delay: 27
+    seeds: 2
+    mean_max_goal_reach_pct: 7.50
+    ci95_low: 7.00
     ci95_high: 8.00
   - learner: nfq-delay-line
     delay: 1
@@ -283,6 +355,42 @@ bootstrap_differences:
     difference_pct: 1.50
     ci95_low: 1.00
     ci95_high: 2.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 4.00
+    ci95_low: -6.00
+    ci95_high: 14.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 0.00
+    ci95_low: -7.00
+    ci95_high: 7.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 3.50
+    ci95_low: 0.00
+    ci95_high: 7.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 6.50
+    ci95_low: 5.00
+    ci95_high: 8.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 0.50
+    ci95_low: -2.00
+    ci95_high: 3.00
+  - learner: esfq-action-feedback
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 2.00
+    ci95_low: 2.00
+    ci95_high: 2.00
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 1
@@ -318,6 +426,42 @@ bootstrap_differences:
     delay: 27
     difference_pct: 3.00
     ci95_low: 3.00
+    ci95_high: 3.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 58.50
+    ci95_low: 34.00
+    ci95_high: 83.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 21.00
+    ci95_low: 10.00
+    ci95_high: 32.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 30.50
+    ci95_low: 21.00
+    ci95_high: 40.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 31.50
+    ci95_low: 20.00
+    ci95_high: 43.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 5.00
+    ci95_low: 1.00
+    ci95_high: 9.00
+  - learner: nfq-augmented
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 2.50
+    ci95_low: 2.00
     ci95_high: 3.00
 max_goal_reach:
   - learner: esfq
@@ -356,6 +500,42 @@ max_goal_reach:
     max_over_seeds: 7.00
     mean_over_seeds: 6.50
     std_over_seeds: 0.71
+  - learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    max_over_seeds: 24.00
+    mean_over_seeds: 14.50
+    std_over_seeds: 13.44
+  - learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    max_over_seeds: 12.00
+    mean_over_seeds: 6.00
+    std_over_seeds: 8.49
+  - learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.00
+    std_over_seeds: 4.24
+  - learner: esfq-action-feedback
+    delay: 10
+    seeds: 2
+    max_over_seeds: 11.00
+    mean_over_seeds: 10.00
+    std_over_seeds: 1.41
+  - learner: esfq-action-feedback
+    delay: 20
+    seeds: 2
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.50
+    std_over_seeds: 3.54
+  - learner: esfq-action-feedback
+    delay: 27
+    seeds: 2
+    max_over_seeds: 7.00
+    mean_over_seeds: 7.00
+    std_over_seeds: 0.00
   - learner: esfq-washout-1
     delay: 1
     seeds: 2
@@ -392,6 +572,42 @@ max_goal_reach:
     max_over_seeds: 8.00
     mean_over_seeds: 8.00
     std_over_seeds: 0.00
+  - learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    max_over_seeds: 93.00
+    mean_over_seeds: 69.00
+    std_over_seeds: 33.94
+  - learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    max_over_seeds: 37.00
+    mean_over_seeds: 27.00
+    std_over_seeds: 14.14
+  - learner: nfq-augmented
+    delay: 5
+    seeds: 2
+    max_over_seeds: 46.00
+    mean_over_seeds: 37.00
+    std_over_seeds: 12.73
+  - learner: nfq-augmented
+    delay: 10
+    seeds: 2
+    max_over_seeds: 46.00
+    mean_over_seeds: 35.00
+    std_over_seeds: 15.56
+  - learner: nfq-augmented
+    delay: 20
+    seeds: 2
+    max_over_seeds: 19.00
+    mean_over_seeds: 15.00
+    std_over_seeds: 5.66
+  - learner: nfq-augmented
+    delay: 27
+    seeds: 2
+    max_over_seeds: 8.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 0.71
   - learner: nfq-delay-line
     delay: 1
     seeds: 2

@@ -42,8 +42,9 @@ impl Figure for ByDelay {
                 .label("oracle: beam search with the exact model")
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
         }
-        for (i, (learner, points)) in self.series.iter().enumerate() {
-            line_with_error_bars(&mut chart, points, learner, colour(i))?;
+        let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
+        for ((learner, points), c) in self.series.iter().zip(colours) {
+            line_with_error_bars(&mut chart, points, learner, c)?;
         }
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
@@ -81,8 +82,9 @@ impl Figure for CurvesWithBatch {
             .label_style(("sans-serif", 13))
             .axis_desc_style(("sans-serif", 15))
             .draw()?;
-        for (i, pts) in self.batch.values().enumerate() {
-            chart.draw_series(LineSeries::new(pts.iter().copied(), colour(i).stroke_width(2)))?;
+        let colours = learner_colours(&self.batch.keys().collect::<Vec<_>>());
+        for (pts, c) in self.batch.values().zip(colours) {
+            chart.draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?;
         }
         Ok(())
     }
@@ -150,8 +152,8 @@ impl Figure for Curves {
             "training episode",
             "goal reach on the test starts [%]",
         )?;
-        for (i, (learner, pts)) in self.series.iter().enumerate() {
-            let c = colour(i);
+        let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
+        for ((learner, pts), c) in self.series.iter().zip(colours) {
             let upper = pts.iter().map(|p| (p.0, (p.1 + p.2).min(100.0)));
             let lower = pts.iter().rev().map(|p| (p.0, (p.1 - p.2).max(0.0)));
             chart.draw_series(std::iter::once(Polygon::new(
@@ -275,8 +277,8 @@ impl Figure for ToEighty {
             BLACK.mix(0.3),
         )))?;
         let n = self.series.len().max(1) as f64;
-        for (i, (learner, pts)) in self.series.iter().enumerate() {
-            let c = colour(i);
+        let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
+        for (i, ((learner, pts), c)) in self.series.iter().zip(colours).enumerate() {
             let dx = (i as f64 - (n - 1.0) / 2.0) * 0.18;
             let shapes: Vec<(f64, f64)> = pts.iter().map(|(d, e)| (d + dx, e.unwrap_or(never))).collect();
             chart

@@ -66,19 +66,51 @@ fn floats(df: &DataFrame, name: &str) -> Result<Vec<Option<f64>>> {
     Ok(df.column(name)?.cast(&DataType::Float64)?.f64()?.iter().collect())
 }
 
-/// A colour per learner, stable across figures.
+/// Okabe–Ito colours (distinguishable with colour blindness), then grey.
+const PALETTE: [RGBColor; 9] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(117, 60, 160),
+    RGBColor(240, 228, 66),
+    RGBColor(120, 120, 120),
+];
+
+/// The i-th colour of the palette (series that are not learners: delays, searches).
 fn colour(i: usize) -> RGBColor {
-    const P: [RGBColor; 8] = [
-        RGBColor(0, 114, 178),
-        RGBColor(213, 94, 0),
-        RGBColor(0, 158, 115),
-        RGBColor(204, 121, 167),
-        RGBColor(230, 159, 0),
-        RGBColor(86, 180, 233),
-        RGBColor(120, 120, 120),
-        RGBColor(240, 228, 66),
-    ];
-    P[i % P.len()]
+    PALETTE[i % PALETTE.len()]
+}
+
+/// Learners that keep one colour in every figure, whatever else is drawn beside them.
+const LEARNER_COLOURS: [(&str, usize); 7] = [
+    ("esfq", 0),
+    ("esfq-searched", 1),
+    ("esfq-washout-1", 2),
+    ("esfq-action-feedback", 3),
+    ("nfq-delay-line", 4),
+    ("nfq-memoryless", 5),
+    ("nfq-augmented", 6),
+];
+
+/// Colours for the learners of one figure, in order: the main learners their fixed
+/// colour, every other one the next colour no learner of this figure uses.
+fn learner_colours<S: AsRef<str>>(names: &[S]) -> Vec<RGBColor> {
+    let fixed = |n: &str| LEARNER_COLOURS.iter().find(|(l, _)| *l == n).map(|p| p.1);
+    let mut used: Vec<usize> = names.iter().filter_map(|n| fixed(n.as_ref())).collect();
+    names
+        .iter()
+        .map(|n| {
+            let i = fixed(n.as_ref()).unwrap_or_else(|| {
+                let free = (0..PALETTE.len()).find(|i| !used.contains(i)).unwrap_or(used.len());
+                used.push(free);
+                free
+            });
+            colour(i)
+        })
+        .collect()
 }
 
 /// Something that draws itself on any backend.
@@ -485,7 +517,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             let what = match target.name {
                 "precision" => "learning curves, f32 kernel vs f64 reference, mean ± std",
                 "exploration" => "augmented NFQ, greedy vs ε = 0.1, mean ± std",
-                _ => "memoryless NFQ without delay: learning curve, mean ± std",
+                _ => "no delay: NFQ and ESFQ variants, mean ± std",
             };
             let f = CurvePanels {
                 title: title(what, &seeds),
@@ -644,6 +676,22 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
     let mut all = files;
     all.push(sidecar(&stem, target, profile, table_dir, &tables)?);
     Ok(all)
+}
+
+#[cfg(test)]
+mod colour_tests {
+    use super::*;
+
+    #[test]
+    fn main_learners_keep_their_colour_and_others_take_free_ones() {
+        let a = learner_colours(&["esfq", "nfq-delay-line"]);
+        let b = learner_colours(&["esfq-searched", "esfq", "ridge-n20", "nfq-delay-line", "ridge-n100"]);
+        assert_eq!((a[0], a[1]), (b[1], b[3]));
+        let all: Vec<RGBColor> = b.clone();
+        for (i, c) in all.iter().enumerate() {
+            assert!(!all[..i].contains(c), "two learners of one figure share a colour");
+        }
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,64 @@
+# fig5.1 (full profile): the numbers its figure shows; floats to 2 decimals
+target: fig5.1
+profile: full
+per_seed:
+  - learner: esfq-ridge
+    delay: 2
+    seed: 0
+    max_goal_reach_pct: 73.00
+    final_goal_reach_pct: 73.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 1
+    max_goal_reach_pct: 21.00
+    final_goal_reach_pct: 0.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 2
+    max_goal_reach_pct: 18.00
+    final_goal_reach_pct: 0.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 3
+    max_goal_reach_pct: 56.00
+    final_goal_reach_pct: 20.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 4
+    max_goal_reach_pct: 86.00
+    final_goal_reach_pct: 68.00
+    first_episode_80: 1
+  - learner: esfq-ridge
+    delay: 2
+    seed: 5
+    max_goal_reach_pct: 58.00
+    final_goal_reach_pct: 5.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 6
+    max_goal_reach_pct: 26.00
+    final_goal_reach_pct: 0.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 7
+    max_goal_reach_pct: 59.00
+    final_goal_reach_pct: 34.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 8
+    max_goal_reach_pct: 0.00
+    final_goal_reach_pct: 0.00
+    first_episode_80: null
+  - learner: esfq-ridge
+    delay: 2
+    seed: 9
+    max_goal_reach_pct: 88.00
+    final_goal_reach_pct: 53.00
+    first_episode_80: 28
