@@ -318,6 +318,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let diffs = r.table("fig5.8", p.of("fig5.8"), "bootstrap_differences")?;
     let bound58 = r.table("fig5.7", p.of("fig5.8"), "upper_bound")?;
     let (mut better, mut worse, mut open) = (0, 0, 0);
+    let mut better_at: Vec<i64> = Vec::new();
     for row in diffs.rows(&[("learner", "esfq")])? {
         let d = diffs.text("delay", row)?;
         let ceiling = match bound58.rows(&[("delay", &d)])?.first() {
@@ -333,6 +334,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         );
         if lo > 0.0 {
             better += 1;
+            better_at.push(d.parse().unwrap_or(0));
         } else if hi < 0.0 {
             worse += 1;
         } else {
@@ -352,8 +354,9 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
         ours: format!(
-            "ESFQ − NFQ, 95 % bootstrap interval over {} seeds, at the {informative} delays whose ceiling is ≥ 10 %: above 0 at {better}, below 0 at {worse}, containing 0 at {open}",
+            "ESFQ − NFQ, 95 % bootstrap interval over {} seeds, at the {informative} delays whose ceiling is ≥ 10 %: above 0 at {better} (d = {}), below 0 at {worse}, containing 0 at {open}",
             n_seeds.map_or("?".into(), |s| format!("{s:.0}")),
+            delay_list(&better_at),
         ),
         verdict: if informative > 0 && better == informative {
             Verdict::Confirmed
@@ -466,7 +469,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         profile: p.of("ridge-pendulum").to_string(),
         section: "§5.5.2",
         claim: "a ridge readout fails on the pendulum",
-        thesis: "fails (title only)",
+        thesis: "fails (the §5.5 opening; the section survives as a title)",
         ours: format!("ridge best {} vs MLP best {}", pct(rb), pct(mb)),
         verdict: if rb < 20.0 {
             Verdict::Confirmed
@@ -493,7 +496,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         profile: p.of("large-reservoir").to_string(),
         section: "§5.5.3",
         claim: "a very large reservoir with a linear readout does not rescue ESFQ",
-        thesis: "does not (title only)",
+        thesis: "inferred from the title \"Very Large Reservoir\" and the §5.5 opening",
         ours: format!("N = {largest:.0}: best {}", pct(at_largest)),
         verdict: if at_largest < 20.0 {
             Verdict::Confirmed
