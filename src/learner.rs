@@ -308,6 +308,27 @@ impl Learner {
         Ok((report, start.elapsed().as_secs_f64()))
     }
 
+    /// How much the current Q-function separates the actions on the batch's states:
+    /// (mean over the patterns' states of max_a Q − min_a Q, mean of |Q|). A diagnostic,
+    /// not part of a run's record: a small gap against the values means the greedy
+    /// choice rests on differences the readout may not resolve.
+    pub fn action_gap(&mut self) -> (f64, f64) {
+        let (f, na) = (self.memory.feature_dim(), self.plant.actions().len());
+        let (mut gap, mut size, mut n) = (0.0, 0.0, 0usize);
+        let mut q = vec![0.0; na];
+        for &(row, _) in &self.patterns {
+            self.readout.q_values(&self.rows[row * f..(row + 1) * f], &mut q);
+            let (lo, hi) = q
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+            gap += hi - lo;
+            size += q.iter().map(|v| v.abs()).sum::<f64>() / na as f64;
+            n += 1;
+        }
+        let n = n.max(1) as f64;
+        (gap / n, size / n)
+    }
+
     /// The greedy run of the current policy from test start `index`, recorded.
     pub fn trace(&mut self, index: usize) -> Trace {
         let (mut policy, tests, config) = self.policy();
@@ -336,6 +357,34 @@ impl Learner {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn action_gap_is_the_mean_spread_of_the_q_values_over_the_batch() {
+        let config = RunConfig::from_toml(
+            "delay = 1\nepisodes = 2\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"augmented_state\"\n\
+             [readout]\nkind = \"mlp\"\nepochs = 5\n",
+        )
+        .unwrap();
+        let mut learner = Learner::new(&config).unwrap();
+        for e in 1..=2 {
+            learner.episode(e).unwrap();
+        }
+        let (gap, size) = learner.action_gap();
+        // The same from one batched evaluation of every pattern's state.
+        let f = learner.memory.feature_dim();
+        let states: Vec<f64> = learner
+            .patterns
+            .iter()
+            .flat_map(|&(r, _)| learner.rows[r * f..(r + 1) * f].to_vec())
+            .collect();
+        let mut q = vec![0.0; learner.patterns.len() * 2];
+        learner.readout.q_values(&states, &mut q);
+        let n = learner.patterns.len() as f64;
+        let want_gap = q.chunks(2).map(|p| (p[0] - p[1]).abs()).sum::<f64>() / n;
+        let want_size = q.chunks(2).map(|p| (p[0].abs() + p[1].abs()) / 2.0).sum::<f64>() / n;
+        assert!((gap - want_gap).abs() < 1e-12 && (size - want_size).abs() < 1e-12);
+        assert!(gap > 0.0 && size > 0.0);
+    }
 
     /// Every stored pattern (z_t, a_t, c_t, z_{t+1}) of a delayed episode must be what
     /// the delayed plant did: replaying the stored actions through a fresh delayed plant

@@ -100,7 +100,13 @@ pub fn run(repo: &Path) -> Result<()> {
         ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, "f32"),
         ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, "f64"),
         // The thesis' other washout reading: the batch grows, so the fit's share does.
-        ("esfq-washout-1", "kind = \"reservoir\"\nsize = 20\nwashout = 1", 10, 120, "f32"),
+        (
+            "esfq-washout-1",
+            "kind = \"reservoir\"\nsize = 20\nwashout = 1",
+            10,
+            120,
+            "f32",
+        ),
         ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, "f32"),
         ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, "f64"),
         // The full protocol's largest batches: NFQ at delay 1 keeps the pole up longest.
