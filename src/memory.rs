@@ -187,6 +187,18 @@ impl Memory {
         t
     }
 
+    /// One reservoir step on inputs s ⊕ a (`action_feedback`: the reservoir was drawn
+    /// with one input more than the plant has states).
+    fn feed_back(&self, r: &Reservoir, t: &mut Tracker, states: &[f64], actions: &[f64]) {
+        let m = self.state_dim;
+        t.inputs.clear();
+        for (s, &a) in states.chunks_exact(m).zip(actions) {
+            t.inputs.extend_from_slice(s);
+            t.inputs.push(a);
+        }
+        r.step_batch(&mut t.features, &t.inputs, &mut t.scratch);
+    }
+
     /// Advance every episode by one cycle: `states` are the new scaled plant states,
     /// `actions` the scaled actions chosen in the cycle that led to them.
     pub fn observe(&self, t: &mut Tracker, states: &[f64], actions: &[f64]) {
@@ -210,19 +222,6 @@ impl Memory {
                 }
             }
         }
-    }
-}
-
-impl Memory {
-    /// One reservoir step on inputs s ⊕ a (`action_feedback`).
-    fn feed_back(&self, r: &Reservoir, t: &mut Tracker, states: &[f64], actions: &[f64]) {
-        let m = self.state_dim;
-        t.inputs.clear();
-        for (s, &a) in states.chunks_exact(m).zip(actions) {
-            t.inputs.extend_from_slice(s);
-            t.inputs.push(a);
-        }
-        r.step_batch(&mut t.features, &t.inputs, &mut t.scratch);
     }
 }
 

@@ -14,7 +14,9 @@
 //!   column of the single row matching every KEY=VALUE;
 //! - `{{max …}}`, `{{min …}}`: as `value`, the largest or smallest over every matching row;
 //! - `{{pivot TARGET/PROFILE/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS KEY=VALUE …}}`: a
-//!   Markdown table of VALUE, one row per ROW_KEY and one column per COLUMN_KEY;
+//!   Markdown table of VALUE, one row per ROW_KEY and one column per COLUMN_KEY; VALUE
+//!   may be `COL[LOW,HIGH]` (with its interval) or `COL±SD`, and with COLUMN_KEY `-` a
+//!   comma-separated list of such columns, side by side;
 //! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked.
 //!
 //! A filter's value may list alternatives, `delay=1|5|10`.
