@@ -102,6 +102,15 @@ impl Tab {
         })
     }
 
+    /// `col` in the first row for `delay` (per-delay tables such as `upper_bound`);
+    /// None when no row has that delay or the cell is null.
+    pub fn at_delay(&self, col: &str, delay: impl std::fmt::Display) -> Result<Option<f64>> {
+        match self.rows(&[("delay", &delay.to_string())])?.first() {
+            Some(&row) => self.f(col, row),
+            None => Ok(None),
+        }
+    }
+
     /// (delay, value of `col`) for the rows of `learner`, by delay.
     pub fn by_delay(&self, learner: &str, col: &str) -> Result<Vec<(i64, f64)>> {
         let mut out = Vec::new();
@@ -241,24 +250,23 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let esfq = max.by_delay("esfq", "max_over_seeds")?;
     let nfq = max.by_delay("nfq-delay-line", "max_over_seeds")?;
     let delays: Vec<i64> = esfq.iter().map(|p| p.0).collect();
-    let ceil_at = |d: i64| -> Result<f64> {
-        let rows = ceiling.rows(&[("delay", &d.to_string())])?;
-        let row = *rows.first().ok_or_else(|| anyhow!("no upper bound at delay {d}"))?;
-        Ok(ceiling.f("reachable_pct", row)?.unwrap_or(f64::NAN))
-    };
     let below90: Vec<i64> = delays
         .iter()
         .copied()
-        .filter(|&d| ceil_at(d).is_ok_and(|c| c < 90.0))
+        .filter(|&d| {
+            ceiling
+                .at_delay("reachable_pct", d)
+                .is_ok_and(|c| c.is_some_and(|c| c < 90.0))
+        })
         .collect();
-    let oracle_at = |d: i64| -> Result<Option<f64>> {
-        let rows = ceiling.rows(&[("delay", &d.to_string())])?;
-        rows.first().map_or(Ok(None), |&row| ceiling.f("oracle_beam_pct", row))
-    };
     let oracle90: Vec<i64> = delays
         .iter()
         .copied()
-        .filter(|&d| oracle_at(d).is_ok_and(|o| o.is_some_and(|o| o >= 90.0)))
+        .filter(|&d| {
+            ceiling
+                .at_delay("oracle_beam_pct", d)
+                .is_ok_and(|o| o.is_some_and(|o| o >= 90.0))
+        })
         .collect();
     let best_esfq = esfq.iter().map(|p| p.1).fold(0.0, f64::max);
     out.push(Claim {
@@ -323,9 +331,8 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let mut better_at: Vec<i64> = Vec::new();
     for row in diffs.rows(&[("learner", "esfq")])? {
         let d = diffs.text("delay", row)?;
-        let ceiling = match bound58.rows(&[("delay", &d)])?.first() {
-            Some(&b) => bound58.f("reachable_pct", b)?.unwrap_or(0.0),
-            None => bail!("fig5.7 upper_bound: no row for delay {d}"),
+        let Some(ceiling) = bound58.at_delay("reachable_pct", &d)? else {
+            bail!("fig5.7 upper_bound: no reachable_pct for delay {d}");
         };
         if ceiling < 10.0 {
             continue;
@@ -589,11 +596,9 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         }
         Ok((!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64))
     };
-    let ceiling27 = {
-        let t = r.table("fig5.7", p.of("fig5.9"), "upper_bound")?;
-        let rows = t.rows(&[("delay", "27")])?;
-        rows.first().map_or(Ok(None), |&row| t.f("reachable_pct", row))?
-    };
+    let ceiling27 = r
+        .table("fig5.7", p.of("fig5.9"), "upper_bound")?
+        .at_delay("reachable_pct", 27)?;
     let (le, ln) = (late("esfq")?, late("nfq-delay-line")?);
     let fmt = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{x:.1} %"));
     out.push(Claim {
