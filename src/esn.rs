@@ -190,13 +190,7 @@ impl Reservoir {
             return Err(Error::invalid("inputs", 0, "at least one input dimension"));
         }
         let n = params.size;
-        let mut rng_w = stream(seed, Stream::Reservoir);
-        let mut w = DMatrix::from_fn(n, n, |_, _| StandardNormal.sample(&mut rng_w));
-        if params.init == ReservoirInit::Orthogonal {
-            w = orthogonal_factor(w)?;
-        }
-        zero_fraction(w.as_mut_slice(), params.reservoir_sparsity, &mut rng_w);
-        let w = scale_to_spectral_radius(w, params.spectral_radius)?;
+        let w = scale_to_spectral_radius(unscaled_w(params, seed)?, params.spectral_radius)?;
 
         let mut rng_in = stream(seed, Stream::ReservoirInput);
         let mut w_in = DMatrix::from_fn(n, inputs, |_, _| params.input_scaling * rng_in.random_range(-1.0..=1.0));
@@ -324,6 +318,19 @@ fn check_rows(field: &str, rows: &[Vec<f64>], n: usize, m: usize) -> Result<()> 
     Ok(())
 }
 
+/// W before its rescaling to the spectral radius: drawn (and orthogonalised, if asked)
+/// from the run's reservoir stream, then masked to the reservoir sparsity.
+pub fn unscaled_w(params: &ReservoirParams, seed: u64) -> Result<DMatrix<f64>> {
+    let n = params.size;
+    let mut rng_w = stream(seed, Stream::Reservoir);
+    let mut w = DMatrix::from_fn(n, n, |_, _| StandardNormal.sample(&mut rng_w));
+    if params.init == ReservoirInit::Orthogonal {
+        w = orthogonal_factor(w)?;
+    }
+    zero_fraction(w.as_mut_slice(), params.reservoir_sparsity, &mut rng_w);
+    Ok(w)
+}
+
 /// Set exactly round(fraction · len) entries, chosen uniformly, to zero.
 fn zero_fraction<R: Rng + ?Sized>(entries: &mut [f64], fraction: f64, rng: &mut R) {
     let count = (fraction * entries.len() as f64).round() as usize;
@@ -333,12 +340,162 @@ fn zero_fraction<R: Rng + ?Sized>(entries: &mut [f64], fraction: f64, rng: &mut 
 }
 
 /// The largest |eigenvalue| of a square matrix, from its real Schur form.
+///
+/// Very sparse reservoirs (most of W masked) can make the QR iteration stall: their
+/// graph falls apart into loose cycles, whose eigenvalues all share one modulus, the
+/// textbook case where shifts make no progress. Only then, so that every reservoir
+/// the direct path handles keeps its bits, the radius is taken block by block
+/// ([`spectral_radius_by_components`]).
 pub fn spectral_radius(m: &DMatrix<f64>) -> Result<f64> {
     if m.iter().all(|v| *v == 0.0) {
         return Ok(0.0);
     }
-    let schur = schur(m.clone())?;
-    Ok(schur.complex_eigenvalues().iter().map(|z| z.norm()).fold(0.0, f64::max))
+    match schur(m.clone()) {
+        Ok(schur) => Ok(max_modulus(&schur)),
+        Err(_) => spectral_radius_by_components(m),
+    }
+}
+
+fn max_modulus(schur: &nalgebra::linalg::Schur<f64, nalgebra::Dyn>) -> f64 {
+    schur.complex_eigenvalues().iter().map(|z| z.norm()).fold(0.0, f64::max)
+}
+
+/// The spectral radius from the strongly connected components of W's graph (an edge
+/// j → i where w_ij ≠ 0). Ordered by components, W is block triangular, so its
+/// eigenvalues are those of the diagonal blocks:
+/// - a lone unit contributes |w_ii|;
+/// - a plain cycle of k units (each with one successor inside the block) has
+///   characteristic polynomial λ^k − ∏w, so all its eigenvalues have modulus
+///   |∏w|^(1/k), computed exactly here;
+/// - any other block goes through the Schur form, of the block itself and, should
+///   that stall as well, of a fixed Householder reflection H·B·H of it (same
+///   eigenvalues, different Hessenberg form).
+pub fn spectral_radius_by_components(m: &DMatrix<f64>) -> Result<f64> {
+    let n = m.nrows();
+    let mut rho = 0.0f64;
+    for block in strongly_connected_components(m) {
+        let k = block.len();
+        let r = if k == 1 {
+            m[(block[0], block[0])].abs()
+        } else if let Some(cycle) = plain_cycle_product(m, &block) {
+            cycle.abs().powf(1.0 / k as f64)
+        } else {
+            let b = DMatrix::from_fn(k, k, |i, j| m[(block[i], block[j])]);
+            match schur(b.clone()) {
+                Ok(s) => max_modulus(&s),
+                Err(_) => {
+                    let h = householder(k);
+                    max_modulus(&schur(&h * b * &h).map_err(|_| {
+                        Error::LinearAlgebra(format!(
+                            "Schur decomposition did not converge on a {k}-unit block of a {n}×{n} reservoir"
+                        ))
+                    })?)
+                }
+            }
+        };
+        rho = rho.max(r);
+    }
+    Ok(rho)
+}
+
+/// Gelfand's formula ρ = lim ‖W^k‖^(1/k) at k = 2^`squarings`, by repeated squaring with
+/// renormalisation (nothing overflows). Slow and approached from above (within ~1e-3 at
+/// k = 2^14 for reservoir-like matrices), but it needs no eigen solver: a cross-check of
+/// [`spectral_radius`] where the Schur form struggles.
+pub fn gelfand_estimate(m: &DMatrix<f64>, squarings: u32) -> f64 {
+    let mut p = m.clone();
+    let mut log_rho = 0.0f64;
+    let mut power = 1.0f64;
+    for _ in 0..=squarings {
+        let norm = p.norm();
+        if norm == 0.0 {
+            return 0.0;
+        }
+        log_rho += norm.ln() / power;
+        if power >= 2f64.powi(squarings as i32) {
+            break;
+        }
+        p /= norm;
+        p = &p * &p;
+        power *= 2.0;
+    }
+    log_rho.exp()
+}
+
+/// The product of the weights around the block if the block is one plain cycle
+/// (every unit has exactly one successor inside it), else None.
+fn plain_cycle_product(m: &DMatrix<f64>, block: &[usize]) -> Option<f64> {
+    let mut product = 1.0;
+    for &j in block {
+        let mut successors = block.iter().filter(|&&i| m[(i, j)] != 0.0);
+        let &i = successors.next()?;
+        if successors.next().is_some() {
+            return None;
+        }
+        product *= m[(i, j)];
+    }
+    Some(product)
+}
+
+/// I − 2vvᵀ/‖v‖² for v = (1, 2, …, k): symmetric and orthogonal, a fixed choice so the
+/// result stays a pure function of the matrix.
+fn householder(k: usize) -> DMatrix<f64> {
+    let v = nalgebra::DVector::from_fn(k, |i, _| (i + 1) as f64);
+    DMatrix::identity(k, k) - (&v * v.transpose()) * (2.0 / v.norm_squared())
+}
+
+/// Strongly connected components of the graph with an edge j → i wherever
+/// m[(i, j)] ≠ 0 (Kosaraju's two passes, iterative so large reservoirs cannot overflow
+/// the stack). Each component lists its units in increasing order.
+pub fn strongly_connected_components(m: &DMatrix<f64>) -> Vec<Vec<usize>> {
+    let n = m.nrows();
+    let out: Vec<Vec<usize>> = (0..n).map(|j| (0..n).filter(|&i| m[(i, j)] != 0.0).collect()).collect();
+    let inc: Vec<Vec<usize>> = (0..n).map(|i| (0..n).filter(|&j| m[(i, j)] != 0.0).collect()).collect();
+    // First pass: units in order of finishing a depth-first search along `out`.
+    let mut seen = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    for root in 0..n {
+        if seen[root] {
+            continue;
+        }
+        seen[root] = true;
+        let mut stack = vec![(root, 0usize)];
+        while let Some((u, next)) = stack.pop() {
+            if let Some(&v) = out[u].get(next) {
+                stack.push((u, next + 1));
+                if !seen[v] {
+                    seen[v] = true;
+                    stack.push((v, 0));
+                }
+            } else {
+                order.push(u);
+            }
+        }
+    }
+    // Second pass: along `inc`, in reverse finishing order, each tree one component.
+    let mut component = vec![usize::MAX; n];
+    let mut components = Vec::new();
+    for &root in order.iter().rev() {
+        if component[root] != usize::MAX {
+            continue;
+        }
+        let id = components.len();
+        let mut members = vec![root];
+        component[root] = id;
+        let mut stack = vec![root];
+        while let Some(u) = stack.pop() {
+            for &v in &inc[u] {
+                if component[v] == usize::MAX {
+                    component[v] = id;
+                    members.push(v);
+                    stack.push(v);
+                }
+            }
+        }
+        members.sort_unstable();
+        components.push(members);
+    }
+    components
 }
 
 /// Real Schur decomposition; if QR iteration stalls at machine precision, retry with
@@ -479,6 +636,92 @@ mod tests {
         };
         let e = p.validate().unwrap_err().to_string();
         assert!(e.contains("memory.leaking_rate") && e.contains("(0, 1]"), "{e}");
+    }
+
+    #[test]
+    fn spectral_radius_by_components_agrees_with_the_direct_schur_form() {
+        let mut checked = 0;
+        for (n, sparsity) in [(10, 0.5), (20, 0.9), (40, 0.95), (60, 0.97), (30, 0.0)] {
+            for seed in 0..6 {
+                let p = ReservoirParams {
+                    size: n,
+                    reservoir_sparsity: sparsity,
+                    ..Default::default()
+                };
+                let w = unscaled_w(&p, seed).unwrap();
+                let Ok(direct) = schur(w.clone()) else { continue };
+                let direct = max_modulus(&direct);
+                let by = spectral_radius_by_components(&w).unwrap();
+                assert!(
+                    (by - direct).abs() <= 1e-9 * direct.max(1.0),
+                    "n={n} sparsity={sparsity} seed={seed}: {by} vs {direct}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked >= 25, "{checked}");
+    }
+
+    #[test]
+    fn spectral_radius_by_components_of_a_known_graph() {
+        // Units 0-2: a 3-cycle with weight product -8 (radius 2); unit 3: a self-loop
+        // of 1.5 fed by the cycle; units 4-5: a dense block with eigenvalues 3 ± i
+        // (radius √10) fed by unit 3; unit 6: a chain end with no cycle.
+        let mut m = DMatrix::zeros(7, 7);
+        m[(1, 0)] = 2.0;
+        m[(2, 1)] = -1.0;
+        m[(0, 2)] = 4.0;
+        m[(3, 2)] = 0.7;
+        m[(3, 3)] = 1.5;
+        m[(4, 3)] = 5.0;
+        m[(4, 4)] = 3.0;
+        m[(4, 5)] = -1.0;
+        m[(5, 4)] = 1.0;
+        m[(5, 5)] = 3.0;
+        m[(6, 5)] = 9.0;
+        let mut components = strongly_connected_components(&m);
+        components.sort();
+        assert_eq!(components, vec![vec![0, 1, 2], vec![3], vec![4, 5], vec![6]]);
+        let rho = spectral_radius_by_components(&m).unwrap();
+        assert!((rho - 10f64.sqrt()).abs() < 1e-12, "{rho}");
+        // Without the dense block the cycle dominates: |-8|^(1/3) = 2.
+        for (i, j) in [(4, 4), (4, 5), (5, 4), (5, 5)] {
+            m[(i, j)] = 0.0;
+        }
+        assert!((spectral_radius_by_components(&m).unwrap() - 2.0).abs() < 1e-12);
+        assert!((spectral_radius(&m).unwrap() - 2.0).abs() < 1e-9);
+    }
+
+    /// A reservoir on which nalgebra's QR iteration stalls (found by
+    /// `examples/spectral_scan.rs`): 60 units, 99 % of W masked, seed 0. Before the
+    /// fallback, drawing it failed with "Schur decomposition did not converge", which
+    /// ended a full search.
+    #[test]
+    fn a_reservoir_that_stalls_the_schur_form_gets_its_spectral_radius() {
+        let p = ReservoirParams {
+            size: 60,
+            reservoir_sparsity: 0.9 + 0.0995 * 182.0 / 200.0,
+            ..Default::default()
+        };
+        let w = unscaled_w(&p, 0).unwrap();
+        let rho = spectral_radius(&w).unwrap();
+        let gelfand = gelfand_estimate(&w, 14);
+        assert!(
+            rho > 1.0 && (rho - gelfand).abs() < 1e-3 * gelfand,
+            "{rho} vs {gelfand}"
+        );
+        let r = Reservoir::generate(&p, 4, 0).unwrap();
+        assert!((spectral_radius(r.w()).unwrap() - p.spectral_radius).abs() < 1e-9);
+    }
+
+    #[test]
+    fn gelfand_estimate_of_known_matrices() {
+        let m = DMatrix::from_row_slice(2, 2, &[3.0, -1.0, 1.0, 3.0]);
+        // A scaled rotation: ‖M^k‖_F = √2·√10^k, so the estimate is √10·2^(1/2k).
+        let expected = 10f64.sqrt() * 2f64.powf(1.0 / 32768.0);
+        assert!((gelfand_estimate(&m, 14) - expected).abs() < 1e-9);
+        let nilpotent = DMatrix::from_row_slice(2, 2, &[0.0, 5.0, 0.0, 0.0]);
+        assert_eq!(gelfand_estimate(&nilpotent, 14), 0.0);
     }
 
     #[test]

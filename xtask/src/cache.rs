@@ -1,10 +1,17 @@
-//! The cell cache: one JSON file per finished cell under `results/cells/`, named by
-//! its key, written atomically (temporary file, fsync, rename, fsync of the folder).
-//! A file that does not parse, names another key or fails its checksum is reported
-//! and recomputed; nothing else is ever overwritten.
+//! The cell cache: one gzip-compressed JSON file per finished cell under
+//! `results/cells/`, named by its key (`<key>.json.gz`), written atomically (temporary
+//! file, fsync, rename, fsync of the folder). A file that does not parse, names another
+//! key or fails its checksum is reported and recomputed; nothing else is ever
+//! overwritten.
+//!
+//! Why compressed: a cell's JSON is ~50 KB (every episode's record and the test starts),
+//! and a full protocol is thousands of cells committed to git; gzip shrinks a cell
+//! about eightfold, and `zcat` still reads it. Cells written before the compressed
+//! layout (`<key>.json`, plain) are read as they are and never rewritten, so no cached
+//! result moves and no commit has to delete and re-add them.
 
 use std::fs::{self, File};
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -16,8 +23,42 @@ use esfq::learner::RunRecord;
 
 use crate::experiment::{Cell, Identity};
 
-/// Version of the cell file layout.
+/// Version of the cell file layout (the JSON inside; compression is the extension's).
 const FORMAT: u32 = 1;
+
+/// The extension of a cell file written now.
+const GZ: &str = ".json.gz";
+/// The extension of a plain cell file, as written before compression.
+const PLAIN: &str = ".json";
+
+/// The key of a cell file's name (`<key>.json.gz` or `<key>.json`), or None for any
+/// other file.
+pub fn key_of(file_name: &str) -> Option<&str> {
+    file_name
+        .strip_suffix(GZ)
+        .or_else(|| file_name.strip_suffix(PLAIN))
+        .filter(|k| !k.starts_with('.'))
+}
+
+/// Read a cell file of either layout, by its extension.
+pub fn read_cell(path: &Path) -> std::io::Result<String> {
+    let bytes = fs::read(path)?;
+    if path.to_string_lossy().ends_with(GZ) {
+        let mut text = String::new();
+        flate2::read::GzDecoder::new(&bytes[..]).read_to_string(&mut text)?;
+        Ok(text)
+    } else {
+        String::from_utf8(bytes).map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))
+    }
+}
+
+/// gzip at the best compression, with no file name or time in the header, so the
+/// bytes depend on the text alone.
+fn gzip(text: &str) -> Result<Vec<u8>> {
+    let mut enc = flate2::GzBuilder::new().write(Vec::new(), flate2::Compression::best());
+    enc.write_all(text.as_bytes())?;
+    Ok(enc.finish()?)
+}
 
 /// Where and how a cell was computed.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -193,15 +234,21 @@ impl Cache {
         }
     }
 
-    /// Path of a cell's file.
+    /// Path of a cell's file: the plain file of an older cell if that is what the
+    /// cache holds, else the compressed one (where a new cell is written).
     pub fn path(&self, key: &str) -> PathBuf {
-        self.dir.join(format!("{key}.json"))
+        let plain = self.dir.join(format!("{key}{PLAIN}"));
+        if plain.exists() {
+            plain
+        } else {
+            self.dir.join(format!("{key}{GZ}"))
+        }
     }
 
     /// Look a cell up and check it.
     pub fn lookup(&self, cell: &Cell) -> Lookup {
         let path = self.path(&cell.key);
-        let text = match fs::read_to_string(&path) {
+        let text = match read_cell(&path) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Lookup::Missing,
             Err(e) => return Lookup::Corrupt(format!("unreadable: {e}")),
@@ -244,7 +291,15 @@ impl Cache {
                 cell.identity.label()
             );
         }
-        write_atomic(&self.path(&cell.key), text.as_bytes())
+        // A cell computed again (forced, or its old file was damaged) replaces any
+        // plain file of the same key by the compressed one.
+        let gz = self.dir.join(format!("{}{GZ}", cell.key));
+        write_atomic(&gz, &gzip(&text)?)?;
+        let plain = self.dir.join(format!("{}{PLAIN}", cell.key));
+        if plain.exists() {
+            fs::remove_file(&plain).with_context(|| format!("removing {}", plain.display()))?;
+        }
+        Ok(())
     }
 
     /// Remove temporary files left by killed runs of this host. A file of a process

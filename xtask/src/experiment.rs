@@ -236,6 +236,9 @@ pub struct Learning {
     /// (name, declared keys, line) in declaration order.
     learners: Vec<(String, Table, usize)>,
     profiles: BTreeMap<String, Profile>,
+    /// learner → the learner whose run seeds it takes (`seeds_of`), for paired
+    /// comparisons: both then draw the same reservoirs, initial weights and starts.
+    seeds_of: BTreeMap<String, String>,
     /// learner → profile → searched settings per delay (learners with `searched`),
     /// or why they are missing (reported when that profile's cells are asked for, so
     /// that the search itself can still run).
@@ -322,9 +325,16 @@ pub struct Cell {
 impl Cell {
     /// The cell of `identity` with the declared run config `declared` (its delay and
     /// derived seed are set here), resolved and keyed.
-    pub fn build(identity: Identity, mut declared: Table) -> Result<Cell> {
+    pub fn build(identity: Identity, declared: Table) -> Result<Cell> {
+        let seed = identity.run_seed();
+        Self::build_with_seed(identity, seed, declared)
+    }
+
+    /// As [`Cell::build`], with the run seed given (another identity's, for a learner
+    /// that runs on another learner's seeds).
+    pub fn build_with_seed(identity: Identity, seed: u64, mut declared: Table) -> Result<Cell> {
         declared.insert("delay".into(), Value::Integer(identity.delay as i64));
-        declared.insert("seed".into(), Value::Integer(identity.run_seed() as i64));
+        declared.insert("seed".into(), Value::Integer(seed as i64));
         let config = RunConfig::from_toml(&toml::to_string(&declared)?)?;
         let key = cache_key(&identity, &config);
         Ok(Cell { identity, key, config })
@@ -562,6 +572,24 @@ impl Experiment {
             learners.push((name, table, line));
         }
         let names: Vec<&str> = learners.iter().map(|(n, _, _)| n.as_str()).collect();
+        let mut seeds_of = BTreeMap::new();
+        for (name, table, line) in &learners {
+            let Some(v) = table.get("seeds_of") else { continue };
+            match v {
+                Value::String(other) if other != name && names.contains(&other.as_str()) => {
+                    seeds_of.insert(name.clone(), other.clone());
+                }
+                other => bail!(
+                    "{file}:{line}: learner `{name}`: `seeds_of` = {other} must name another declared learner (allowed: {})",
+                    names
+                        .iter()
+                        .filter(|n| **n != name.as_str())
+                        .copied()
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            }
+        }
         let mut profiles = BTreeMap::new();
         for (pname, p) in decl.profile {
             let line = line_of(text, p.span().start);
@@ -621,6 +649,8 @@ impl Experiment {
         // experiments/searched/<search>-<profile>.toml for every profile naming them.
         let mut searched = BTreeMap::new();
         for (name, table, line) in &mut learners {
+            // Read above; not a run-config key.
+            table.remove("seeds_of");
             let Some(v) = table.remove("searched") else { continue };
             let Value::String(search) = v else {
                 bail!("{file}:{line}: learner `{name}`: `searched` names a search target, e.g. \"hpo\"");
@@ -650,6 +680,7 @@ impl Experiment {
         Ok(Learning {
             base,
             learners,
+            seeds_of,
             profiles,
             searched,
         })
@@ -686,7 +717,13 @@ impl Experiment {
                     if let Some(o) = p.overrides.get(name) {
                         merge(&mut declared, o);
                     }
-                    let cell = Cell::build(identity, declared).map_err(|e| {
+                    let seed_owner = l.seeds_of.get(name).unwrap_or(name);
+                    let run_seed = Identity {
+                        learner: seed_owner.clone(),
+                        ..identity.clone()
+                    }
+                    .run_seed();
+                    let cell = Cell::build_with_seed(identity, run_seed, declared).map_err(|e| {
                         anyhow!(
                             "{file}:{line}: learner `{name}` in profile `{profile}` (line {}): {e}",
                             p.line
@@ -902,6 +939,56 @@ memory = { size = 4 }
         keys.sort();
         keys.dedup();
         assert_eq!(keys.len(), 8, "every cell has its own key");
+    }
+
+    #[test]
+    fn seeds_of_runs_a_learner_on_another_learners_seeds_and_names_bad_values() {
+        let plain = Experiment::load(&write_in("seeds-of-plain", "good", GOOD))
+            .unwrap()
+            .cells("full")
+            .unwrap();
+        let text = GOOD.replace(
+            "name = \"nfq\"\nmemory = { kind = \"delay_line\" }",
+            "name = \"nfq\"\nseeds_of = \"esfq\"\nmemory = { kind = \"delay_line\" }",
+        );
+        let paired = Experiment::load(&write_in("seeds-of", "good", &text))
+            .unwrap()
+            .cells("full")
+            .unwrap();
+        let seeds = |cells: &[Cell], learner: &str| -> Vec<u64> {
+            cells
+                .iter()
+                .filter(|c| c.identity.learner == learner)
+                .map(|c| c.config.seed)
+                .collect()
+        };
+        assert_eq!(seeds(&paired, "nfq"), seeds(&paired, "esfq"));
+        assert_ne!(seeds(&plain, "nfq"), seeds(&plain, "esfq"));
+        // The owner's cells are untouched; the paired learner's are new cells.
+        assert_eq!(seeds(&paired, "esfq"), seeds(&plain, "esfq"));
+        assert_eq!(paired[0].key, plain[0].key);
+        assert_ne!(paired[4].key, plain[4].key);
+        assert!(
+            paired
+                .iter()
+                .all(|c| c.identity.learner == "esfq" || c.identity.learner == "nfq")
+        );
+        for bad in ["\"nfk\"", "\"nfq\"", "3"] {
+            let t = GOOD.replace(
+                "name = \"nfq\"\nmemory",
+                &format!("name = \"nfq\"\nseeds_of = {bad}\nmemory"),
+            );
+            let e = Experiment::load(&write_in("seeds-of-bad", "good", &t))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("seeds-of-bad")
+                    && e.contains(":12:")
+                    && e.contains("seeds_of")
+                    && e.contains("allowed: esfq"),
+                "{e}"
+            );
+        }
     }
 
     #[test]

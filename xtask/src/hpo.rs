@@ -41,6 +41,10 @@ pub struct Finished {
     pub search: Search,
     /// (trial, seed index) → its evaluation.
     pub runs: BTreeMap<(usize, usize), Run>,
+    /// In a replay from the cache alone: the cached cells of the round at which the
+    /// search stopped for a missing cell. They are not told to the search (the round is
+    /// incomplete), but they are finished work that `gc` must keep.
+    pub unfinished_round: Vec<String>,
 }
 
 /// One evaluation of a configuration.
@@ -117,7 +121,13 @@ pub fn cached_keys(exp: &Experiment, profile: &str, cache: &Cache) -> Result<Vec
     let searches = drive(exp, profile, cache, None)?;
     Ok(searches
         .iter()
-        .flat_map(|f| f.runs.values().filter(|r| r.failed.is_none()).map(|r| r.key.clone()))
+        .flat_map(|f| {
+            f.runs
+                .values()
+                .filter(|r| r.failed.is_none())
+                .map(|r| r.key.clone())
+                .chain(f.unfinished_round.iter().cloned())
+        })
         .collect())
 }
 
@@ -141,6 +151,7 @@ fn drive(
                     index,
                     search: Search::new(space.clone(), strategy, p.settings.clone(), seed),
                     runs: BTreeMap::new(),
+                    unfinished_round: Vec::new(),
                 });
             }
         }
@@ -168,8 +179,9 @@ fn drive(
             break;
         }
         round += 1;
-        // A configuration the library refuses (a degenerate reservoir) is a failed
-        // evaluation, scored as the worst loss, as SMAC scores a crashed run.
+        // A configuration the library refuses (a degenerate reservoir, or one whose
+        // eigenvalues no solver finds) is a failed evaluation, scored as the worst
+        // loss, as SMAC scores a crashed run, rather than ending hours of search.
         let mut infeasible: BTreeMap<String, String> = BTreeMap::new();
         let mut unique: BTreeMap<String, Cell> = BTreeMap::new();
         for (_, cells) in &pending {
@@ -178,7 +190,7 @@ fn drive(
                     continue;
                 }
                 match esfq::learner::Learner::new(&c.config) {
-                    Err(e @ esfq::Error::DegenerateReservoir { .. }) => {
+                    Err(e @ (esfq::Error::DegenerateReservoir { .. } | esfq::Error::LinearAlgebra(_))) => {
                         infeasible.insert(c.key.clone(), e.to_string());
                     }
                     _ => {
@@ -193,6 +205,18 @@ fn drive(
             crate::run::ensure(&cells, cache, provenance, jobs, false)?;
         }
         'search: for (i, asked) in pending {
+            let missing = |c: &Cell| !infeasible.contains_key(&c.key) && matches!(cache.lookup(c), Lookup::Missing);
+            if compute.is_none() && asked.iter().any(|(_, c)| missing(c)) {
+                // Replay only, and this round of the search is incomplete: stop it here,
+                // keeping the round's finished cells for gc.
+                stopped[i] = true;
+                searches[i].unfinished_round = asked
+                    .iter()
+                    .filter(|(_, c)| matches!(cache.lookup(c), Lookup::Hit(_)))
+                    .map(|(_, c)| c.key.clone())
+                    .collect();
+                continue 'search;
+            }
             let mut told = Vec::new();
             for (a, c) in asked {
                 if let Some(why) = infeasible.get(&c.key) {
@@ -333,7 +357,7 @@ pub fn write(dir: &Path, best: &Path, profile: &str, searches: &[Finished]) -> R
     let mut text = format!(
         "# The model-based (SMAC-style) search's incumbent per delay, profile `{profile}`.\n\
          # Written by `cargo xtask reproduce hpo --profile {profile}`; do not edit by hand.\n\
-         # Provenance: each entry names the cells (results/cells/<key>.json) its loss is\n\
+         # Provenance: each entry names the cells (results/cells/<key>.json[.gz]) its loss is\n\
          # the mean of; their manifests say where, when and by which commit they ran.\n\
          profile = \"{profile}\"\n"
     );

@@ -116,7 +116,7 @@ enum Command {
     /// results bitwise (wall times aside): a check of reproducibility across
     /// machines, commits or float types.
     Verify {
-        /// Cell files (`results/cells/<key>.json`).
+        /// Cell files (`results/cells/<key>.json.gz`, or `.json` for older cells).
         files: Vec<PathBuf>,
         /// Run MLP readouts with this float type instead of the stored one (cells
         /// from before the f32 kernel store no `precision` and read as f32).
@@ -437,11 +437,7 @@ fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
         .flatten()
     {
         let path = entry.path();
-        let Some(key) = path
-            .file_name()
-            .and_then(|n| n.to_str())
-            .and_then(|n| n.strip_suffix(".json"))
-        else {
+        let Some(key) = path.file_name().and_then(|n| n.to_str()).and_then(cache::key_of) else {
             continue;
         };
         if !live.contains(key) {
@@ -483,7 +479,7 @@ fn adopt(exp_dir: &Path, results: &Path, target: &str, profile: &str) -> Result<
 fn verify(files: &[PathBuf], precision: Option<&str>) -> Result<()> {
     let mut differ = 0;
     for path in files {
-        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let text = cache::read_cell(path).with_context(|| format!("reading {}", path.display()))?;
         let file: cache::CellFile =
             serde_json::from_str(&text).with_context(|| format!("{}: not a cell file", path.display()))?;
         let mut config = file.config.clone();

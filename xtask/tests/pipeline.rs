@@ -57,14 +57,47 @@ fn tables(results: &Path) -> BTreeMap<String, Vec<u8>> {
         .collect()
 }
 
+/// Every cell file (compressed `<key>.json.gz` or plain `<key>.json`).
 fn cell_files(results: &Path) -> Vec<PathBuf> {
     match std::fs::read_dir(results.join("cells")) {
         Ok(d) => d
             .map(|e| e.unwrap().path())
-            .filter(|p| p.extension().is_some_and(|e| e == "json"))
+            .filter(|p| {
+                let name = p.file_name().unwrap().to_string_lossy();
+                !name.starts_with('.') && (name.ends_with(".json.gz") || name.ends_with(".json"))
+            })
             .collect(),
         Err(_) => Vec::new(),
     }
+}
+
+fn is_gz(path: &Path) -> bool {
+    path.to_string_lossy().ends_with(".gz")
+}
+
+/// A cell file's JSON text, whatever its layout.
+fn read_cell(path: &Path) -> String {
+    use std::io::Read;
+    let bytes = std::fs::read(path).unwrap();
+    if !is_gz(path) {
+        return String::from_utf8(bytes).unwrap();
+    }
+    let mut text = String::new();
+    flate2::read::GzDecoder::new(&bytes[..])
+        .read_to_string(&mut text)
+        .unwrap();
+    text
+}
+
+/// Overwrite a cell file with `text` (or any bytes), in the file's own layout.
+fn write_cell(path: &Path, text: &[u8]) {
+    use std::io::Write;
+    if !is_gz(path) {
+        return std::fs::write(path, text).unwrap();
+    }
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
+    enc.write_all(text).unwrap();
+    std::fs::write(path, enc.finish().unwrap()).unwrap();
 }
 
 const QUICK_CELLS: usize = 14; // 7 learners × 2 delays × 1 seed
@@ -127,18 +160,16 @@ fn killed_run_resumes_to_the_identical_result_and_damaged_cells_are_recomputed()
 
     // Truncate one cell file and garble another that still parses: both detected.
     let files = cell_files(&dir);
-    let text = std::fs::read_to_string(&files[0]).unwrap();
-    std::fs::write(&files[0], &text[..text.len() / 2]).unwrap();
-    let text = std::fs::read_to_string(&files[1]).unwrap();
+    assert!(files.iter().all(|f| is_gz(f)), "new cells are written compressed");
+    let bytes = std::fs::read(&files[0]).unwrap();
+    std::fs::write(&files[0], &bytes[..bytes.len() / 2]).unwrap();
+    let text = read_cell(&files[1]);
     let garbled = text.replacen("\"goal_reach_pct\":", "\"goal_reach_pct\":1", 1);
     assert_ne!(garbled, text);
-    std::fs::write(&files[1], garbled).unwrap();
+    write_cell(&files[1], garbled.as_bytes());
     let healed = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
     let msg = String::from_utf8_lossy(&healed.stderr).into_owned();
-    assert!(
-        msg.contains("not a cell file") && msg.contains("checksum mismatch"),
-        "{msg}"
-    );
+    assert!(msg.contains("unreadable") && msg.contains("checksum mismatch"), "{msg}");
     assert!(msg.contains(&format!("2 of {QUICK_CELLS} cells to compute")), "{msg}");
     assert_eq!(tables(&dir), tables(&reference));
 }
@@ -215,14 +246,53 @@ fn bad_experiment_file_fails_with_file_line_and_field() {
 fn gc_removes_only_cells_no_experiment_names() {
     let dir = fresh("gc");
     run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
-    let stale = dir.join("cells").join("0123456789abcdef0123456789abcdef.json");
-    std::fs::write(&stale, "{}").unwrap();
+    let stale = [
+        dir.join("cells").join("0123456789abcdef0123456789abcdef.json"),
+        dir.join("cells").join("fedcba9876543210fedcba9876543210.json.gz"),
+    ];
+    for s in &stale {
+        std::fs::write(s, "{}").unwrap();
+    }
     let dry = run(&dir, &["gc", "--dry-run"]);
-    assert!(String::from_utf8_lossy(&dry.stdout).contains("0123456789abcdef"));
-    assert!(stale.exists());
+    let listed = String::from_utf8_lossy(&dry.stdout);
+    assert!(
+        listed.contains("0123456789abcdef") && listed.contains("fedcba9876543210"),
+        "{listed}"
+    );
+    assert!(stale.iter().all(|s| s.exists()));
     run(&dir, &["gc"]);
-    assert!(!stale.exists());
+    assert!(stale.iter().all(|s| !s.exists()));
     assert_eq!(cell_files(&dir).len(), QUICK_CELLS);
+}
+
+/// Cells cached before the compressed layout (plain `<key>.json`) are served as they
+/// are, with bitwise the same tables; one computed again is written compressed and its
+/// plain file goes.
+#[test]
+fn plain_cells_of_the_older_layout_are_still_served() {
+    let reference = fresh("plain-reference");
+    run(&reference, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let dir = fresh("plain");
+    run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    let files = cell_files(&dir);
+    for f in &files {
+        let plain = PathBuf::from(f.to_string_lossy().strip_suffix(".gz").unwrap());
+        std::fs::write(&plain, read_cell(f)).unwrap();
+        std::fs::remove_file(f).unwrap();
+    }
+    assert!(cell_files(&dir).iter().all(|f| !is_gz(f)));
+    let out = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains(&format!("all {QUICK_CELLS} cells cached")));
+    assert_eq!(tables(&dir), tables(&reference));
+    // Damage one plain cell: it is recomputed into the compressed layout.
+    let victim = cell_files(&dir).remove(0);
+    std::fs::write(&victim, "{").unwrap();
+    let out = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains(&format!("1 of {QUICK_CELLS} cells to compute")));
+    assert!(!victim.exists());
+    assert!(PathBuf::from(format!("{}.gz", victim.display())).exists());
+    assert_eq!(cell_files(&dir).len(), QUICK_CELLS);
+    assert_eq!(tables(&dir), tables(&reference));
 }
 
 #[test]
@@ -230,12 +300,12 @@ fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
     let dir = fresh("stale-config");
     run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
     let file = cell_files(&dir).into_iter().next().unwrap();
-    let text = std::fs::read_to_string(&file).unwrap();
+    let text = read_cell(&file);
     // A cell file whose stored config is not the one its key stands for (edited by
     // hand, or a key collision) must never be served.
     let stale = text.replacen("\"gamma\":0.98", "\"gamma\":0.97", 1);
     assert_ne!(stale, text);
-    std::fs::write(&file, stale).unwrap();
+    write_cell(&file, stale.as_bytes());
     let out = run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
     let msg = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(
@@ -268,6 +338,19 @@ fn the_search_makes_the_same_proposals_for_jobs_1_and_2_and_resumes_to_them() {
     let mut files = cell_files(&a);
     files.sort_by_key(|p| std::fs::metadata(p).unwrap().modified().unwrap());
     let total = files.len();
+    // Interrupted inside the last round (its newest cell lost): gc must keep the
+    // round's other finished cells, though the replay cannot tell them to the search.
+    let newest = files.pop().unwrap();
+    let kept = std::fs::read(&newest).unwrap();
+    std::fs::remove_file(&newest).unwrap();
+    let dry = run(&a, &["gc", "--dry-run"]);
+    let listed = String::from_utf8_lossy(&dry.stdout);
+    assert!(
+        listed.trim().is_empty(),
+        "gc would remove finished cells of an unfinished round:\n{listed}"
+    );
+    std::fs::write(&newest, kept).unwrap();
+    files.push(newest);
     for f in &files[total / 2..] {
         std::fs::remove_file(f).unwrap();
     }
@@ -294,9 +377,9 @@ fn verify_recomputes_cached_cells_bitwise() {
     assert_eq!(text.matches("identical").count(), 3, "{text}");
     // A tampered result is caught.
     let f = &files[0];
-    let body = std::fs::read_to_string(f).unwrap();
+    let body = read_cell(f);
     let tampered = body.replacen("\"goal_reach_pct\":", "\"goal_reach_pct\":1", 1);
-    std::fs::write(f, tampered).unwrap();
+    write_cell(f, tampered.as_bytes());
     let out = xtask(&dir, &["verify", &f.display().to_string()]).output().unwrap();
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stdout).contains("DIFFERENT"));
 }
