@@ -395,6 +395,11 @@ pub fn write_tables(
                 written.extend(write(dir, "bootstrap_means", &mut means)?);
                 written.extend(write(dir, "bootstrap_differences", &mut diffs)?);
             }
+            Table::PairedDifferences => {
+                let pairs: Vec<(String, String)> = experiments.iter().flat_map(|e| e.paired_learners()).collect();
+                let mut t = crate::stats::paired(seeds.as_ref().expect("built"), &pairs)?;
+                written.extend(write(dir, "paired_differences", &mut t)?);
+            }
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();
                 let (mut long, mut summary) = matrices(&decls)?;

@@ -736,6 +736,18 @@ impl Experiment {
         Ok(cells)
     }
 
+    /// (learner, the learner whose seeds it runs on) for every `seeds_of` learner, in
+    /// declaration order.
+    pub fn paired_learners(&self) -> Vec<(String, String)> {
+        let Body::Learning(l) = &self.body else {
+            return Vec::new();
+        };
+        l.learners
+            .iter()
+            .filter_map(|(n, _, _)| l.seeds_of.get(n).map(|o| (n.clone(), o.clone())))
+            .collect()
+    }
+
     /// The reservoir matrices, for a matrices experiment.
     pub fn matrices(&self) -> &[MatrixDecl] {
         match &self.body {

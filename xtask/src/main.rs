@@ -130,7 +130,8 @@ enum Command {
         /// The run config (TOML).
         config: PathBuf,
     },
-    /// Delete cached cells that no profile of any declared experiment names any more.
+    /// Delete cached cells that no profile of any declared experiment names any more
+    /// (cells written while gc runs, e.g. by a sweep beside it, are kept).
     Gc {
         /// Only list what would be deleted.
         #[arg(long)]
@@ -418,6 +419,9 @@ fn write_plan(
 }
 
 fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
+    // A run going on beside gc writes cells that the replay below cannot have seen:
+    // anything written after gc started is kept.
+    let started = std::time::SystemTime::now();
     let all = experiment::load_all(exp_dir)?;
     let mut live = BTreeSet::new();
     let cache = Cache::new(results);
@@ -440,7 +444,8 @@ fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
         let Some(key) = path.file_name().and_then(|n| n.to_str()).and_then(cache::key_of) else {
             continue;
         };
-        if !live.contains(key) {
+        let fresh = entry.metadata().and_then(|m| m.modified()).is_ok_and(|t| t >= started);
+        if !live.contains(key) && !fresh {
             if !dry_run {
                 std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
             }

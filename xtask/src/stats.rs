@@ -4,6 +4,9 @@
 //! (delay-line NFQ). Seeds of different learners are independent runs, so the two
 //! groups are resampled independently.
 //!
+//! For learners that run on another learner's seeds (`seeds_of`), the paired
+//! differences per seed index are resampled as whole pairs instead ([`paired`]).
+//!
 //! Deterministic: each interval draws from its own PCG-64 stream, seeded by a hash of
 //! what it is; sums run in index order.
 
@@ -97,9 +100,93 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
     Ok((means, diffs))
 }
 
+/// Paired differences: for each (learner, the learner whose seeds it runs on) in
+/// `pairs` and each delay, the per-seed difference of the max goal reach (learner −
+/// versus) over the seed indices both ran, its mean and standard deviation (ddof 1),
+/// and a 95 % bootstrap interval of the mean that resamples whole pairs, so the
+/// spread the two share (the same reservoir, weights and starts) cancels. Needs the
+/// `per_seed` table.
+pub fn paired(per_seed: &DataFrame, pairs: &[(String, String)]) -> Result<DataFrame> {
+    let learner = per_seed.column("learner")?.str()?.clone();
+    let delay = per_seed.column("delay")?.i64()?.clone();
+    let seed = per_seed.column("seed")?.i64()?.clone();
+    let value = per_seed.column("max_goal_reach_pct")?.f64()?.clone();
+    let mut by: BTreeMap<(String, i64, i64), f64> = BTreeMap::new();
+    for i in 0..per_seed.height() {
+        if let (Some(l), Some(d), Some(s), Some(v)) = (learner.get(i), delay.get(i), seed.get(i), value.get(i)) {
+            by.insert((l.to_string(), d, s), v);
+        }
+    }
+    let mut delays: Vec<i64> = by.keys().map(|k| k.1).collect();
+    delays.sort_unstable();
+    delays.dedup();
+    let (mut ll, mut lv, mut ld, mut ln, mut lm, mut lsd, mut llo, mut lhi) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (l, versus) in pairs {
+        for &d in &delays {
+            let diffs: Vec<f64> = by
+                .range((l.clone(), d, i64::MIN)..=(l.clone(), d, i64::MAX))
+                .filter_map(|((_, _, s), v)| by.get(&(versus.clone(), d, *s)).map(|w| v - w))
+                .collect();
+            if diffs.is_empty() {
+                continue;
+            }
+            let m = mean(&diffs);
+            let sd = if diffs.len() > 1 {
+                (diffs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (diffs.len() - 1) as f64).sqrt()
+            } else {
+                f64::NAN
+            };
+            let (lo, hi) = interval(resampled_means(
+                &diffs,
+                &mut rng_for(&format!("paired/{l}/{versus}/{d}")),
+            ));
+            ll.push(l.clone());
+            lv.push(versus.clone());
+            ld.push(d);
+            ln.push(diffs.len() as i64);
+            lm.push(m);
+            lsd.push(sd);
+            llo.push(lo);
+            lhi.push(hi);
+        }
+    }
+    Ok(df!(
+        "learner" => ll, "versus" => lv, "delay" => ld, "pairs" => ln,
+        "mean_difference_pct" => lm, "std_difference_pct" => lsd, "ci95_low" => llo, "ci95_high" => lhi,
+    )?)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn paired_differences_cancel_what_the_pair_shares() {
+        // Seeds differ wildly (0 … 90) but the f64 twin is always 2 points better: the
+        // paired interval is exactly [2, 2], where an unpaired one would span tens.
+        let l = |n: &str| vec![n.to_string(); 4];
+        let df = df!(
+            "learner" => [l("a-f32"), l("a-f64")].concat(),
+            "delay" => vec![1i64; 8],
+            "seed" => [0i64, 1, 2, 3, 0, 1, 2, 3],
+            "max_goal_reach_pct" => [0.0, 30.0, 60.0, 90.0, 2.0, 32.0, 62.0, 92.0],
+        )
+        .unwrap();
+        let t = paired(&df, &[("a-f64".into(), "a-f32".into())]).unwrap();
+        assert_eq!(t.height(), 1);
+        let f = |c: &str| t.column(c).unwrap().f64().unwrap().get(0).unwrap();
+        assert_eq!(
+            (f("mean_difference_pct"), f("ci95_low"), f("ci95_high")),
+            (2.0, 2.0, 2.0)
+        );
+        assert_eq!(f("std_difference_pct"), 0.0);
+        assert_eq!(t.column("pairs").unwrap().i64().unwrap().get(0), Some(4));
+        // A learner without its twin at some seed pairs only the seeds both ran.
+        let short = df.slice(0, 7);
+        let t = paired(&short, &[("a-f64".into(), "a-f32".into())]).unwrap();
+        assert_eq!(t.column("pairs").unwrap().i64().unwrap().get(0), Some(3));
+    }
 
     #[test]
     fn interval_of_a_known_spread_and_of_a_constant() {

@@ -77,6 +77,23 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                     ],
                 )?;
             }
+            if target.name == "precision" {
+                let p = read_table(dir, "paired_differences")?;
+                rows(
+                    &mut out,
+                    &p,
+                    "paired_differences",
+                    &[
+                        "learner",
+                        "versus",
+                        "delay",
+                        "pairs",
+                        "mean_difference_pct",
+                        "ci95_low",
+                        "ci95_high",
+                    ],
+                )?;
+            }
             if matches!(target.name, "fig5.8" | "narrow-starts") {
                 let m = read_table(dir, "bootstrap_means")?;
                 rows(

@@ -42,6 +42,10 @@ pub enum Table {
     /// Bootstrap 95 % intervals over seeds of each learner's mean max goal reach and of
     /// its difference to delay-line NFQ (`crate::stats`).
     Bootstrap,
+    /// For each learner declared with `seeds_of`: the per-seed differences to the
+    /// learner whose seeds it runs on, with a paired bootstrap interval
+    /// (`crate::stats::paired`).
+    PairedDifferences,
 }
 
 use Table::*;
@@ -154,7 +158,7 @@ pub const TARGETS: &[Target] = &[
         name: "nfq-sanity",
         description: "memoryless NFQ and ESFQ on the undelayed cart-pole: do the learners learn at all? (not in the thesis)",
         experiments: &["nfq-sanity"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, PairedDifferences],
     },
     Target {
         name: "exploration",
@@ -166,7 +170,7 @@ pub const TARGETS: &[Target] = &[
         name: "precision",
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, PairedDifferences],
     },
 ];
 

@@ -149,37 +149,37 @@ per_seed:
   - learner: esfq-washout-1-f64
     delay: 0
     seed: 0
-    max_goal_reach_pct: 41.00
-    final_goal_reach_pct: 7.00
-    first_episode_80: null
-  - learner: esfq-washout-1-f64
-    delay: 0
-    seed: 1
-    max_goal_reach_pct: 16.00
-    final_goal_reach_pct: 7.00
-    first_episode_80: null
-  - learner: esfq-washout-1-f64
-    delay: 0
-    seed: 2
-    max_goal_reach_pct: 12.00
-    final_goal_reach_pct: 7.00
-    first_episode_80: null
-  - learner: esfq-washout-1-f64
-    delay: 0
-    seed: 3
     max_goal_reach_pct: 8.00
     final_goal_reach_pct: 7.00
     first_episode_80: null
   - learner: esfq-washout-1-f64
     delay: 0
+    seed: 1
+    max_goal_reach_pct: 11.00
+    final_goal_reach_pct: 1.00
+    first_episode_80: null
+  - learner: esfq-washout-1-f64
+    delay: 0
+    seed: 2
+    max_goal_reach_pct: 7.00
+    final_goal_reach_pct: 7.00
+    first_episode_80: null
+  - learner: esfq-washout-1-f64
+    delay: 0
+    seed: 3
+    max_goal_reach_pct: 11.00
+    final_goal_reach_pct: 7.00
+    first_episode_80: null
+  - learner: esfq-washout-1-f64
+    delay: 0
     seed: 4
-    max_goal_reach_pct: 27.00
+    max_goal_reach_pct: 9.00
     final_goal_reach_pct: 7.00
     first_episode_80: null
   - learner: esfq-washout-1-f64
     delay: 0
     seed: 5
-    max_goal_reach_pct: 28.00
+    max_goal_reach_pct: 8.00
     final_goal_reach_pct: 7.00
     first_episode_80: null
   - learner: nfq-memoryless

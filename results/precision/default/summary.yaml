@@ -1,6 +1,63 @@
 # precision (default profile): the numbers its figure shows; floats to 2 decimals
 target: precision
 profile: default
+paired_differences:
+  - learner: esfq-washout-1-f64
+    versus: esfq-washout-1-f32
+    delay: 0
+    pairs: 3
+    mean_difference_pct: -8.33
+    ci95_low: -12.00
+    ci95_high: -6.00
+  - learner: esfq-washout-1-f64
+    versus: esfq-washout-1-f32
+    delay: 1
+    pairs: 3
+    mean_difference_pct: -2.33
+    ci95_low: -4.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1-f64
+    versus: esfq-washout-1-f32
+    delay: 3
+    pairs: 3
+    mean_difference_pct: 0.33
+    ci95_low: -3.00
+    ci95_high: 3.00
+  - learner: esfq-washout-1-f64
+    versus: esfq-washout-1-f32
+    delay: 5
+    pairs: 3
+    mean_difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line-f64
+    versus: nfq-delay-line-f32
+    delay: 0
+    pairs: 3
+    mean_difference_pct: 26.67
+    ci95_low: -5.00
+    ci95_high: 78.00
+  - learner: nfq-delay-line-f64
+    versus: nfq-delay-line-f32
+    delay: 1
+    pairs: 3
+    mean_difference_pct: 0.00
+    ci95_low: -3.00
+    ci95_high: 3.00
+  - learner: nfq-delay-line-f64
+    versus: nfq-delay-line-f32
+    delay: 3
+    pairs: 3
+    mean_difference_pct: 0.00
+    ci95_low: -2.00
+    ci95_high: 2.00
+  - learner: nfq-delay-line-f64
+    versus: nfq-delay-line-f32
+    delay: 5
+    pairs: 3
+    mean_difference_pct: 0.67
+    ci95_low: 0.00
+    ci95_high: 2.00
 max_goal_reach:
   - learner: esfq-washout-1-f32
     delay: 0
@@ -29,27 +86,27 @@ max_goal_reach:
   - learner: esfq-washout-1-f64
     delay: 0
     seeds: 3
-    max_over_seeds: 11.00
-    mean_over_seeds: 9.33
-    std_over_seeds: 1.53
+    max_over_seeds: 32.00
+    mean_over_seeds: 16.33
+    std_over_seeds: 13.65
   - learner: esfq-washout-1-f64
     delay: 1
     seeds: 3
-    max_over_seeds: 15.00
-    mean_over_seeds: 9.67
-    std_over_seeds: 4.62
+    max_over_seeds: 7.00
+    mean_over_seeds: 6.67
+    std_over_seeds: 0.58
   - learner: esfq-washout-1-f64
     delay: 3
     seeds: 3
-    max_over_seeds: 6.00
-    mean_over_seeds: 5.33
-    std_over_seeds: 0.58
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.67
+    std_over_seeds: 1.15
   - learner: esfq-washout-1-f64
     delay: 5
     seeds: 3
-    max_over_seeds: 6.00
-    mean_over_seeds: 4.33
-    std_over_seeds: 1.53
+    max_over_seeds: 5.00
+    mean_over_seeds: 4.67
+    std_over_seeds: 0.58
   - learner: nfq-delay-line-f32
     delay: 0
     seeds: 3
@@ -77,24 +134,24 @@ max_goal_reach:
   - learner: nfq-delay-line-f64
     delay: 0
     seeds: 3
-    max_over_seeds: 31.00
-    mean_over_seeds: 19.67
-    std_over_seeds: 10.60
+    max_over_seeds: 86.00
+    mean_over_seeds: 46.00
+    std_over_seeds: 35.79
   - learner: nfq-delay-line-f64
     delay: 1
     seeds: 3
-    max_over_seeds: 14.00
-    mean_over_seeds: 12.33
-    std_over_seeds: 1.53
+    max_over_seeds: 12.00
+    mean_over_seeds: 9.67
+    std_over_seeds: 2.52
   - learner: nfq-delay-line-f64
     delay: 3
     seeds: 3
     max_over_seeds: 9.00
-    mean_over_seeds: 7.33
-    std_over_seeds: 1.53
+    mean_over_seeds: 8.00
+    std_over_seeds: 1.00
   - learner: nfq-delay-line-f64
     delay: 5
     seeds: 3
-    max_over_seeds: 7.00
-    mean_over_seeds: 6.33
+    max_over_seeds: 6.00
+    mean_over_seeds: 5.33
     std_over_seeds: 0.58

@@ -174,12 +174,18 @@ impl Figure for Curves {
 
 /// Search progress: the best configuration's goal reach so far against the number
 /// of configurations evaluated, one line per (strategy, delay).
+/// The search in two panels: left, the best configuration found so far against the
+/// configurations evaluated, averaged over delays; right, the best after the whole
+/// budget, per delay. One line per strategy (model-based thick, random thin), so the
+/// figure stays readable at 30 delays.
 pub(super) struct SearchProgress {
     pub(super) title: String,
-    /// ("strategy, d = …", [(configurations evaluated, best mean goal reach so far)]),
-    /// by delay, model-based first.
-    pub(super) series: Vec<(String, Vec<(f64, f64)>)>,
+    /// strategy → [(configurations evaluated, mean over delays of the best so far)]
+    pub(super) progress: Vec<(String, Vec<(f64, f64)>)>,
+    /// strategy → [(delay, best after the budget)]
+    pub(super) per_delay: Vec<(String, Vec<(f64, f64)>)>,
     pub(super) x_max: f64,
+    pub(super) d_max: f64,
     pub(super) y_max: f64,
 }
 
@@ -188,23 +194,39 @@ impl Figure for SearchProgress {
     where
         DB::ErrorType: 'static,
     {
-        let mut chart = percent_chart(
-            root,
-            &self.title,
+        let root = root.titled(&self.title, ("sans-serif", 20))?;
+        let areas = root.split_evenly((1, 2));
+        let style = |i: usize, name: &str| colour(i).stroke_width(if name.starts_with("smac") { 3 } else { 1 });
+        let mut left = percent_chart(
+            &areas[0],
+            "best so far, mean over delays",
             (self.x_max, self.y_max),
             "configurations evaluated",
             "best mean goal reach so far [%]",
         )?;
-        for (i, (name, pts)) in self.series.iter().enumerate() {
-            // Same colour per delay; model-based thick, random thin.
-            let c = colour(i / 2);
-            let style = c.stroke_width(if name.starts_with("smac") { 3 } else { 1 });
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), style))?
+        for (i, (name, pts)) in self.progress.iter().enumerate() {
+            let st = style(i, name);
+            left.draw_series(LineSeries::new(pts.iter().copied(), st))?
                 .label(name.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], st));
         }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        legend(&mut left, SeriesLabelPosition::UpperRight)?;
+        let mut right = percent_chart(
+            &areas[1],
+            "best after the whole budget",
+            (self.d_max, self.y_max),
+            "action delay d [cycles]",
+            "best mean goal reach [%]",
+        )?;
+        for (i, (name, pts)) in self.per_delay.iter().enumerate() {
+            let st = style(i, name);
+            right
+                .draw_series(LineSeries::new(pts.iter().copied(), st))?
+                .label(name.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], st));
+            right.draw_series(pts.iter().map(|&p| Circle::new(p, 3, st.filled())))?;
+        }
+        legend(&mut right, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
 }

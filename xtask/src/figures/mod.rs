@@ -80,6 +80,56 @@ const PALETTE: [RGBColor; 9] = [
 ];
 
 /// The i-th colour of the palette (series that are not learners: delays, searches).
+/// The columns of the search's `evaluations` table the progress figure reads; rows
+/// in order of proposal within each search.
+pub(super) struct ProgressRows {
+    pub(super) strategy: Vec<String>,
+    pub(super) delay: Vec<i64>,
+    pub(super) search: Vec<i64>,
+    pub(super) goal: Vec<f64>,
+}
+
+/// Per strategy (in order of first appearance): the best mean goal reach found so far
+/// after k evaluated configurations, averaged over delays (a search that has ended
+/// keeps its final best), and the best after the whole budget, per delay. Only the
+/// first search (index 0) of each strategy and delay counts, as in the adopted file.
+pub(super) fn search_progress(rows: &ProgressRows) -> (Vec<(String, Vec<(f64, f64)>)>, Vec<(String, Vec<(f64, f64)>)>) {
+    // strategy → delay → best so far after each configuration
+    let mut curves: Vec<(String, BTreeMap<i64, Vec<f64>>)> = Vec::new();
+    for i in 0..rows.strategy.len() {
+        if rows.search[i] != 0 {
+            continue;
+        }
+        let s = &rows.strategy[i];
+        let at = match curves.iter().position(|(n, _)| n == s) {
+            Some(at) => at,
+            None => {
+                curves.push((s.clone(), BTreeMap::new()));
+                curves.len() - 1
+            }
+        };
+        let c = curves[at].1.entry(rows.delay[i]).or_default();
+        let best = c.last().copied().unwrap_or(0.0).max(rows.goal[i]);
+        c.push(best);
+    }
+    let mut progress = Vec::new();
+    let mut per_delay = Vec::new();
+    for (s, by_delay) in curves {
+        let len = by_delay.values().map(Vec::len).max().unwrap_or(0);
+        let n = by_delay.len().max(1) as f64;
+        let mean: Vec<(f64, f64)> = (0..len)
+            .map(|k| {
+                let sum: f64 = by_delay.values().map(|c| c[k.min(c.len() - 1)]).sum();
+                (k as f64 + 1.0, sum / n)
+            })
+            .collect();
+        let last: Vec<(f64, f64)> = by_delay.iter().map(|(&d, c)| (d as f64, c[c.len() - 1])).collect();
+        progress.push((s.clone(), mean));
+        per_delay.push((s, last));
+    }
+    (progress, per_delay)
+}
+
 fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }
@@ -455,39 +505,26 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         }
         "hpo" => {
             let df = read_table(table_dir, "evaluations")?;
-            let (strategy, delay, search, goal) = (
-                strings(&df, "strategy")?,
-                ints(&df, "delay")?,
-                ints(&df, "search")?,
-                floats(&df, "mean_goal_reach_pct")?,
-            );
-            // Rows come in order of proposal within each search.
-            let mut series: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
-            for i in 0..strategy.len() {
-                if search[i] != Some(0) {
-                    continue;
-                }
-                let d = delay[i].unwrap_or(0);
-                let name = format!("{}, d = {d:>2}", strategy[i]);
-                let pts = series.entry(name).or_default();
-                let best = pts.last().map_or(0.0, |p| p.1).max(goal[i].unwrap_or(0.0));
-                pts.push((pts.len() as f64 + 1.0, best));
-            }
-            // By delay, model-based before random (the colour is the delay's).
-            let mut series: Vec<(String, Vec<(f64, f64)>)> = series.into_iter().collect();
-            series.sort_by_key(|(k, _)| {
-                let (strat, d) = k.split_once(", ").unwrap_or((k.as_str(), ""));
-                (d.to_string(), strat != "smac")
-            });
-            let x_max = series.iter().map(|(_, v)| v.len() as f64).fold(1.0, f64::max);
-            let top = series.iter().flat_map(|(_, v)| v).map(|p| p.1).fold(10.0, f64::max);
+            let rows = ProgressRows {
+                strategy: strings(&df, "strategy")?,
+                delay: ints(&df, "delay")?.into_iter().map(|d| d.unwrap_or(0)).collect(),
+                search: ints(&df, "search")?.into_iter().map(|s| s.unwrap_or(0)).collect(),
+                goal: floats(&df, "mean_goal_reach_pct")?
+                    .into_iter()
+                    .map(|g| g.unwrap_or(0.0))
+                    .collect(),
+            };
+            let (progress, per_delay) = search_progress(&rows);
+            let delays = per_delay.first().map_or(0, |(_, v)| v.len());
+            let x_max = progress.iter().map(|(_, v)| v.len() as f64).fold(1.0, f64::max);
+            let d_max = per_delay.iter().flat_map(|(_, v)| v).map(|p| p.0).fold(1.0, f64::max);
+            let top = per_delay.iter().flat_map(|(_, v)| v).map(|p| p.1).fold(5.0, f64::max);
             let f = SearchProgress {
-                title: title(
-                    "search progress, model-based (thick) vs random (thin)",
-                    "one search per strategy and delay",
-                ),
-                series,
+                title: title("SMAC-style (thick) vs random search", &format!("{delays} delays")),
+                progress,
+                per_delay,
                 x_max,
+                d_max,
                 y_max: ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0),
             };
             (render(&f, &stem)?, vec!["evaluations"])
@@ -691,6 +728,30 @@ mod colour_tests {
         for (i, c) in all.iter().enumerate() {
             assert!(!all[..i].contains(c), "two learners of one figure share a colour");
         }
+    }
+}
+
+#[cfg(test)]
+mod search_progress_tests {
+    use super::*;
+
+    #[test]
+    fn best_so_far_is_averaged_over_delays_and_a_finished_search_keeps_its_best() {
+        let rows = ProgressRows {
+            strategy: ["smac", "smac", "smac", "smac", "smac", "random", "random", "smac"]
+                .map(String::from)
+                .to_vec(),
+            delay: vec![1, 1, 1, 2, 2, 1, 1, 1],
+            search: vec![0, 0, 0, 0, 0, 0, 0, 1],
+            goal: vec![10.0, 5.0, 30.0, 2.0, 4.0, 7.0, 3.0, 99.0],
+        };
+        let (progress, per_delay) = search_progress(&rows);
+        // smac d=1: 10, 10, 30; d=2: 2, 4 (then holds 4). The second search is ignored.
+        assert_eq!(progress[0].0, "smac");
+        assert_eq!(progress[0].1, vec![(1.0, 6.0), (2.0, 7.0), (3.0, 17.0)]);
+        assert_eq!(per_delay[0].1, vec![(1.0, 30.0), (2.0, 4.0)]);
+        assert_eq!(progress[1], ("random".to_string(), vec![(1.0, 7.0), (2.0, 7.0)]));
+        assert_eq!(per_delay[1].1, vec![(1.0, 7.0)]);
     }
 }
 
