@@ -704,6 +704,10 @@ mod tests {
             ..Default::default()
         };
         let w = unscaled_w(&p, 0).unwrap();
+        assert!(
+            schur(w.clone()).is_err(),
+            "the direct path converges now: pick another matrix"
+        );
         let rho = spectral_radius(&w).unwrap();
         let gelfand = gelfand_estimate(&w, 14);
         assert!(

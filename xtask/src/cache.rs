@@ -7,8 +7,9 @@
 //! Why compressed: a cell's JSON is ~50 KB (every episode's record and the test starts),
 //! and a full protocol is thousands of cells committed to git; gzip shrinks a cell
 //! about eightfold, and `zcat` still reads it. Cells written before the compressed
-//! layout (`<key>.json`, plain) are read as they are and never rewritten, so no cached
-//! result moves and no commit has to delete and re-add them.
+//! layout (`<key>.json`, plain) are read as they are, so no cached result moves and no
+//! commit has to delete and re-add them; only a cell computed again (forced, or
+//! damaged) replaces its plain file by a compressed one.
 
 use std::fs::{self, File};
 use std::io::{Read, Write};
@@ -53,7 +54,8 @@ pub fn read_cell(path: &Path) -> std::io::Result<String> {
 }
 
 /// gzip at the best compression, with no file name or time in the header, so the
-/// bytes depend on the text alone.
+/// bytes depend on the text alone (for a given flate2 version and backend; a reader
+/// never relies on the bytes, only on the JSON inside).
 fn gzip(text: &str) -> Result<Vec<u8>> {
     let mut enc = flate2::GzBuilder::new().write(Vec::new(), flate2::Compression::best());
     enc.write_all(text.as_bytes())?;
@@ -234,15 +236,13 @@ impl Cache {
         }
     }
 
-    /// Path of a cell's file: the plain file of an older cell if that is what the
-    /// cache holds, else the compressed one (where a new cell is written).
+    /// Path of a cell's file: the compressed one if it exists (where a new cell is
+    /// written, and which wins should a crash leave both), else the plain file of an
+    /// older cell, else the compressed path.
     pub fn path(&self, key: &str) -> PathBuf {
+        let gz = self.dir.join(format!("{key}{GZ}"));
         let plain = self.dir.join(format!("{key}{PLAIN}"));
-        if plain.exists() {
-            plain
-        } else {
-            self.dir.join(format!("{key}{GZ}"))
-        }
+        if !gz.exists() && plain.exists() { plain } else { gz }
     }
 
     /// Look a cell up and check it.
@@ -298,6 +298,7 @@ impl Cache {
         let plain = self.dir.join(format!("{}{PLAIN}", cell.key));
         if plain.exists() {
             fs::remove_file(&plain).with_context(|| format!("removing {}", plain.display()))?;
+            File::open(&self.dir).and_then(|d| d.sync_all()).ok();
         }
         Ok(())
     }

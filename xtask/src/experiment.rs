@@ -572,7 +572,7 @@ impl Experiment {
             learners.push((name, table, line));
         }
         let names: Vec<&str> = learners.iter().map(|(n, _, _)| n.as_str()).collect();
-        let mut seeds_of = BTreeMap::new();
+        let mut seeds_of: BTreeMap<String, String> = BTreeMap::new();
         for (name, table, line) in &learners {
             let Some(v) = table.get("seeds_of") else { continue };
             match v {
@@ -588,6 +588,15 @@ impl Experiment {
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
+            }
+        }
+        // A chain (a → b → c) would pair a with b's own seeds, not the ones b runs on.
+        for (name, owner) in &seeds_of {
+            if let Some(next) = seeds_of.get(owner) {
+                let line = learners.iter().find(|(n, _, _)| n == name).map_or(0, |l| l.2);
+                bail!(
+                    "{file}:{line}: learner `{name}`: `seeds_of` = \"{owner}\" names a learner that itself runs on \"{next}\"'s seeds; name \"{next}\" directly"
+                );
             }
         }
         let mut profiles = BTreeMap::new();
@@ -985,6 +994,12 @@ memory = { size = 4 }
                 .iter()
                 .all(|c| c.identity.learner == "esfq" || c.identity.learner == "nfq")
         );
+        // A chain (here a cycle) is refused: nfq → esfq → nfq.
+        let cycle = text.replace("name = \"esfq\"\nmemory", "name = \"esfq\"\nseeds_of = \"nfq\"\nmemory");
+        let e = Experiment::load(&write_in("seeds-of-cycle", "good", &cycle))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("itself runs on") && e.contains("seeds_of"), "{e}");
         for bad in ["\"nfk\"", "\"nfq\"", "3"] {
             let t = GOOD.replace(
                 "name = \"nfq\"\nmemory",

@@ -205,7 +205,8 @@ fn drive(
             crate::run::ensure(&cells, cache, provenance, jobs, false)?;
         }
         'search: for (i, asked) in pending {
-            let missing = |c: &Cell| !infeasible.contains_key(&c.key) && matches!(cache.lookup(c), Lookup::Missing);
+            // Missing or damaged: either way the round cannot be told in a replay.
+            let missing = |c: &Cell| !infeasible.contains_key(&c.key) && !matches!(cache.lookup(c), Lookup::Hit(_));
             if compute.is_none() && asked.iter().any(|(_, c)| missing(c)) {
                 // Replay only, and this round of the search is incomplete: stop it here,
                 // keeping the round's finished cells for gc.

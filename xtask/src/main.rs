@@ -421,7 +421,8 @@ fn write_plan(
 fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
     // A run going on beside gc writes cells that the replay below cannot have seen:
     // anything written after gc started is kept.
-    let started = std::time::SystemTime::now();
+    // (Two seconds of margin: file times come from a coarser clock than `now`.)
+    let started = std::time::SystemTime::now() - std::time::Duration::from_secs(2);
     let all = experiment::load_all(exp_dir)?;
     let mut live = BTreeSet::new();
     let cache = Cache::new(results);
@@ -447,7 +448,12 @@ fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
         let fresh = entry.metadata().and_then(|m| m.modified()).is_ok_and(|t| t >= started);
         if !live.contains(key) && !fresh {
             if !dry_run {
-                std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+                match std::fs::remove_file(&path) {
+                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                        return Err(e).with_context(|| format!("removing {}", path.display()));
+                    }
+                    _ => {}
+                }
             }
             println!("{}", path.display());
             removed += 1;

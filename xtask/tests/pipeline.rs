@@ -253,6 +253,14 @@ fn gc_removes_only_cells_no_experiment_names() {
     for s in &stale {
         std::fs::write(s, "{}").unwrap();
     }
+    // Just written: as if a sweep beside gc had made them, they are kept.
+    let dry = run(&dir, &["gc", "--dry-run"]);
+    assert!(String::from_utf8_lossy(&dry.stdout).trim().is_empty());
+    let a_minute_ago = std::time::SystemTime::now() - Duration::from_secs(60);
+    for s in &stale {
+        let f = std::fs::File::options().write(true).open(s).unwrap();
+        f.set_modified(a_minute_ago).unwrap();
+    }
     let dry = run(&dir, &["gc", "--dry-run"]);
     let listed = String::from_utf8_lossy(&dry.stdout);
     assert!(
@@ -338,19 +346,22 @@ fn the_search_makes_the_same_proposals_for_jobs_1_and_2_and_resumes_to_them() {
     let mut files = cell_files(&a);
     files.sort_by_key(|p| std::fs::metadata(p).unwrap().modified().unwrap());
     let total = files.len();
-    // Interrupted inside the last round (its newest cell lost): gc must keep the
+    // Interrupted inside the last round (one of its cells lost): gc must keep the
     // round's other finished cells, though the replay cannot tell them to the search.
-    let newest = files.pop().unwrap();
-    let kept = std::fs::read(&newest).unwrap();
-    std::fs::remove_file(&newest).unwrap();
-    let dry = run(&a, &["gc", "--dry-run"]);
-    let listed = String::from_utf8_lossy(&dry.stdout);
-    assert!(
-        listed.trim().is_empty(),
-        "gc would remove finished cells of an unfinished round:\n{listed}"
-    );
-    std::fs::write(&newest, kept).unwrap();
-    files.push(newest);
+    // Each of the four newest cells in turn, so that some lost cell is asked before
+    // others of its round (the order in which a round's cells finish is not the
+    // order in which the search asked for them).
+    for lost in files.iter().rev().take(4) {
+        let kept = std::fs::read(lost).unwrap();
+        std::fs::remove_file(lost).unwrap();
+        let dry = run(&a, &["gc", "--dry-run"]);
+        let listed = String::from_utf8_lossy(&dry.stdout);
+        assert!(
+            listed.trim().is_empty(),
+            "gc would remove finished cells of an unfinished round:\n{listed}"
+        );
+        std::fs::write(lost, kept).unwrap();
+    }
     for f in &files[total / 2..] {
         std::fs::remove_file(f).unwrap();
     }

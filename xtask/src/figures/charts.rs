@@ -172,8 +172,6 @@ impl Figure for Curves {
     }
 }
 
-/// Search progress: the best configuration's goal reach so far against the number
-/// of configurations evaluated, one line per (strategy, delay).
 /// The search in two panels: left, the best configuration found so far against the
 /// configurations evaluated, averaged over delays; right, the best after the whole
 /// budget, per delay. One line per strategy (model-based thick, random thin), so the

@@ -79,7 +79,6 @@ const PALETTE: [RGBColor; 9] = [
     RGBColor(120, 120, 120),
 ];
 
-/// The i-th colour of the palette (series that are not learners: delays, searches).
 /// The columns of the search's `evaluations` table the progress figure reads; rows
 /// in order of proposal within each search.
 pub(super) struct ProgressRows {
@@ -130,6 +129,7 @@ pub(super) fn search_progress(rows: &ProgressRows) -> (Vec<(String, Vec<(f64, f6
     (progress, per_delay)
 }
 
+/// The i-th colour of the palette (series that are not learners: delays, searches).
 fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }
