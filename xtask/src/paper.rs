@@ -625,9 +625,11 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let ne = narrow.by_delay("esfq", "max_over_seeds")?;
     let best_narrow = ne.iter().map(|p| p.1).fold(0.0, f64::max);
     let nu = r.table("narrow-starts", p.of("narrow-starts"), "upper_bound")?;
-    let mut oracle_min = f64::INFINITY;
+    let (mut oracle_min, mut oracle_max) = (f64::INFINITY, f64::NEG_INFINITY);
     for row in 0..nu.frame().height() {
-        oracle_min = oracle_min.min(nu.f("oracle_beam_pct", row)?.unwrap_or(f64::NAN));
+        let v = nu.f("oracle_beam_pct", row)?.unwrap_or(f64::NAN);
+        oracle_min = oracle_min.min(v);
+        oracle_max = oracle_max.max(v);
     }
     out.push(Claim {
         id: "fig5.7-narrow",
@@ -636,10 +638,11 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "the same claim where it is physically possible: θ₀ ~ U[−0.003, 0.003] rad",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} over d = {}; the oracle reaches ≥ {} at every delay",
+            "ESFQ (`esfq`) {} over d = {}; the beam oracle reaches {}–{}",
             range(&ne),
             delay_list(&ne.iter().map(|p| p.0).collect::<Vec<_>>()),
-            pct(oracle_min)
+            pct(oracle_min),
+            pct(oracle_max)
         ),
         verdict: if ne.iter().all(|p| p.1 > 90.0) {
             Verdict::Confirmed
