@@ -205,40 +205,44 @@ fn drive(
             crate::run::ensure(&cells, cache, provenance, jobs, false)?;
         }
         'search: for (i, asked) in pending {
-            // Missing or damaged: either way the round cannot be told in a replay.
-            let missing = |c: &Cell| !infeasible.contains_key(&c.key) && !matches!(cache.lookup(c), Lookup::Hit(_));
-            if compute.is_none() && asked.iter().any(|(_, c)| missing(c)) {
-                // Replay only, and this round of the search is incomplete: stop it here,
-                // keeping the round's finished cells for gc.
+            // Each cell read once (a full replay reads thousands of compressed files);
+            // None for a configuration the library refused.
+            let looked: Vec<Option<Lookup>> = asked
+                .iter()
+                .map(|(_, c)| (!infeasible.contains_key(&c.key)).then(|| cache.lookup(c)))
+                .collect();
+            let hit = |l: &Option<Lookup>| matches!(l, Some(Lookup::Hit(_)));
+            if compute.is_none() && looked.iter().any(|l| l.is_some() && !hit(l)) {
+                // Replay only, and this round of the search is incomplete (a cell is
+                // missing or damaged): stop it here, keeping the round's finished cells
+                // for gc.
                 stopped[i] = true;
                 searches[i].unfinished_round = asked
                     .iter()
-                    .filter(|(_, c)| matches!(cache.lookup(c), Lookup::Hit(_)))
-                    .map(|(_, c)| c.key.clone())
+                    .zip(&looked)
+                    .filter(|(_, l)| hit(l))
+                    .map(|((_, c), _)| c.key.clone())
                     .collect();
                 continue 'search;
             }
             let mut told = Vec::new();
-            for (a, c) in asked {
-                if let Some(why) = infeasible.get(&c.key) {
-                    let run = Run {
-                        key: c.key.clone(),
-                        mean: 0.0,
-                        max: 0.0,
-                        failed: Some(why.clone()),
-                    };
-                    searches[i].runs.insert((a.trial, a.seed), run);
-                    told.push((a, 100.0));
-                    continue;
-                }
-                let record = match cache.lookup(&c) {
-                    Lookup::Hit(file) => file.record,
-                    _ if compute.is_none() => {
-                        stopped[i] = true;
-                        continue 'search;
+            for ((a, c), looked) in asked.into_iter().zip(looked) {
+                let record = match looked {
+                    None => {
+                        let why = infeasible.get(&c.key).cloned().unwrap_or_default();
+                        let run = Run {
+                            key: c.key.clone(),
+                            mean: 0.0,
+                            max: 0.0,
+                            failed: Some(why),
+                        };
+                        searches[i].runs.insert((a.trial, a.seed), run);
+                        told.push((a, 100.0));
+                        continue;
                     }
-                    Lookup::Missing => bail!("cell {} vanished from the cache", c.identity.label()),
-                    Lookup::Corrupt(why) => bail!("{}: {why}", cache.path(&c.key).display()),
+                    Some(Lookup::Hit(file)) => file.record,
+                    Some(Lookup::Missing) => bail!("cell {} vanished from the cache", c.identity.label()),
+                    Some(Lookup::Corrupt(why)) => bail!("{}: {why}", cache.path(&c.key).display()),
                 };
                 let (mean, max) = goal_stats(&record);
                 let run = Run {
