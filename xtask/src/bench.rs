@@ -55,11 +55,18 @@ pub fn run_one(config: &Path) -> Result<()> {
     let start = Instant::now();
     let record = Learner::run(&config, &mut ())?;
     let wall = start.elapsed().as_secs_f64();
-    let fit: f64 = record.episodes.iter().map(|e| e.timing.fit_s).sum();
+    let sum = |f: fn(&esfq::learner::Timing) -> f64| record.episodes.iter().map(|e| f(&e.timing)).sum::<f64>();
+    let fit = sum(|t| t.fit_s);
     let batch = record.episodes.last().map_or(0, |e| e.batch_size);
+    // Where the time outside the fit goes: the training episodes (plant, memory,
+    // acting), the Q iteration's targets (min over actions of Q on every stored row)
+    // and the greedy test rollouts.
     let json = serde_json::json!({
         "wall_s": wall,
         "fit_s": fit,
+        "interaction_s": sum(|t| t.interaction_s),
+        "targets_s": sum(|t| t.q_iteration_s - t.fit_s),
+        "test_s": sum(|t| t.test_s),
         "final_batch": batch,
         "peak_mib": peak_rss_mib(),
     });
@@ -90,8 +97,17 @@ pub fn run(repo: &Path) -> Result<()> {
 
     println!("\n== whole runs: cart-pole, MLP readout, one thread, each in its own process ==");
     println!(
-        "{:<16} {:>5} {:>8} {:>9} {:>9} {:>9} {:>13} {:>11} {:>9}",
-        "learner", "delay", "episodes", "precision", "wall [s]", "fit [s]", "outside [%]", "final batch", "peak MiB"
+        "{:<16} {:>5} {:>8} {:>9} {:>9} {:>9} {:>13} {:>24} {:>11} {:>9}",
+        "learner",
+        "delay",
+        "episodes",
+        "precision",
+        "wall [s]",
+        "fit [s]",
+        "outside [%]",
+        "train / targets / test [%]",
+        "final batch",
+        "peak MiB"
     );
     let tmp = std::env::temp_dir().join(format!("esfq-bench-runs-{}", std::process::id()));
     std::fs::create_dir_all(&tmp)?;
@@ -126,17 +142,26 @@ pub fn run(repo: &Path) -> Result<()> {
         }
         let m: serde_json::Value = serde_json::from_slice(&out.stdout)?;
         let f = |k: &str| m[k].as_f64().unwrap_or(f64::NAN);
+        let pct = |k: &str| 100.0 * f(k) / f("wall_s");
         println!(
-            "{name:<16} {delay:>5} {episodes:>8} {precision:>9} {:>9.1} {:>9.1} {:>13.1} {:>11} {:>9.1}",
+            "{name:<16} {delay:>5} {episodes:>8} {precision:>9} {:>9.1} {:>9.1} {:>13.1} {:>24} {:>11} {:>9.1}",
             f("wall_s"),
             f("fit_s"),
             100.0 * (1.0 - f("fit_s") / f("wall_s")),
+            format!(
+                "{:.1} / {:.1} / {:.1}",
+                pct("interaction_s"),
+                pct("targets_s"),
+                pct("test_s")
+            ),
             f("final_batch"),
             f("peak_mib")
         );
     }
     std::fs::remove_dir_all(&tmp).ok();
-    println!("(outside = share of wall time not spent in the readout's fit: simulation, reservoir, targets, tests)");
+    println!(
+        "(outside = share of wall time not spent in the readout's fit; its parts: the training episodes, the Q targets, the 100 greedy test rollouts per episode)"
+    );
 
     println!("\n== sweep of 8 cells ==");
     let tmp = std::env::temp_dir().join(format!("esfq-bench-{}", std::process::id()));

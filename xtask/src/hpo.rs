@@ -398,6 +398,8 @@ pub fn write(dir: &Path, best: &Path, profile: &str, searches: &[Finished]) -> R
         Column::new("loss".into(), loss),
     ])?;
     written.extend(crate::aggregate::write(dir, "best_per_delay", &mut df)?);
+    let mut versus = crate::stats::strategies(&df, Strategy::Random.name())?;
+    written.extend(crate::aggregate::write(dir, "strategy_comparison", &mut versus)?);
     write_atomic(best, text.as_bytes())?;
     written.push(best.to_path_buf());
     Ok(written)

@@ -157,6 +157,57 @@ pub fn paired(per_seed: &DataFrame, pairs: &[(String, String)]) -> Result<DataFr
     )?)
 }
 
+/// The search strategies side by side: for each strategy other than `versus`, over
+/// the delays both searched, the per-delay difference of the final incumbents' losses
+/// (strategy − versus; negative = the strategy found the better configuration), its
+/// mean with a 95 % bootstrap interval that resamples whole delays, and how many
+/// delays each side won. Needs the `best_per_delay` table (strategy, delay, loss).
+///
+/// An incumbent's loss is the search's own estimate on the seeds it ran, so both
+/// sides are optimistic; they are equally so, since both strategies share the budget
+/// and the intensification.
+pub fn strategies(best: &DataFrame, versus: &str) -> Result<DataFrame> {
+    let strategy = best.column("strategy")?.str()?.clone();
+    let delay = best.column("delay")?.i64()?.clone();
+    let loss = best.column("loss")?.f64()?.clone();
+    let mut by: BTreeMap<(String, i64), f64> = BTreeMap::new();
+    for i in 0..best.height() {
+        if let (Some(s), Some(d), Some(l)) = (strategy.get(i), delay.get(i), loss.get(i)) {
+            by.insert((s.to_string(), d), l);
+        }
+    }
+    let names: std::collections::BTreeSet<String> = by.keys().map(|k| k.0.clone()).collect();
+    let (mut sn, mut sv, mut sd, mut sm, mut slo, mut shi, mut sw, mut sl, mut st) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for name in names.iter().filter(|n| n.as_str() != versus) {
+        let diffs: Vec<f64> = by
+            .iter()
+            .filter(|((s, _), _)| s == name)
+            .filter_map(|((_, d), l)| by.get(&(versus.to_string(), *d)).map(|w| l - w))
+            .collect();
+        if diffs.is_empty() {
+            continue;
+        }
+        let (lo, hi) = interval(resampled_means(
+            &diffs,
+            &mut rng_for(&format!("strategies/{name}/{versus}")),
+        ));
+        sn.push(name.clone());
+        sv.push(versus.to_string());
+        sd.push(diffs.len() as i64);
+        sm.push(mean(&diffs));
+        slo.push(lo);
+        shi.push(hi);
+        sw.push(diffs.iter().filter(|&&x| x < 0.0).count() as i64);
+        sl.push(diffs.iter().filter(|&&x| x > 0.0).count() as i64);
+        st.push(diffs.iter().filter(|&&x| x == 0.0).count() as i64);
+    }
+    Ok(df!(
+        "strategy" => sn, "versus" => sv, "delays" => sd, "mean_loss_difference" => sm,
+        "ci95_low" => slo, "ci95_high" => shi, "better" => sw, "worse" => sl, "equal" => st,
+    )?)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -217,5 +268,26 @@ mod tests {
         // Deterministic.
         let (_, again) = bootstrap(&df).unwrap();
         assert!(diffs.equals(&again));
+    }
+
+    #[test]
+    fn strategies_are_compared_delay_by_delay() {
+        // smac beats random by 2 at delays 1 and 2 and loses by 1 at delay 3.
+        let df = df!(
+            "strategy" => ["smac", "random", "smac", "random", "smac", "random"].map(String::from).to_vec(),
+            "delay" => [1i64, 1, 2, 2, 3, 3],
+            "loss" => [90.0, 92.0, 80.0, 82.0, 71.0, 70.0],
+        )
+        .unwrap();
+        let t = strategies(&df, "random").unwrap();
+        assert_eq!(t.height(), 1);
+        let f = |c: &str| t.column(c).unwrap().f64().unwrap().get(0).unwrap();
+        let i = |c: &str| t.column(c).unwrap().i64().unwrap().get(0).unwrap();
+        assert_eq!(f("mean_loss_difference"), -1.0);
+        assert!(f("ci95_low") >= -2.0 && f("ci95_high") <= 1.0 && f("ci95_low") < f("ci95_high"));
+        assert_eq!((i("delays"), i("better"), i("worse"), i("equal")), (3, 2, 1, 0));
+        // A delay only one strategy searched is not compared.
+        let t = strategies(&df.slice(0, 5), "random").unwrap();
+        assert_eq!(t.column("delays").unwrap().i64().unwrap().get(0), Some(2));
     }
 }

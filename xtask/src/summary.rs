@@ -233,6 +233,23 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 "best_per_delay",
                 &["strategy", "delay", "trial", "seeds", "loss"],
             )?;
+            let df = read_table(dir, "strategy_comparison")?;
+            rows(
+                &mut out,
+                &df,
+                "strategy_comparison",
+                &[
+                    "strategy",
+                    "versus",
+                    "delays",
+                    "mean_loss_difference",
+                    "ci95_low",
+                    "ci95_high",
+                    "better",
+                    "worse",
+                    "equal",
+                ],
+            )?;
             let e = read_table(dir, "evaluations")?;
             let mut cols: Vec<String> = [
                 "strategy",

@@ -325,10 +325,15 @@ fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
 /// The search tables of `hpo/quick`, by file name.
 fn search_tables(results: &Path) -> BTreeMap<String, Vec<u8>> {
     let dir = results.join("hpo").join("quick");
-    ["evaluations.csv", "best_per_delay.csv", "best_per_delay.toml"]
-        .iter()
-        .map(|n| (n.to_string(), std::fs::read(dir.join(n)).unwrap()))
-        .collect()
+    [
+        "evaluations.csv",
+        "best_per_delay.csv",
+        "strategy_comparison.csv",
+        "best_per_delay.toml",
+    ]
+    .iter()
+    .map(|n| (n.to_string(), std::fs::read(dir.join(n)).unwrap()))
+    .collect()
 }
 
 #[test]

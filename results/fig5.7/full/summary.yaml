@@ -516,117 +516,117 @@ max_goal_reach:
   - learner: esfq-searched
     delay: 1
     seeds: 10
-    max_over_seeds: 8.00
-    mean_over_seeds: 6.70
-    std_over_seeds: 1.34
+    max_over_seeds: 16.00
+    mean_over_seeds: 7.60
+    std_over_seeds: 3.78
   - learner: esfq-searched
     delay: 2
     seeds: 10
-    max_over_seeds: 8.00
-    mean_over_seeds: 5.30
-    std_over_seeds: 1.25
+    max_over_seeds: 9.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.78
   - learner: esfq-searched
     delay: 3
     seeds: 10
-    max_over_seeds: 6.00
-    mean_over_seeds: 3.70
-    std_over_seeds: 1.64
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.51
   - learner: esfq-searched
     delay: 4
     seeds: 10
-    max_over_seeds: 6.00
-    mean_over_seeds: 2.90
-    std_over_seeds: 1.29
+    max_over_seeds: 4.00
+    mean_over_seeds: 2.60
+    std_over_seeds: 0.84
   - learner: esfq-searched
     delay: 5
     seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.60
-    std_over_seeds: 0.84
+    max_over_seeds: 6.00
+    mean_over_seeds: 3.60
+    std_over_seeds: 0.97
   - learner: esfq-searched
     delay: 6
     seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.60
-    std_over_seeds: 0.84
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.30
+    std_over_seeds: 1.06
   - learner: esfq-searched
     delay: 7
     seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 3.00
-    std_over_seeds: 0.00
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.70
+    std_over_seeds: 0.48
   - learner: esfq-searched
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
-    mean_over_seeds: 1.90
-    std_over_seeds: 0.32
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.47
   - learner: esfq-searched
     delay: 9
-    seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.10
-    std_over_seeds: 0.32
-  - learner: esfq-searched
-    delay: 10
-    seeds: 10
-    max_over_seeds: 2.00
-    mean_over_seeds: 1.30
-    std_over_seeds: 0.48
-  - learner: esfq-searched
-    delay: 11
-    seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.10
-    std_over_seeds: 0.32
-  - learner: esfq-searched
-    delay: 12
-    seeds: 10
-    max_over_seeds: 2.00
-    mean_over_seeds: 1.10
-    std_over_seeds: 0.32
-  - learner: esfq-searched
-    delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
   - learner: esfq-searched
-    delay: 14
+    delay: 10
     seeds: 10
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.80
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.20
     std_over_seeds: 0.42
   - learner: esfq-searched
-    delay: 15
+    delay: 11
     seeds: 10
     max_over_seeds: 1.00
-    mean_over_seeds: 0.20
-    std_over_seeds: 0.42
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
   - learner: esfq-searched
-    delay: 16
-    seeds: 10
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.30
-    std_over_seeds: 0.48
-  - learner: esfq-searched
-    delay: 17
+    delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
   - learner: esfq-searched
-    delay: 18
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: esfq-searched
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
   - learner: esfq-searched
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+  - learner: esfq-searched
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+  - learner: esfq-searched
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
-    mean_over_seeds: 1.00
-    std_over_seeds: 0.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
   - learner: esfq-searched
     delay: 20
     seeds: 10

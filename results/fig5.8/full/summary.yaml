@@ -516,116 +516,116 @@ bootstrap_means:
   - learner: esfq-searched
     delay: 1
     seeds: 10
-    mean_max_goal_reach_pct: 6.70
-    ci95_low: 5.90
-    ci95_high: 7.40
+    mean_max_goal_reach_pct: 7.60
+    ci95_low: 5.70
+    ci95_high: 10.10
   - learner: esfq-searched
     delay: 2
     seeds: 10
-    mean_max_goal_reach_pct: 5.30
-    ci95_low: 4.60
-    ci95_high: 6.10
+    mean_max_goal_reach_pct: 5.40
+    ci95_low: 4.40
+    ci95_high: 6.50
   - learner: esfq-searched
     delay: 3
     seeds: 10
-    mean_max_goal_reach_pct: 3.70
-    ci95_low: 2.70
-    ci95_high: 4.60
+    mean_max_goal_reach_pct: 5.40
+    ci95_low: 4.60
+    ci95_high: 6.30
   - learner: esfq-searched
     delay: 4
     seeds: 10
-    mean_max_goal_reach_pct: 2.90
-    ci95_low: 2.30
-    ci95_high: 3.70
+    mean_max_goal_reach_pct: 2.60
+    ci95_low: 2.10
+    ci95_high: 3.10
   - learner: esfq-searched
     delay: 5
     seeds: 10
-    mean_max_goal_reach_pct: 2.60
-    ci95_low: 2.00
-    ci95_high: 3.00
+    mean_max_goal_reach_pct: 3.60
+    ci95_low: 3.10
+    ci95_high: 4.20
   - learner: esfq-searched
     delay: 6
     seeds: 10
-    mean_max_goal_reach_pct: 2.60
-    ci95_low: 2.00
-    ci95_high: 3.00
+    mean_max_goal_reach_pct: 5.30
+    ci95_low: 4.60
+    ci95_high: 5.90
   - learner: esfq-searched
     delay: 7
     seeds: 10
-    mean_max_goal_reach_pct: 3.00
-    ci95_low: 3.00
-    ci95_high: 3.00
+    mean_max_goal_reach_pct: 3.70
+    ci95_low: 3.40
+    ci95_high: 4.00
   - learner: esfq-searched
     delay: 8
     seeds: 10
-    mean_max_goal_reach_pct: 1.90
-    ci95_low: 1.70
-    ci95_high: 2.00
-  - learner: esfq-searched
-    delay: 9
-    seeds: 10
-    mean_max_goal_reach_pct: 2.10
-    ci95_low: 2.00
-    ci95_high: 2.30
-  - learner: esfq-searched
-    delay: 10
-    seeds: 10
-    mean_max_goal_reach_pct: 1.30
-    ci95_low: 1.00
-    ci95_high: 1.60
-  - learner: esfq-searched
-    delay: 11
-    seeds: 10
-    mean_max_goal_reach_pct: 2.10
-    ci95_low: 2.00
-    ci95_high: 2.30
-  - learner: esfq-searched
-    delay: 12
-    seeds: 10
-    mean_max_goal_reach_pct: 1.10
-    ci95_low: 1.00
+    mean_max_goal_reach_pct: 1.00
+    ci95_low: 0.70
     ci95_high: 1.30
   - learner: esfq-searched
-    delay: 13
+    delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 1.00
     ci95_low: 1.00
     ci95_high: 1.00
   - learner: esfq-searched
-    delay: 14
+    delay: 10
     seeds: 10
-    mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    mean_max_goal_reach_pct: 1.20
+    ci95_low: 1.00
+    ci95_high: 1.50
+  - learner: esfq-searched
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
     ci95_high: 1.00
   - learner: esfq-searched
-    delay: 15
-    seeds: 10
-    mean_max_goal_reach_pct: 0.20
-    ci95_low: 0.00
-    ci95_high: 0.50
-  - learner: esfq-searched
-    delay: 16
-    seeds: 10
-    mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
-  - learner: esfq-searched
-    delay: 17
+    delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 0.70
     ci95_low: 0.40
     ci95_high: 1.00
   - learner: esfq-searched
-    delay: 18
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 0.50
+    ci95_low: 0.20
+    ci95_high: 0.80
+  - learner: esfq-searched
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 0.30
     ci95_low: 0.00
     ci95_high: 0.60
   - learner: esfq-searched
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 0.60
+    ci95_low: 0.30
+    ci95_high: 0.90
+  - learner: esfq-searched
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 0.90
+    ci95_low: 0.70
+    ci95_high: 1.00
+  - learner: esfq-searched
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 0.40
+    ci95_low: 0.10
+    ci95_high: 0.70
+  - learner: esfq-searched
     delay: 19
     seeds: 10
-    mean_max_goal_reach_pct: 1.00
-    ci95_low: 1.00
+    mean_max_goal_reach_pct: 0.70
+    ci95_low: 0.40
     ci95_high: 1.00
   - learner: esfq-searched
     delay: 20
@@ -638,7 +638,7 @@ bootstrap_means:
     seeds: 10
     mean_max_goal_reach_pct: 0.70
     ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_high: 0.90
   - learner: esfq-searched
     delay: 22
     seeds: 10
@@ -1777,117 +1777,117 @@ bootstrap_differences:
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 1
-    difference_pct: -3.90
+    difference_pct: -3.00
     ci95_low: -5.10
-    ci95_high: -2.80
+    ci95_high: -0.40
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 2
-    difference_pct: -2.00
-    ci95_low: -3.00
-    ci95_high: -0.90
-  - learner: esfq-searched
-    versus: nfq-delay-line
-    delay: 3
-    difference_pct: -4.50
-    ci95_low: -5.60
-    ci95_high: -3.40
-  - learner: esfq-searched
-    versus: nfq-delay-line
-    delay: 4
-    difference_pct: -4.00
-    ci95_low: -4.90
-    ci95_high: -3.00
-  - learner: esfq-searched
-    versus: nfq-delay-line
-    delay: 5
-    difference_pct: -3.60
-    ci95_low: -4.30
-    ci95_high: -3.00
-  - learner: esfq-searched
-    versus: nfq-delay-line
-    delay: 6
-    difference_pct: -2.90
-    ci95_low: -3.60
-    ci95_high: -2.30
-  - learner: esfq-searched
-    versus: nfq-delay-line
-    delay: 7
-    difference_pct: -1.00
-    ci95_low: -1.40
+    difference_pct: -1.90
+    ci95_low: -3.10
     ci95_high: -0.60
   - learner: esfq-searched
     versus: nfq-delay-line
-    delay: 8
+    delay: 3
+    difference_pct: -2.80
+    ci95_low: -3.80
+    ci95_high: -1.70
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: -4.30
+    ci95_low: -5.10
+    ci95_high: -3.60
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: -2.60
+    ci95_low: -3.20
+    ci95_high: -1.90
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 6
     difference_pct: -0.20
-    ci95_low: -0.60
+    ci95_low: -0.90
+    ci95_high: 0.50
+  - learner: esfq-searched
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: -0.30
+    ci95_low: -0.80
     ci95_high: 0.20
   - learner: esfq-searched
     versus: nfq-delay-line
+    delay: 8
+    difference_pct: -1.10
+    ci95_low: -1.50
+    ci95_high: -0.70
+  - learner: esfq-searched
+    versus: nfq-delay-line
     delay: 9
-    difference_pct: 0.10
-    ci95_low: -0.20
-    ci95_high: 0.40
+    difference_pct: -1.00
+    ci95_low: -1.30
+    ci95_high: -0.70
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 10
-    difference_pct: -0.30
-    ci95_low: -0.70
-    ci95_high: 0.10
+    difference_pct: -0.40
+    ci95_low: -0.80
+    ci95_high: 0.00
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 11
-    difference_pct: 0.60
-    ci95_low: 0.30
-    ci95_high: 1.00
+    difference_pct: -0.60
+    ci95_low: -1.00
+    ci95_high: -0.30
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 12
-    difference_pct: 0.00
-    ci95_low: -0.30
-    ci95_high: 0.30
+    difference_pct: -0.40
+    ci95_low: -0.80
+    ci95_high: -0.10
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 13
-    difference_pct: 0.60
-    ci95_low: 0.30
-    ci95_high: 0.90
+    difference_pct: 0.10
+    ci95_low: -0.30
+    ci95_high: 0.50
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 14
-    difference_pct: 0.30
-    ci95_low: -0.10
+    difference_pct: 0.40
+    ci95_low: 0.00
     ci95_high: 0.70
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 15
-    difference_pct: -0.10
-    ci95_low: -0.50
-    ci95_high: 0.30
-  - learner: esfq-searched
-    versus: nfq-delay-line
-    delay: 16
     difference_pct: 0.00
     ci95_low: -0.40
     ci95_high: 0.40
   - learner: esfq-searched
     versus: nfq-delay-line
+    delay: 16
+    difference_pct: 0.30
+    ci95_low: -0.10
+    ci95_high: 0.70
+  - learner: esfq-searched
+    versus: nfq-delay-line
     delay: 17
-    difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    difference_pct: 0.40
+    ci95_low: 0.00
+    ci95_high: 0.80
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 18
-    difference_pct: -0.50
+    difference_pct: -0.40
     ci95_low: -0.80
-    ci95_high: -0.10
+    ci95_high: 0.00
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 19
-    difference_pct: 0.10
-    ci95_low: 0.00
-    ci95_high: 0.30
+    difference_pct: -0.20
+    ci95_low: -0.50
+    ci95_high: 0.10
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 20
@@ -2858,117 +2858,117 @@ max_goal_reach:
   - learner: esfq-searched
     delay: 1
     seeds: 10
-    max_over_seeds: 8.00
-    mean_over_seeds: 6.70
-    std_over_seeds: 1.34
+    max_over_seeds: 16.00
+    mean_over_seeds: 7.60
+    std_over_seeds: 3.78
   - learner: esfq-searched
     delay: 2
     seeds: 10
-    max_over_seeds: 8.00
-    mean_over_seeds: 5.30
-    std_over_seeds: 1.25
+    max_over_seeds: 9.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.78
   - learner: esfq-searched
     delay: 3
     seeds: 10
-    max_over_seeds: 6.00
-    mean_over_seeds: 3.70
-    std_over_seeds: 1.64
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.51
   - learner: esfq-searched
     delay: 4
     seeds: 10
-    max_over_seeds: 6.00
-    mean_over_seeds: 2.90
-    std_over_seeds: 1.29
+    max_over_seeds: 4.00
+    mean_over_seeds: 2.60
+    std_over_seeds: 0.84
   - learner: esfq-searched
     delay: 5
     seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.60
-    std_over_seeds: 0.84
+    max_over_seeds: 6.00
+    mean_over_seeds: 3.60
+    std_over_seeds: 0.97
   - learner: esfq-searched
     delay: 6
     seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.60
-    std_over_seeds: 0.84
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.30
+    std_over_seeds: 1.06
   - learner: esfq-searched
     delay: 7
     seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 3.00
-    std_over_seeds: 0.00
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.70
+    std_over_seeds: 0.48
   - learner: esfq-searched
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
-    mean_over_seeds: 1.90
-    std_over_seeds: 0.32
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.47
   - learner: esfq-searched
     delay: 9
-    seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.10
-    std_over_seeds: 0.32
-  - learner: esfq-searched
-    delay: 10
-    seeds: 10
-    max_over_seeds: 2.00
-    mean_over_seeds: 1.30
-    std_over_seeds: 0.48
-  - learner: esfq-searched
-    delay: 11
-    seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.10
-    std_over_seeds: 0.32
-  - learner: esfq-searched
-    delay: 12
-    seeds: 10
-    max_over_seeds: 2.00
-    mean_over_seeds: 1.10
-    std_over_seeds: 0.32
-  - learner: esfq-searched
-    delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
   - learner: esfq-searched
-    delay: 14
+    delay: 10
     seeds: 10
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.80
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.20
     std_over_seeds: 0.42
   - learner: esfq-searched
-    delay: 15
+    delay: 11
     seeds: 10
     max_over_seeds: 1.00
-    mean_over_seeds: 0.20
-    std_over_seeds: 0.42
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
   - learner: esfq-searched
-    delay: 16
-    seeds: 10
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.30
-    std_over_seeds: 0.48
-  - learner: esfq-searched
-    delay: 17
+    delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
   - learner: esfq-searched
-    delay: 18
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+  - learner: esfq-searched
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
   - learner: esfq-searched
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+  - learner: esfq-searched
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+  - learner: esfq-searched
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+  - learner: esfq-searched
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
-    mean_over_seeds: 1.00
-    std_over_seeds: 0.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
   - learner: esfq-searched
     delay: 20
     seeds: 10

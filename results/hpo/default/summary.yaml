@@ -62,6 +62,16 @@ best_per_delay:
     trial: 0
     seeds: 3
     loss: 100.00
+strategy_comparison:
+  - strategy: smac
+    versus: random
+    delays: 6
+    mean_loss_difference: 0.23
+    ci95_low: -0.04
+    ci95_high: 0.75
+    better: 2
+    worse: 3
+    equal: 1
 evaluations:
   - strategy: smac
     delay: 1

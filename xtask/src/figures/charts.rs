@@ -46,7 +46,33 @@ impl Figure for ByDelay {
         for ((learner, points), c) in self.series.iter().zip(colours) {
             line_with_error_bars(&mut chart, points, learner, c)?;
         }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        // Place the legend where it hides least: the lines, their ± bars, the ceiling
+        // and the oracle (on near-upright starts the oracle drops in the upper right).
+        let mut lines: Vec<Vec<(f64, f64)>> = vec![self.bound.clone(), self.oracle.clone()];
+        for points in self.series.values() {
+            lines.push(points.iter().map(|p| (p.0, p.1)).collect());
+            for &(x, y, e) in points {
+                if let Some(e) = e {
+                    lines.push(vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))]);
+                }
+            }
+        }
+        let mut labels: Vec<&str> = self.series.keys().map(String::as_str).collect();
+        if !self.bound.is_empty() {
+            labels.push("upper bound: starts not lost during the delay");
+        }
+        if !self.oracle.is_empty() {
+            labels.push("oracle: beam search with the exact model");
+        }
+        let (px, py) = chart.plotting_area().get_pixel_range();
+        let position = clearest_legend_position(
+            &lines,
+            (0.0, self.x_max + 1.0),
+            (0.0, 105.0),
+            ((px.end - px.start) as f64, (py.end - py.start) as f64),
+            &labels,
+        );
+        legend(&mut chart, position)?;
         Ok(())
     }
 }

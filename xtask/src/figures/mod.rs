@@ -258,6 +258,70 @@ where
     Ok(())
 }
 
+/// The legend position that hides the least of what a chart draws. Each candidate box,
+/// sized from the labels (about 6.5 px per character of the 15 px font, 21 px per row),
+/// is scored by how many points sampled along the drawn polylines fall inside it;
+/// ties keep the earlier candidate, so a chart whose upper right is free keeps its
+/// legend there. `lines` are in data coordinates of the ranges `x` and `y`; `pixels`
+/// is the plotting area's size.
+fn clearest_legend_position(
+    lines: &[Vec<(f64, f64)>],
+    x: (f64, f64),
+    y: (f64, f64),
+    pixels: (f64, f64),
+    labels: &[&str],
+) -> SeriesLabelPosition {
+    use SeriesLabelPosition::*;
+    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as f64;
+    let (w, h) = (
+        ((chars * 6.5 + 50.0) / pixels.0).min(1.0),
+        ((labels.len() as f64 * 21.0 + 10.0) / pixels.1).min(1.0),
+    );
+    let (mx, my) = (10.0 / pixels.0, 10.0 / pixels.1);
+    let (left, centre, right) = (mx, 0.5 - w / 2.0, 1.0 - mx - w);
+    let (top, middle, bottom) = (1.0 - my - h, 0.5 - h / 2.0, my);
+    let candidates = [
+        (UpperRight, right, top),
+        (UpperMiddle, centre, top),
+        (UpperLeft, left, top),
+        (MiddleRight, right, middle),
+        (MiddleMiddle, centre, middle),
+        (MiddleLeft, left, middle),
+        (LowerRight, right, bottom),
+        (LowerMiddle, centre, bottom),
+        (LowerLeft, left, bottom),
+    ];
+    // Sample every segment in the plot's unit square.
+    let unit = |(a, b): (f64, f64)| ((a - x.0) / (x.1 - x.0), (b - y.0) / (y.1 - y.0));
+    let mut samples = Vec::new();
+    for line in lines {
+        for pair in line.windows(2) {
+            let (p, q) = (unit(pair[0]), unit(pair[1]));
+            samples.extend((0..=32).map(|k| {
+                let t = k as f64 / 32.0;
+                (p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1))
+            }));
+        }
+        if line.len() == 1 {
+            samples.push(unit(line[0]));
+        }
+    }
+    let covered = |x0: f64, y0: f64| {
+        samples
+            .iter()
+            .filter(|(a, b)| (x0..=x0 + w).contains(a) && (y0..=y0 + h).contains(b))
+            .count()
+    };
+    let mut best = (usize::MAX, UpperRight);
+    for (pos, x0, y0) in candidates {
+        let n = covered(x0, y0);
+        if n < best.0 {
+            best = (n, pos);
+        }
+    }
+    best.1
+}
+
 /// The legend box every figure uses.
 fn legend<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
@@ -713,6 +777,50 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
     let mut all = files;
     all.push(sidecar(&stem, target, profile, table_dir, &tables)?);
     Ok(all)
+}
+
+#[cfg(test)]
+mod legend_tests {
+    use super::*;
+
+    fn name(p: SeriesLabelPosition) -> &'static str {
+        match p {
+            SeriesLabelPosition::UpperRight => "upper right",
+            SeriesLabelPosition::UpperMiddle => "upper middle",
+            SeriesLabelPosition::UpperLeft => "upper left",
+            SeriesLabelPosition::MiddleRight => "middle right",
+            SeriesLabelPosition::MiddleMiddle => "middle middle",
+            SeriesLabelPosition::LowerRight => "lower right",
+            _ => "other",
+        }
+    }
+
+    #[test]
+    fn the_legend_avoids_what_it_would_hide() {
+        let labels = ["a label of twenty-five c", "b", "c"];
+        let at = |lines: &[Vec<(f64, f64)>]| {
+            name(clearest_legend_position(
+                lines,
+                (0.0, 31.0),
+                (0.0, 105.0),
+                (900.0, 520.0),
+                &labels,
+            ))
+        };
+        // A curve falling from the upper left leaves the upper right free: kept there.
+        assert_eq!(at(&[vec![(1.0, 100.0), (5.0, 50.0), (30.0, 0.0)]]), "upper right");
+        // A ceiling along the top that drops at the right end (fig 5.7 on near-upright
+        // starts) above learners near the bottom: only the middle is free.
+        let mut ceiling: Vec<(f64, f64)> = (1..=27).map(|d| (d as f64, 100.0)).collect();
+        ceiling.extend([(28.0, 87.0), (29.0, 70.0), (30.0, 58.0)]);
+        let learner: Vec<(f64, f64)> = (1..=30).map(|d| (d as f64, 10.0)).collect();
+        assert_eq!(at(&[ceiling, learner]), "middle middle");
+        // Lines across the top and the middle: the lower row is free, its right first.
+        let across = |y: f64| vec![(0.0, y), (31.0, y)];
+        assert_eq!(at(&[across(100.0), across(52.0)]), "lower right");
+        // Nothing drawn: the default.
+        assert_eq!(at(&[]), "upper right");
+    }
 }
 
 #[cfg(test)]
