@@ -88,11 +88,14 @@ pub(super) struct ProgressRows {
     pub(super) goal: Vec<f64>,
 }
 
+/// A labelled polyline: (label, points).
+pub(super) type NamedLine = (String, Vec<(f64, f64)>);
+
 /// Per strategy (in order of first appearance): the best mean goal reach found so far
 /// after k evaluated configurations, averaged over delays (a search that has ended
 /// keeps its final best), and the best after the whole budget, per delay. Only the
 /// first search (index 0) of each strategy and delay counts, as in the adopted file.
-pub(super) fn search_progress(rows: &ProgressRows) -> (Vec<(String, Vec<(f64, f64)>)>, Vec<(String, Vec<(f64, f64)>)>) {
+pub(super) fn search_progress(rows: &ProgressRows) -> (Vec<NamedLine>, Vec<NamedLine>) {
     // strategy → delay → best so far after each configuration
     let mut curves: Vec<(String, BTreeMap<i64, Vec<f64>>)> = Vec::new();
     for i in 0..rows.strategy.len() {
