@@ -25,6 +25,7 @@
 //! claims); ours come only from the tables (tested by replacing every result with a
 //! sentinel and checking that every "ours" cell follows).
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
@@ -248,6 +249,9 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
     let esfq = max.by_delay("esfq", "max_over_seeds")?;
+    // The thesis ran ESFQ with the reservoir SMAC found per delay; ours runs both the
+    // spec's defaults and the search's incumbents, and the claim is judged on the better.
+    let searched = max.by_delay("esfq-searched", "max_over_seeds")?;
     let nfq = max.by_delay("nfq-delay-line", "max_over_seeds")?;
     let delays: Vec<i64> = esfq.iter().map(|p| p.0).collect();
     let below90: Vec<i64> = delays
@@ -268,7 +272,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
                 .is_ok_and(|o| o.is_some_and(|o| o >= 90.0))
         })
         .collect();
-    let best_esfq = esfq.iter().map(|p| p.1).fold(0.0, f64::max);
+    let best_esfq = esfq.iter().chain(&searched).map(|p| p.1).fold(0.0, f64::max);
     out.push(Claim {
         id: "fig5.7-esfq",
         profile: p.of("fig5.7").to_string(),
@@ -276,8 +280,9 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} over d = {}; ceiling below 90 % from d = {}",
+            "ESFQ {} (searched reservoirs {}) over d = {}; ceiling below 90 % from d = {}",
             range(&esfq),
+            range(&searched),
             delay_list(&delays),
             below90.first().map_or("—".to_string(), |d| d.to_string())
         ),
@@ -466,6 +471,50 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         },
         why: "confirmed at 100 %, partly at ≥ 80 %".into(),
     });
+    // Fig 5.11's single test run: the final policy's run from test start 0, one per
+    // seed. The mountain car ends only at the goal or at the episode's limit.
+    let traces = r.table("fig5.11", p.of("fig5.11"), "traces")?;
+    let limit = {
+        let ep = r.table("fig5.11", p.of("fig5.11"), "episodes")?;
+        let mut m: f64 = 0.0;
+        for row in 0..ep.frame().height() {
+            m = m.max(ep.f("train_length", row)?.unwrap_or(0.0));
+        }
+        m
+    };
+    let mut lengths: BTreeMap<String, f64> = BTreeMap::new();
+    for row in traces.rows(&[("series", "s_m")])? {
+        let seed = traces.text("seed", row)?;
+        let t = traces.f("t", row)?.unwrap_or(0.0);
+        let l = lengths.entry(seed).or_insert(0.0);
+        *l = l.max(t);
+    }
+    let to_goal: Vec<f64> = lengths.values().copied().filter(|&l| l < limit).collect();
+    out.push(Claim {
+        id: "fig5.11-trace",
+        profile: p.of("fig5.11").to_string(),
+        section: "§5.5.1, Fig 5.11",
+        claim: "one test run reached the goal in 290 cycles",
+        thesis: "290 of the 300 cycles",
+        ours: format!(
+            "the final policy's run from test start 0 reaches the goal in {} of {} seeds{}",
+            to_goal.len(),
+            lengths.len(),
+            match (
+                to_goal.iter().copied().reduce(f64::min),
+                to_goal.iter().copied().reduce(f64::max)
+            ) {
+                (Some(lo), Some(hi)) => format!(", after {lo:.0}–{hi:.0} cycles"),
+                _ => String::new(),
+            }
+        ),
+        verdict: if to_goal.is_empty() {
+            Verdict::NotReproduced
+        } else {
+            Verdict::Confirmed
+        },
+        why: format!("confirmed if a traced test run reaches the goal within the {limit:.0}-cycle episode"),
+    });
     let rp = r.table("ridge-pendulum", p.of("ridge-pendulum"), "max_goal_reach")?;
     let ridge = rp.by_delay("esfq-ridge", "max_over_seeds")?;
     let mlp = rp.by_delay("esfq", "max_over_seeds")?;
@@ -532,19 +581,31 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         why: "not reproduced below 5 % of the configurations".into(),
     });
     let fallback = hit < crate::figures::search::MIN_SUCCESSES;
+    let (agree, of, listed) = fig54_signs(&e);
     out.push(Claim {
         id: "fig5.4",
         profile: p.of("hpo").to_string(),
         section: "§5.3.2, Fig 5.4",
         claim: "among successful configurations: leaking rate and spectral radius weakly inversely correlated, and more (spec §8)",
         thesis: "signs of seven correlations",
-        ours: if fallback {
-            format!("no successful set ({hit} ≥ 80 %); over the best quarter see fig 5.4")
+        ours: format!(
+            "{}: {agree} of {of} signs as stated ({listed})",
+            if fallback {
+                format!("no successful set ({hit} ≥ 80 %); over the best quarter instead")
+            } else {
+                format!("over the {hit} successful configurations")
+            }
+        ),
+        verdict: if fallback {
+            Verdict::NotTestable
+        } else if agree == of {
+            Verdict::Confirmed
+        } else if 2 * agree >= of {
+            Verdict::Partly
         } else {
-            "see fig 5.4".into()
+            Verdict::NotReproduced
         },
-        verdict: if fallback { Verdict::NotTestable } else { Verdict::Partly },
-        why: "the correlations are defined over configurations that reached 80 %".into(),
+        why: "the correlations are defined over configurations that reached 80 %; with such a set: confirmed if all signs hold, partly if at least half (≈ 0 means r within ±0.1)".into(),
     });
     // Fig 5.6's count: logistic units among the successful configurations.
     let ev = r.table("hpo", p.of("hpo"), "evaluations")?;
@@ -583,6 +644,45 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         },
         why: "needs configurations that reached 80 %; confirmed if ≥ 90 % of them are logistic".into(),
     });
+    // Fig 5.5's ranges: the share of the selected configurations inside each range the
+    // thesis calls typical of successful ones.
+    let share = |col: &str, lo: f64, hi: f64| {
+        let v = e.picked(col);
+        100.0 * v.iter().filter(|&&x| (lo..=hi).contains(&x)).count() as f64 / v.len().max(1) as f64
+    };
+    let ranges = [
+        ("ρ", share("spectral_radius", 0.0001, 0.3), "[0.0001, 0.3]"),
+        ("a", share("leaking_rate", 0.0001, 0.9), "[0.0001, 0.9]"),
+        ("W sparsity", share("reservoir_sparsity", 0.4, 0.8), "[0.4, 0.8]"),
+        ("W_in sparsity", share("input_sparsity", 0.4, 0.8), "[0.4, 0.8]"),
+    ];
+    let mostly = ranges.iter().filter(|r| r.1 > 50.0).count();
+    out.push(Claim {
+        id: "fig5.5-ranges",
+        profile: p.of("hpo").to_string(),
+        section: "Fig 5.5",
+        claim: "successful configurations: spectral radius mostly in [0.0001, 0.3], leaking rate in [0.0001, 0.9], both sparsities mostly in [0.4, 0.8]",
+        thesis: "mostly inside those ranges",
+        ours: format!(
+            "{}: {}",
+            if fallback { "over the best quarter (no successful set)" } else { "over the successful set" },
+            ranges
+                .iter()
+                .map(|(name, v, range)| format!("{name} {} in {range}", pct(*v)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        verdict: if fallback {
+            Verdict::NotTestable
+        } else if mostly == ranges.len() {
+            Verdict::Confirmed
+        } else if mostly > 0 {
+            Verdict::Partly
+        } else {
+            Verdict::NotReproduced
+        },
+        why: "needs configurations that reached 80 %; with them: confirmed if more than half of them lie in each range, partly if in some".into(),
+    });
     // Fig 5.9: where the ceiling at d = 27 leaves something to learn, compare the mean
     // learning curves after episode 60.
     let curves = r.table("fig5.9", p.of("fig5.9"), "learning_curves")?;
@@ -620,6 +720,34 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         },
         why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean over episodes 61–120 is above NFQ's".into(),
     });
+    // Fig 5.9's spread: the standard deviation over seeds, averaged over the episodes.
+    let spread = |learner: &str| -> Result<Option<f64>> {
+        let mut v = Vec::new();
+        for row in curves.rows(&[("learner", learner), ("delay", "27")])? {
+            v.push(curves.f("std_goal_reach_pct", row)?.unwrap_or(f64::NAN));
+        }
+        Ok((!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64))
+    };
+    let (se, sn) = (spread("esfq")?, spread("nfq-delay-line")?);
+    let pts = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{x:.1} points"));
+    out.push(Claim {
+        id: "fig5.9-spread",
+        profile: p.of("fig5.9").to_string(),
+        section: "Fig 5.9",
+        claim: "at delay 27, ESFQ's spread over seeds is the larger",
+        thesis: "ESFQ's standard deviation larger",
+        ours: format!(
+            "standard deviation over seeds, mean over episodes: ESFQ {}, NFQ {}",
+            pts(se),
+            pts(sn)
+        ),
+        verdict: match (ceiling27, se, sn) {
+            (Some(c), _, _) if c < 10.0 => Verdict::NotTestable,
+            (_, Some(a), Some(b)) if a > b => Verdict::Confirmed,
+            _ => Verdict::NotReproduced,
+        },
+        why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean standard deviation is the larger".into(),
+    });
     // The central claim again, from near-upright starts where the oracle shows it possible.
     let narrow = r.table("narrow-starts", p.of("narrow-starts"), "max_goal_reach")?;
     let ne = narrow.by_delay("esfq", "max_over_seeds")?;
@@ -654,6 +782,35 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         why: "confirmed if ESFQ's best run is > 90 % at every delay, partly if at some".into(),
     });
     Ok(out)
+}
+
+/// Fig 5.4's seven statements (spec §8) about Pearson correlations over the selected
+/// configurations: (pair, expected sign: −1, +1, or 0 for "about zero", |r| < 0.1).
+const FIG54_SIGNS: [(&str, &str, &str, i8); 7] = [
+    ("leaking_rate", "spectral_radius", "a–ρ", -1),
+    ("input_sparsity", "reservoir_sparsity", "W_in–W sparsity", 1),
+    ("delay", "spectral_radius", "d–ρ", -1),
+    ("delay", "leaking_rate", "d–a", -1),
+    ("delay", "input_sparsity", "d–W_in sparsity", -1),
+    ("delay", "size", "d–N", 0),
+    ("size", "spectral_radius", "N–ρ", 1),
+];
+
+/// How many of fig 5.4's statements hold over `e`'s selected configurations, of how
+/// many, and each correlation as `a–ρ −0.12 ✓`.
+fn fig54_signs(e: &crate::figures::search::Evaluations) -> (usize, usize, String) {
+    let mut agree = 0;
+    let mut listed = Vec::new();
+    for (a, b, label, sign) in FIG54_SIGNS {
+        let r = crate::figures::search::pearson(&e.picked(a), &e.picked(b));
+        let holds = match sign {
+            0 => r.abs() < 0.1,
+            s => r * f64::from(s) > 0.0,
+        };
+        agree += usize::from(holds);
+        listed.push(format!("{label} {r:.2}{}", if holds { " ✓" } else { " ✗" }));
+    }
+    (agree, FIG54_SIGNS.len(), listed.join(", "))
 }
 
 /// The claims table in Markdown.
@@ -987,12 +1144,12 @@ mod tests {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
     }
 
-    /// Copy the default-profile tables of `results/` (of `only` that target, if given)
+    /// Copy the `from_profile` tables of `results/` (of `only` that target, if given)
     /// into `to`, under profile `as_profile`, with every float replaced by `sentinel`.
-    fn sentinel_results(to: &Path, sentinel: Option<f64>, only: Option<&str>, as_profile: &str) {
+    fn sentinel_results(to: &Path, sentinel: Option<f64>, only: Option<&str>, from_profile: &str, as_profile: &str) {
         let from = repo().join("results");
         for target in std::fs::read_dir(&from).unwrap().flatten() {
-            let dir = target.path().join("default");
+            let dir = target.path().join(from_profile);
             if !dir.is_dir() || only.is_some_and(|o| target.file_name() != o) {
                 continue;
             }
@@ -1030,10 +1187,10 @@ mod tests {
     fn a_per_target_profile_reads_that_profiles_tables_and_says_so() {
         let tmp = std::env::temp_dir().join(format!("xtask-paper-profiles-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&tmp);
-        sentinel_results(&tmp, None, None, "default");
-        sentinel_results(&tmp, Some(95.5), Some("fig5.8"), "full");
+        sentinel_results(&tmp, None, None, "default", "default");
+        sentinel_results(&tmp, Some(95.5), Some("fig5.8"), "default", "full");
         // fig 5.8's verdict also reads the ceiling, from fig 5.7's tables of its profile.
-        sentinel_results(&tmp, None, Some("fig5.7"), "full");
+        sentinel_results(&tmp, None, Some("fig5.7"), "default", "full");
         let r = Results::new(&tmp);
         let plain = claims(&r, &Profiles::all("default")).unwrap();
         let mixed = claims(&r, &Profiles::parse(&["default", "fig5.8=full"]).unwrap()).unwrap();
@@ -1051,22 +1208,26 @@ mod tests {
         std::fs::remove_dir_all(&tmp).ok();
     }
 
+    /// For each profile that has results (the paper reads `full`), every "ours" cell
+    /// changes when every float of the tables does: none of them is typed in.
     #[test]
     fn every_ours_cell_of_the_claims_table_follows_the_results() {
-        let real = claims(&Results::new(&repo().join("results")), &Profiles::all("default")).unwrap();
-        let tmp = std::env::temp_dir().join(format!("xtask-paper-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&tmp);
-        sentinel_results(&tmp, Some(95.5), None, "default");
-        let fake = claims(&Results::new(&tmp), &Profiles::all("default")).unwrap();
-        assert_eq!(real.len(), fake.len());
-        for (a, b) in real.iter().zip(&fake) {
-            assert_ne!(
-                a.ours, b.ours,
-                "`{}`: its value does not come from the results",
-                a.claim
-            );
+        for profile in ["default", "full"] {
+            let real = claims(&Results::new(&repo().join("results")), &Profiles::all(profile)).unwrap();
+            let tmp = std::env::temp_dir().join(format!("xtask-paper-{profile}-{}", std::process::id()));
+            let _ = std::fs::remove_dir_all(&tmp);
+            sentinel_results(&tmp, Some(95.5), None, profile, profile);
+            let fake = claims(&Results::new(&tmp), &Profiles::all(profile)).unwrap();
+            assert_eq!(real.len(), fake.len());
+            for (a, b) in real.iter().zip(&fake) {
+                assert_ne!(
+                    a.ours, b.ours,
+                    "`{}` ({profile}): its value does not come from the results",
+                    a.claim
+                );
+            }
+            std::fs::remove_dir_all(&tmp).ok();
         }
-        std::fs::remove_dir_all(&tmp).ok();
     }
 
     #[test]

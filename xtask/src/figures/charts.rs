@@ -16,6 +16,10 @@ pub(super) struct ByDelay {
     pub(super) oracle: Vec<(f64, f64)>,
 }
 
+/// Legend labels of the two reference lines, shared by the series and the legend's sizing.
+const BOUND_LABEL: &str = "upper bound: starts not lost during the delay";
+const ORACLE_LABEL: &str = "oracle: beam search with the exact model";
+
 impl Figure for ByDelay {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
     where
@@ -32,14 +36,14 @@ impl Figure for ByDelay {
             let style = BLACK.stroke_width(2);
             chart
                 .draw_series(DashedLineSeries::new(self.bound.iter().copied(), 8, 6, style))?
-                .label("upper bound: starts not lost during the delay")
+                .label(BOUND_LABEL)
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
         }
         if !self.oracle.is_empty() {
             let style = RGBColor(90, 90, 90).stroke_width(2);
             chart
                 .draw_series(DashedLineSeries::new(self.oracle.iter().copied(), 2, 4, style))?
-                .label("oracle: beam search with the exact model")
+                .label(ORACLE_LABEL)
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
         }
         let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
@@ -59,10 +63,10 @@ impl Figure for ByDelay {
         }
         let mut labels: Vec<&str> = self.series.keys().map(String::as_str).collect();
         if !self.bound.is_empty() {
-            labels.push("upper bound: starts not lost during the delay");
+            labels.push(BOUND_LABEL);
         }
         if !self.oracle.is_empty() {
-            labels.push("oracle: beam search with the exact model");
+            labels.push(ORACLE_LABEL);
         }
         let (px, py) = chart.plotting_area().get_pixel_range();
         let position = clearest_legend_position(
@@ -198,15 +202,15 @@ impl Figure for Curves {
     }
 }
 
-/// The search in two panels: left, the best configuration found so far against the
-/// configurations evaluated, averaged over delays; right, the best after the whole
-/// budget, per delay. One line per strategy (model-based thick, random thin), so the
+/// The search in two panels: left, the best configuration raced on every seed so far
+/// against the configurations proposed, averaged over delays; right, the incumbent
+/// each search adopted, per delay. One line per strategy (model-based thick, random thin), so the
 /// figure stays readable at 30 delays.
 pub(super) struct SearchProgress {
     pub(super) title: String,
-    /// strategy → [(configurations evaluated, mean over delays of the best so far)]
+    /// strategy → [(configurations proposed, mean over delays of the best so far)]
     pub(super) progress: Vec<(String, Vec<(f64, f64)>)>,
-    /// strategy → [(delay, best after the budget)]
+    /// strategy → [(delay, the incumbent's mean goal reach)]
     pub(super) per_delay: Vec<(String, Vec<(f64, f64)>)>,
     pub(super) x_max: f64,
     pub(super) d_max: f64,
@@ -223,9 +227,9 @@ impl Figure for SearchProgress {
         let style = |i: usize, name: &str| colour(i).stroke_width(if name.starts_with("smac") { 3 } else { 1 });
         let mut left = percent_chart(
             &areas[0],
-            "best so far, mean over delays",
+            "best so far (raced on every seed), mean over delays",
             (self.x_max, self.y_max),
-            "configurations evaluated",
+            "configurations proposed",
             "best mean goal reach so far [%]",
         )?;
         for (i, (name, pts)) in self.progress.iter().enumerate() {
@@ -237,10 +241,10 @@ impl Figure for SearchProgress {
         legend(&mut left, SeriesLabelPosition::UpperRight)?;
         let mut right = percent_chart(
             &areas[1],
-            "best after the whole budget",
+            "incumbent after the whole budget",
             (self.d_max, self.y_max),
             "action delay d [cycles]",
-            "best mean goal reach [%]",
+            "incumbent's mean goal reach [%]",
         )?;
         for (i, (name, pts)) in self.per_delay.iter().enumerate() {
             let st = style(i, name);

@@ -85,17 +85,30 @@ pub(super) struct ProgressRows {
     pub(super) strategy: Vec<String>,
     pub(super) delay: Vec<i64>,
     pub(super) search: Vec<i64>,
+    /// Seeds the configuration was evaluated on by the end of the search.
+    pub(super) seeds: Vec<i64>,
     pub(super) goal: Vec<f64>,
 }
 
 /// A labelled polyline: (label, points).
 pub(super) type NamedLine = (String, Vec<(f64, f64)>);
 
-/// Per strategy (in order of first appearance): the best mean goal reach found so far
-/// after k evaluated configurations, averaged over delays (a search that has ended
-/// keeps its final best), and the best after the whole budget, per delay. Only the
-/// first search (index 0) of each strategy and delay counts, as in the adopted file.
-pub(super) fn search_progress(rows: &ProgressRows) -> (Vec<NamedLine>, Vec<NamedLine>) {
+/// Per strategy (in order of first appearance): the best mean goal reach after k
+/// proposed configurations, averaged over delays (a search that has ended keeps its
+/// final best). Only configurations raced on every seed of their search count: a
+/// configuration rejected after one lucky seed has a noisy mean the search itself
+/// never trusted, and counting it would draw a best the adopted incumbent is not.
+/// Only the first search (index 0) of each strategy and delay counts, as in the
+/// adopted file.
+pub(super) fn search_progress(rows: &ProgressRows) -> Vec<NamedLine> {
+    // (strategy, delay) → the most seeds any configuration got: the search's budget
+    let mut full: BTreeMap<(&str, i64), i64> = BTreeMap::new();
+    for i in 0..rows.strategy.len() {
+        if rows.search[i] == 0 {
+            let m = full.entry((rows.strategy[i].as_str(), rows.delay[i])).or_default();
+            *m = (*m).max(rows.seeds[i]);
+        }
+    }
     // strategy → delay → best so far after each configuration
     let mut curves: Vec<(String, BTreeMap<i64, Vec<f64>>)> = Vec::new();
     for i in 0..rows.strategy.len() {
@@ -110,26 +123,45 @@ pub(super) fn search_progress(rows: &ProgressRows) -> (Vec<NamedLine>, Vec<Named
                 curves.len() - 1
             }
         };
+        let counts = rows.seeds[i] == full[&(s.as_str(), rows.delay[i])];
         let c = curves[at].1.entry(rows.delay[i]).or_default();
-        let best = c.last().copied().unwrap_or(0.0).max(rows.goal[i]);
-        c.push(best);
+        let before = c.last().copied().unwrap_or(0.0);
+        c.push(if counts { before.max(rows.goal[i]) } else { before });
     }
-    let mut progress = Vec::new();
-    let mut per_delay = Vec::new();
-    for (s, by_delay) in curves {
-        let len = by_delay.values().map(Vec::len).max().unwrap_or(0);
-        let n = by_delay.len().max(1) as f64;
-        let mean: Vec<(f64, f64)> = (0..len)
-            .map(|k| {
-                let sum: f64 = by_delay.values().map(|c| c[k.min(c.len() - 1)]).sum();
-                (k as f64 + 1.0, sum / n)
-            })
-            .collect();
-        let last: Vec<(f64, f64)> = by_delay.iter().map(|(&d, c)| (d as f64, c[c.len() - 1])).collect();
-        progress.push((s.clone(), mean));
-        per_delay.push((s, last));
+    curves
+        .into_iter()
+        .map(|(s, by_delay)| {
+            let len = by_delay.values().map(Vec::len).max().unwrap_or(0);
+            let n = by_delay.len().max(1) as f64;
+            let mean = (0..len)
+                .map(|k| {
+                    let sum: f64 = by_delay.values().map(|c| c[k.min(c.len() - 1)]).sum();
+                    (k as f64 + 1.0, sum / n)
+                })
+                .collect();
+            (s, mean)
+        })
+        .collect()
+}
+
+/// Per strategy (in order of first appearance): the adopted incumbent's mean goal
+/// reach per delay (100 − its loss), from the `best_per_delay` table.
+pub(super) fn incumbents(strategy: &[String], delay: &[i64], loss: &[f64]) -> Vec<NamedLine> {
+    let mut out: Vec<NamedLine> = Vec::new();
+    for ((s, &d), &l) in strategy.iter().zip(delay).zip(loss) {
+        let at = match out.iter().position(|(n, _)| n == s) {
+            Some(at) => at,
+            None => {
+                out.push((s.clone(), Vec::new()));
+                out.len() - 1
+            }
+        };
+        out[at].1.push((d as f64, 100.0 - l));
     }
-    (progress, per_delay)
+    for (_, points) in &mut out {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    }
+    out
 }
 
 /// The i-th colour of the palette (series that are not learners: delays, searches).
@@ -576,12 +608,28 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 strategy: strings(&df, "strategy")?,
                 delay: ints(&df, "delay")?.into_iter().map(|d| d.unwrap_or(0)).collect(),
                 search: ints(&df, "search")?.into_iter().map(|s| s.unwrap_or(0)).collect(),
+                seeds: ints(&df, "seeds")?.into_iter().map(|s| s.unwrap_or(0)).collect(),
                 goal: floats(&df, "mean_goal_reach_pct")?
                     .into_iter()
                     .map(|g| g.unwrap_or(0.0))
                     .collect(),
             };
-            let (progress, per_delay) = search_progress(&rows);
+            let progress = search_progress(&rows);
+            let best = read_table(table_dir, "best_per_delay")?;
+            let per_delay = incumbents(
+                &strings(&best, "strategy")?,
+                &ints(&best, "delay")?
+                    .into_iter()
+                    .map(|d| d.unwrap_or(0))
+                    .collect::<Vec<_>>(),
+                &floats(&best, "loss")?
+                    .into_iter()
+                    .map(|l| l.unwrap_or(100.0))
+                    .collect::<Vec<_>>(),
+            );
+            // The same strategy keeps the same colour in both panels.
+            let mut per_delay = per_delay;
+            per_delay.sort_by_key(|(s, _)| progress.iter().position(|(p, _)| p == s));
             let delays = per_delay.first().map_or(0, |(_, v)| v.len());
             let x_max = progress.iter().map(|(_, v)| v.len() as f64).fold(1.0, f64::max);
             let d_max = per_delay.iter().flat_map(|(_, v)| v).map(|p| p.0).fold(1.0, f64::max);
@@ -594,7 +642,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                 d_max,
                 y_max: ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0),
             };
-            (render(&f, &stem)?, vec!["evaluations"])
+            (render(&f, &stem)?, vec!["evaluations", "best_per_delay"])
         }
         "precision" | "nfq-sanity" | "exploration" => {
             let df = read_table(table_dir, "learning_curves")?;
@@ -847,22 +895,32 @@ mod search_progress_tests {
     use super::*;
 
     #[test]
-    fn best_so_far_is_averaged_over_delays_and_a_finished_search_keeps_its_best() {
+    fn best_so_far_is_averaged_over_delays_and_counts_only_fully_raced_configurations() {
         let rows = ProgressRows {
-            strategy: ["smac", "smac", "smac", "smac", "smac", "random", "random", "smac"]
-                .map(String::from)
-                .to_vec(),
-            delay: vec![1, 1, 1, 2, 2, 1, 1, 1],
-            search: vec![0, 0, 0, 0, 0, 0, 0, 1],
-            goal: vec![10.0, 5.0, 30.0, 2.0, 4.0, 7.0, 3.0, 99.0],
+            strategy: [
+                "smac", "smac", "smac", "smac", "smac", "smac", "random", "random", "smac",
+            ]
+            .map(String::from)
+            .to_vec(),
+            delay: vec![1, 1, 1, 1, 2, 2, 1, 1, 1],
+            search: vec![0, 0, 0, 0, 0, 0, 0, 0, 1],
+            seeds: vec![3, 3, 1, 3, 3, 3, 2, 2, 3],
+            goal: vec![10.0, 5.0, 80.0, 30.0, 2.0, 4.0, 7.0, 3.0, 99.0],
         };
-        let (progress, per_delay) = search_progress(&rows);
-        // smac d=1: 10, 10, 30; d=2: 2, 4 (then holds 4). The second search is ignored.
+        let progress = search_progress(&rows);
+        // smac d=1: 10, 10, 10 (80 was rejected after one seed), 30; d=2: 2, 4 (then
+        // holds 4). The second search is ignored.
         assert_eq!(progress[0].0, "smac");
-        assert_eq!(progress[0].1, vec![(1.0, 6.0), (2.0, 7.0), (3.0, 17.0)]);
-        assert_eq!(per_delay[0].1, vec![(1.0, 30.0), (2.0, 4.0)]);
+        assert_eq!(progress[0].1, vec![(1.0, 6.0), (2.0, 7.0), (3.0, 7.0), (4.0, 17.0)]);
         assert_eq!(progress[1], ("random".to_string(), vec![(1.0, 7.0), (2.0, 7.0)]));
-        assert_eq!(per_delay[1].1, vec![(1.0, 7.0)]);
+    }
+
+    #[test]
+    fn incumbents_are_grouped_by_strategy_and_sorted_by_delay() {
+        let s = ["smac", "random", "smac", "random"].map(String::from);
+        let lines = incumbents(&s, &[2, 1, 1, 2], &[97.0, 95.5, 95.0, 100.0]);
+        assert_eq!(lines[0], ("smac".to_string(), vec![(1.0, 5.0), (2.0, 3.0)]));
+        assert_eq!(lines[1], ("random".to_string(), vec![(1.0, 4.5), (2.0, 0.0)]));
     }
 }
 
@@ -959,6 +1017,13 @@ mod tests {
         )
         .unwrap();
         write(dir, "evaluations", &mut evaluations).unwrap();
+        let mut best = df!(
+            "strategy" => ["smac", "random", "smac", "random"].map(String::from).to_vec(),
+            "delay" => [1i64, 1, 5, 5], "trial" => [1i64, 0, 0, 1], "seeds" => [2i64, 1, 1, 3],
+            "loss" => [88.0, 97.0, 95.0, 96.0],
+        )
+        .unwrap();
+        write(dir, "best_per_delay", &mut best).unwrap();
         let mut bound = df!("delay" => [1i64, 27], "plant" => ["cartpole", "cartpole"].map(String::from).to_vec(),
             "reachable_pct" => [100.0, 0.0], "oracle_beam_pct" => [99.0, 0.0])
         .unwrap();

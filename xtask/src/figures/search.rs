@@ -78,7 +78,8 @@ impl Evaluations {
         })
     }
 
-    fn picked(&self, column: &str) -> Vec<f64> {
+    /// The values of `column` over the selected configurations.
+    pub(crate) fn picked(&self, column: &str) -> Vec<f64> {
         self.columns[column]
             .iter()
             .zip(&self.selected)
