@@ -686,16 +686,18 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     // Fig 5.9: where the ceiling at d = 27 leaves something to learn, compare the mean
     // learning curves after episode 60.
     let curves = r.table("fig5.9", p.of("fig5.9"), "learning_curves")?;
-    let late = |learner: &str| -> Result<Option<f64>> {
+    // A column of a learner's d = 27 curve, averaged over the episodes `from`–`to`.
+    let at27 = |learner: &str, column: &str, from: f64, to: f64| -> Result<Option<f64>> {
         let mut v = Vec::new();
         for row in curves.rows(&[("learner", learner), ("delay", "27")])? {
             let ep = curves.f("episode", row)?.unwrap_or(0.0);
-            if (61.0..=120.0).contains(&ep) {
-                v.push(curves.f("mean_goal_reach_pct", row)?.unwrap_or(f64::NAN));
+            if (from..=to).contains(&ep) {
+                v.push(curves.f(column, row)?.unwrap_or(f64::NAN));
             }
         }
         Ok((!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64))
     };
+    let late = |learner: &str| at27(learner, "mean_goal_reach_pct", 61.0, 120.0);
     let ceiling27 = r
         .table("fig5.7", p.of("fig5.9"), "upper_bound")?
         .at_delay("reachable_pct", 27)?;
@@ -713,21 +715,11 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
             fmt(le),
             fmt(ln)
         ),
-        verdict: match (ceiling27, le, ln) {
-            (Some(c), _, _) if c < 10.0 => Verdict::NotTestable,
-            (_, Some(a), Some(b)) if a > b => Verdict::Confirmed,
-            _ => Verdict::NotReproduced,
-        },
+        verdict: esfq_above_at27(ceiling27, le, ln),
         why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean over episodes 61–120 is above NFQ's".into(),
     });
     // Fig 5.9's spread: the standard deviation over seeds, averaged over the episodes.
-    let spread = |learner: &str| -> Result<Option<f64>> {
-        let mut v = Vec::new();
-        for row in curves.rows(&[("learner", learner), ("delay", "27")])? {
-            v.push(curves.f("std_goal_reach_pct", row)?.unwrap_or(f64::NAN));
-        }
-        Ok((!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64))
-    };
+    let spread = |learner: &str| at27(learner, "std_goal_reach_pct", 1.0, f64::INFINITY);
     let (se, sn) = (spread("esfq")?, spread("nfq-delay-line")?);
     let pts = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{x:.1} points"));
     out.push(Claim {
@@ -741,11 +733,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
             pts(se),
             pts(sn)
         ),
-        verdict: match (ceiling27, se, sn) {
-            (Some(c), _, _) if c < 10.0 => Verdict::NotTestable,
-            (_, Some(a), Some(b)) if a > b => Verdict::Confirmed,
-            _ => Verdict::NotReproduced,
-        },
+        verdict: esfq_above_at27(ceiling27, se, sn),
         why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean standard deviation is the larger".into(),
     });
     // The central claim again, from near-upright starts where the oracle shows it possible.
@@ -782,6 +770,16 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         why: "confirmed if ESFQ's best run is > 90 % at every delay, partly if at some".into(),
     });
     Ok(out)
+}
+
+/// Fig 5.9's rule: not testable where fewer than 10 % of the starts survive the 27
+/// cycles of delay, else whether ESFQ's figure is above NFQ's.
+fn esfq_above_at27(ceiling: Option<f64>, esfq: Option<f64>, nfq: Option<f64>) -> Verdict {
+    match (ceiling, esfq, nfq) {
+        (Some(c), _, _) if c < 10.0 => Verdict::NotTestable,
+        (_, Some(a), Some(b)) if a > b => Verdict::Confirmed,
+        _ => Verdict::NotReproduced,
+    }
 }
 
 /// Fig 5.4's seven statements (spec §8) about Pearson correlations over the selected
