@@ -12,6 +12,7 @@ use polars::prelude::*;
 
 use esfq::esn::{Reservoir, spectral_radius};
 use esfq::learner::RunRecord;
+use esfq::plant::Region;
 
 use crate::cache::write_atomic;
 use crate::experiment::{Cell, Experiment, MatrixDecl, ParameterDecl};
@@ -209,6 +210,36 @@ pub fn traces(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
     )?)
 }
 
+/// How each recorded test run ended: one row per cell with a trace, its test start,
+/// the cycles it ran and the region it ended in (`goal`, `failure`, or `working` when
+/// the episode's cycle limit stopped it).
+pub fn trace_ends(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    let (mut experiment, mut learner, mut delay, mut seed, mut start, mut cycles, mut end) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (cell, record) in cells {
+        let Some(tr) = &record.trace else { continue };
+        let id = &cell.identity;
+        experiment.push(id.experiment.clone());
+        learner.push(id.learner.clone());
+        delay.push(id.delay as i64);
+        seed.push(id.seed as i64);
+        start.push(tr.start_index as i64);
+        cycles.push(tr.states.len().saturating_sub(1) as i64);
+        end.push(
+            match tr.end {
+                Region::Goal => "goal",
+                Region::Failure => "failure",
+                Region::Working => "working",
+            }
+            .to_string(),
+        );
+    }
+    Ok(df!(
+        "experiment" => experiment, "learner" => learner, "delay" => delay, "seed" => seed,
+        "start_index" => start, "cycles" => cycles, "end" => end,
+    )?)
+}
+
 /// Reservoir matrices drawn by the library, long form, and their measured spectra.
 pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
     let (mut panel, mut row, mut column, mut weight) = (vec![], vec![], vec![], vec![]);
@@ -379,7 +410,10 @@ pub fn write_tables(
                 "episodes_to_80",
                 &mut episodes_to_80(seeds.as_ref().expect("built"))?,
             )?),
-            Table::Traces => written.extend(write(dir, "traces", &mut traces(cells)?)?),
+            Table::Traces => {
+                written.extend(write(dir, "traces", &mut traces(cells)?)?);
+                written.extend(write(dir, "trace_ends", &mut trace_ends(cells)?)?);
+            }
             Table::SearchSpace => {
                 let params: Vec<ParameterDecl> = experiments
                     .iter()

@@ -25,7 +25,6 @@
 //! claims); ours come only from the tables (tested by replacing every result with a
 //! sentinel and checking that every "ours" cell follows).
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
@@ -273,6 +272,17 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         })
         .collect();
     let best_esfq = esfq.iter().chain(&searched).map(|p| p.1).fold(0.0, f64::max);
+    // How high a typical run gets, not only the luckiest: the upper end of the
+    // bootstrap interval of the mean best test over seeds, both ESFQ variants.
+    // fig 5.8's tables aggregate the same cells as fig 5.7's, so the profile of the
+    // claim (fig 5.7's) is the one they are read from.
+    let means = r.table("fig5.8", p.of("fig5.7"), "bootstrap_means")?;
+    let mean_high = means
+        .by_delay("esfq", "ci95_high")?
+        .iter()
+        .chain(&means.by_delay("esfq-searched", "ci95_high")?)
+        .map(|p| p.1)
+        .fold(0.0, f64::max);
     out.push(Claim {
         id: "fig5.7-esfq",
         profile: p.of("fig5.7").to_string(),
@@ -280,7 +290,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} (searched reservoirs {}) over d = {}; ceiling below 90 % from d = {}",
+            "ESFQ {} (searched reservoirs {}) over d = {}; the 95 % bootstrap interval of the mean over seeds ends at or below {mean_high:.1} % at every delay; ceiling below 90 % from d = {}",
             range(&esfq),
             range(&searched),
             delay_list(&delays),
@@ -471,25 +481,14 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         },
         why: "confirmed at 100 %, partly at ≥ 80 %".into(),
     });
-    // Fig 5.11's single test run: the final policy's run from test start 0, one per
-    // seed. The mountain car ends only at the goal or at the episode's limit.
-    let traces = r.table("fig5.11", p.of("fig5.11"), "traces")?;
-    let limit = {
-        let ep = r.table("fig5.11", p.of("fig5.11"), "episodes")?;
-        let mut m: f64 = 0.0;
-        for row in 0..ep.frame().height() {
-            m = m.max(ep.f("train_length", row)?.unwrap_or(0.0));
-        }
-        m
-    };
-    let mut lengths: BTreeMap<String, f64> = BTreeMap::new();
-    for row in traces.rows(&[("series", "s_m")])? {
-        let seed = traces.text("seed", row)?;
-        let t = traces.f("t", row)?.unwrap_or(0.0);
-        let l = lengths.entry(seed).or_insert(0.0);
-        *l = l.max(t);
+    // Fig 5.11's single test run: the final policy's run from the first test start,
+    // one per seed, and how it ended.
+    let ends = r.table("fig5.11", p.of("fig5.11"), "trace_ends")?;
+    let runs = ends.frame().height();
+    let mut to_goal: Vec<f64> = Vec::new();
+    for row in ends.rows(&[("end", "goal")])? {
+        to_goal.push(ends.f("cycles", row)?.unwrap_or(f64::NAN));
     }
-    let to_goal: Vec<f64> = lengths.values().copied().filter(|&l| l < limit).collect();
     out.push(Claim {
         id: "fig5.11-trace",
         profile: p.of("fig5.11").to_string(),
@@ -497,9 +496,8 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "one test run reached the goal in 290 cycles",
         thesis: "290 of the 300 cycles",
         ours: format!(
-            "the final policy's run from test start 0 reaches the goal in {} of {} seeds{}",
+            "the final policy's run from the first test start reaches the goal in {} of {runs} seeds{}",
             to_goal.len(),
-            lengths.len(),
             match (
                 to_goal.iter().copied().reduce(f64::min),
                 to_goal.iter().copied().reduce(f64::max)
@@ -513,7 +511,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         } else {
             Verdict::Confirmed
         },
-        why: format!("confirmed if a traced test run reaches the goal within the {limit:.0}-cycle episode"),
+        why: "confirmed if a traced test run ends in the goal (not past the left end, not at the cycle limit)".into(),
     });
     let rp = r.table("ridge-pendulum", p.of("ridge-pendulum"), "max_goal_reach")?;
     let ridge = rp.by_delay("esfq-ridge", "max_over_seeds")?;
@@ -605,7 +603,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         } else {
             Verdict::NotReproduced
         },
-        why: "the correlations are defined over configurations that reached 80 %; with such a set: confirmed if all signs hold, partly if at least half (≈ 0 means r within ±0.1)".into(),
+        why: "the correlations are defined over configurations that reached 80 %; with such a set: confirmed if all signs hold, partly if at least half; a signed correlation counts from r = ±0.1 in its direction, ≈ 0 means r within ±0.1".into(),
     });
     // Fig 5.6's count: logistic units among the successful configurations.
     let ev = r.table("hpo", p.of("hpo"), "evaluations")?;
@@ -645,18 +643,20 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         why: "needs configurations that reached 80 %; confirmed if ≥ 90 % of them are logistic".into(),
     });
     // Fig 5.5's ranges: the share of the selected configurations inside each range the
-    // thesis calls typical of successful ones.
-    let share = |col: &str, lo: f64, hi: f64| {
-        let v = e.picked(col);
+    // thesis calls typical of successful ones, beside the share among all evaluated
+    // configurations (what the search's own sampling puts there).
+    let share = |col: &str, lo: f64, hi: f64, all: bool| {
+        let v = if all { e.columns[col].clone() } else { e.picked(col) };
         100.0 * v.iter().filter(|&&x| (lo..=hi).contains(&x)).count() as f64 / v.len().max(1) as f64
     };
     let ranges = [
-        ("ρ", share("spectral_radius", 0.0001, 0.3), "[0.0001, 0.3]"),
-        ("a", share("leaking_rate", 0.0001, 0.9), "[0.0001, 0.9]"),
-        ("W sparsity", share("reservoir_sparsity", 0.4, 0.8), "[0.4, 0.8]"),
-        ("W_in sparsity", share("input_sparsity", 0.4, 0.8), "[0.4, 0.8]"),
-    ];
-    let mostly = ranges.iter().filter(|r| r.1 > 50.0).count();
+        ("ρ", "spectral_radius", 0.0001, 0.3),
+        ("a", "leaking_rate", 0.0001, 0.9),
+        ("W sparsity", "reservoir_sparsity", 0.4, 0.8),
+        ("W_in sparsity", "input_sparsity", 0.4, 0.8),
+    ]
+    .map(|(name, col, lo, hi)| (name, lo, hi, share(col, lo, hi, false), share(col, lo, hi, true)));
+    let mostly = ranges.iter().filter(|r| r.3 > 50.0 && r.3 > r.4).count();
     out.push(Claim {
         id: "fig5.5-ranges",
         profile: p.of("hpo").to_string(),
@@ -664,11 +664,11 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         claim: "successful configurations: spectral radius mostly in [0.0001, 0.3], leaking rate in [0.0001, 0.9], both sparsities mostly in [0.4, 0.8]",
         thesis: "mostly inside those ranges",
         ours: format!(
-            "{}: {}",
+            "{}, against all configurations: {}",
             if fallback { "over the best quarter (no successful set)" } else { "over the successful set" },
             ranges
                 .iter()
-                .map(|(name, v, range)| format!("{name} {} in {range}", pct(*v)))
+                .map(|(name, lo, hi, sel, all)| format!("{name} in [{lo}, {hi}] {} vs {}", pct(*sel), pct(*all)))
                 .collect::<Vec<_>>()
                 .join(", ")
         ),
@@ -681,7 +681,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         } else {
             Verdict::NotReproduced
         },
-        why: "needs configurations that reached 80 %; with them: confirmed if more than half of them lie in each range, partly if in some".into(),
+        why: "needs configurations that reached 80 %; with them: a range holds if more than half of them lie in it and more than of all configurations; confirmed if every range holds, partly if some".into(),
     });
     // Fig 5.9: where the ceiling at d = 27 leaves something to learn, compare the mean
     // learning curves after episode 60.
@@ -783,7 +783,8 @@ fn esfq_above_at27(ceiling: Option<f64>, esfq: Option<f64>, nfq: Option<f64>) ->
 }
 
 /// Fig 5.4's seven statements (spec §8) about Pearson correlations over the selected
-/// configurations: (pair, expected sign: −1, +1, or 0 for "about zero", |r| < 0.1).
+/// configurations: (pair, expected sign: −1 or +1, holding from |r| ≥ 0.1 in that
+/// direction, or 0 for "about zero", |r| < 0.1).
 const FIG54_SIGNS: [(&str, &str, &str, i8); 7] = [
     ("leaking_rate", "spectral_radius", "a–ρ", -1),
     ("input_sparsity", "reservoir_sparsity", "W_in–W sparsity", 1),
@@ -801,9 +802,11 @@ fn fig54_signs(e: &crate::figures::search::Evaluations) -> (usize, usize, String
     let mut listed = Vec::new();
     for (a, b, label, sign) in FIG54_SIGNS {
         let r = crate::figures::search::pearson(&e.picked(a), &e.picked(b));
+        // "Weakly correlated" still means distinguishable from zero: a signed statement
+        // holds from |r| ≥ 0.1 in its direction, the bound below which one counts as ≈ 0.
         let holds = match sign {
             0 => r.abs() < 0.1,
-            s => r * f64::from(s) > 0.0,
+            s => r * f64::from(s) >= 0.1,
         };
         agree += usize::from(holds);
         listed.push(format!("{label} {r:.2}{}", if holds { " ✓" } else { " ✗" }));
