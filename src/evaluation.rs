@@ -124,7 +124,8 @@ pub fn lost_before_first_action(plant: &Plant, tests: &TestSet, delay: usize, nu
 }
 
 /// Run the greedy policy from every start of `tests` for `cycles` cycles, all
-/// episodes in lockstep (one readout evaluation per cycle for the whole batch).
+/// episodes in lockstep (one readout evaluation per cycle for the episodes still
+/// running).
 pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Costs) -> TestResult {
     rollout(policy, &tests.starts, cycles, costs, None)
 }
@@ -185,33 +186,37 @@ fn rollout(
         t.states.push(envs[0].state().to_vec());
         t.features.push(tracker.features()[..f].to_vec());
     }
-    let mut q = vec![0.0; b * actions.len()];
+    let na = actions.len();
+    let mut q = vec![0.0; b * na];
     let mut chosen = vec![0.0; b];
     let mut done: Vec<Option<Region>> = vec![None; b];
     let mut cost = vec![0.0; b];
     let mut length = vec![0usize; b];
+    // Row r of the tracker, `scaled` and `chosen` is episode `active[r]`: an episode
+    // that has ended leaves the batch, so the readout and the memory only run on the
+    // episodes still going (most test episodes end long before the last one).
+    let mut active: Vec<usize> = (0..b).collect();
     for _ in 0..cycles {
-        policy.readout.q_values(tracker.features(), &mut q);
+        let rows = active.len();
+        policy.readout.q_values(tracker.features(), &mut q[..rows * na]);
         let mut first = None;
-        for i in 0..b {
-            if done[i].is_some() {
-                continue;
-            }
-            let a = greedy(&q[i * actions.len()..(i + 1) * actions.len()]);
+        for (r, &i) in active.iter().enumerate() {
+            let a = greedy(&q[r * na..(r + 1) * na]);
             let tr = envs[i].step(actions[a]);
-            chosen[i] = actions[a] / max_force;
+            chosen[r] = actions[a] / max_force;
             cost[i] += costs.of(tr.region);
             length[i] += 1;
             if tr.region.is_terminal() {
                 done[i] = Some(tr.region);
             }
-            scale_into(envs[i].state(), scale, &mut scaled[i * n..(i + 1) * n]);
+            scale_into(envs[i].state(), scale, &mut scaled[r * n..(r + 1) * n]);
             if i == 0 {
                 first = Some((actions[a], tr));
             }
         }
-        // Finished episodes keep their last state; their features are not used again.
-        policy.memory.observe(&mut tracker, &scaled, &chosen);
+        policy
+            .memory
+            .observe(&mut tracker, &scaled[..rows * n], &chosen[..rows]);
         if let (Some(t), Some((force, tr))) = (trace.as_deref_mut(), first) {
             t.states.push(envs[0].state().to_vec());
             t.features.push(tracker.features()[..f].to_vec());
@@ -221,6 +226,13 @@ fn rollout(
         }
         if done.iter().all(Option::is_some) {
             break;
+        }
+        // `scaled` and `chosen` are rewritten for every remaining row next cycle; only
+        // the tracker carries state across cycles.
+        let keep: Vec<bool> = active.iter().map(|&i| done[i].is_none()).collect();
+        if keep.contains(&false) {
+            tracker.retain(&keep);
+            active.retain(|&i| done[i].is_none());
         }
     }
     let pct = |r: Region| 100.0 * done.iter().filter(|d| **d == Some(r)).count() as f64 / b as f64;

@@ -358,6 +358,63 @@ impl Learner {
 mod tests {
     use super::*;
 
+    /// The test rollout steps its episodes as one batch and drops the finished ones;
+    /// each episode must come out as if it ran alone (the readout's and the memory's
+    /// rows never mix), bitwise, for every memory and readout kind.
+    #[test]
+    fn a_test_episode_does_not_depend_on_the_others_in_its_batch() {
+        let memories = [
+            "kind = \"reservoir\"\nwashout = 1",
+            "kind = \"reservoir\"\nwashout = 1\naction_feedback = true",
+            "kind = \"delay_line\"",
+            "kind = \"augmented_state\"",
+        ];
+        let readouts = [
+            "kind = \"mlp\"",
+            "kind = \"mlp\"\nprecision = \"f64\"",
+            "kind = \"ridge\"",
+        ];
+        for memory in memories {
+            for readout in readouts {
+                let mut c = RunConfig::from_toml(&format!(
+                    "delay = 2\nepisodes = 3\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\n{readout}\n"
+                ))
+                .unwrap();
+                c.test.size = 40;
+                if let crate::readout::ReadoutConfig::Mlp(m) = &mut c.readout {
+                    m.epochs = 30;
+                }
+                let mut learner = Learner::new(&c).unwrap();
+                for e in 1..=3 {
+                    learner.episode(e).unwrap();
+                }
+                let (mut policy, tests, config) = learner.policy();
+                let together = evaluate(&mut policy, tests, config.cycles(), &config.costs);
+                let (mut goal, mut failure, mut cost, mut length) = (0.0, 0.0, 0.0, 0.0);
+                for start in &tests.starts {
+                    let alone = TestSet {
+                        starts: vec![start.clone()],
+                    };
+                    let r = evaluate(&mut policy, &alone, config.cycles(), &config.costs);
+                    goal += r.goal_reach_pct / 100.0;
+                    failure += r.failure_pct / 100.0;
+                    cost += r.mean_cost;
+                    length += r.mean_length;
+                }
+                let n = tests.starts.len() as f64;
+                let what = format!("{memory} / {readout}");
+                assert_eq!(together.goal_reach_pct, 100.0 * goal / n, "{what}");
+                assert_eq!(together.failure_pct, 100.0 * failure / n, "{what}");
+                assert_eq!(together.mean_cost.to_bits(), (cost / n).to_bits(), "{what}");
+                assert_eq!(together.mean_length, length / n, "{what}");
+                assert!(
+                    together.mean_length < config.cycles() as f64,
+                    "{what}: some episodes end early"
+                );
+            }
+        }
+    }
+
     #[test]
     fn action_gap_is_the_mean_spread_of_the_q_values_over_the_batch() {
         let config = RunConfig::from_toml(

@@ -104,6 +104,22 @@ impl Tracker {
     pub fn batch(&self) -> usize {
         self.batch
     }
+
+    /// Keep only the episodes with `keep[i]`, in their order. Every row's features
+    /// depend on its own episode alone, so dropping finished ones changes no other row.
+    pub fn retain(&mut self, keep: &[bool]) {
+        assert_eq!(keep.len(), self.batch, "retain: one flag per tracked episode");
+        let f = self.features.len() / self.batch.max(1);
+        let mut to = 0;
+        for (from, _) in keep.iter().enumerate().filter(|(_, k)| **k) {
+            if from != to {
+                self.features.copy_within(from * f..(from + 1) * f, to * f);
+            }
+            to += 1;
+        }
+        self.features.truncate(to * f);
+        self.batch = to;
+    }
 }
 
 impl Memory {
