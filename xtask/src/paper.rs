@@ -590,7 +590,16 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         section: "§5.5.2",
         claim: "a ridge readout fails on the pendulum",
         thesis: "fails (the §5.5 opening; the section survives as a title)",
-        ours: format!("ridge best {} vs MLP best {}", pct(rb), pct(mb)),
+        ours: format!(
+            "ridge best {} vs MLP best {}{}",
+            pct(rb),
+            pct(mb),
+            if mb < 20.0 {
+                "; the MLP readout fails as well, so this does not tell the readouts apart"
+            } else {
+                ""
+            }
+        ),
         verdict: if rb < 20.0 {
             Verdict::Confirmed
         } else {
@@ -611,13 +620,23 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         .filter(|p| p.0 == largest)
         .map(|p| p.1)
         .fold(0.0, f64::max);
+    let smallest = best_by_n.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    let at_smallest = best_by_n
+        .iter()
+        .filter(|p| p.0 == smallest)
+        .map(|p| p.1)
+        .fold(0.0, f64::max);
     out.push(Claim {
         id: "large-reservoir",
         profile: p.of("large-reservoir").to_string(),
         section: "§5.5.3",
         claim: "a very large reservoir with a linear readout does not rescue ESFQ",
         thesis: "inferred from the title \"Very Large Reservoir\" and the §5.5 opening",
-        ours: format!("N = {largest:.0}: best {}", pct(at_largest)),
+        ours: format!(
+            "N = {largest:.0}: best {} (N = {smallest:.0}: {})",
+            pct(at_largest),
+            pct(at_smallest)
+        ),
         verdict: if at_largest < 20.0 {
             Verdict::Confirmed
         } else {
