@@ -200,6 +200,7 @@ fn rollout(
         let rows = active.len();
         policy.readout.q_values(tracker.features(), &mut q[..rows * na]);
         let mut first = None;
+        let mut ended = false;
         for (r, &i) in active.iter().enumerate() {
             let a = greedy(&q[r * na..(r + 1) * na]);
             let tr = envs[i].step(actions[a]);
@@ -208,6 +209,7 @@ fn rollout(
             length[i] += 1;
             if tr.region.is_terminal() {
                 done[i] = Some(tr.region);
+                ended = true;
             }
             scale_into(envs[i].state(), scale, &mut scaled[r * n..(r + 1) * n]);
             if i == 0 {
@@ -229,8 +231,8 @@ fn rollout(
         }
         // `scaled` and `chosen` are rewritten for every remaining row next cycle; only
         // the tracker carries state across cycles.
-        let keep: Vec<bool> = active.iter().map(|&i| done[i].is_none()).collect();
-        if keep.contains(&false) {
+        if ended {
+            let keep: Vec<bool> = active.iter().map(|&i| done[i].is_none()).collect();
             tracker.retain(&keep);
             active.retain(|&i| done[i].is_none());
         }

@@ -262,11 +262,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     let below90: Vec<i64> = delays
         .iter()
         .copied()
-        .filter(|&d| {
-            ceiling
-                .at_delay("reachable_pct", d)
-                .is_ok_and(|c| c.is_some_and(|c| c < 90.0))
-        })
+        .filter(|&d| !ceiling_allows(&ceiling, d, 90.0))
         .collect();
     let oracle90: Vec<i64> = delays
         .iter()
@@ -279,7 +275,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         .collect();
     let best_esfq = variants.iter().map(|p| p.1).fold(0.0, f64::max);
     // How high a typical run gets, not only the luckiest: the upper end of the
-    // bootstrap interval of the mean best test over seeds, both ESFQ variants.
+    // bootstrap interval of the mean best test over seeds, over every ESFQ variant.
     // fig 5.8's tables aggregate the same cells as fig 5.7's, so the profile of the
     // claim (fig 5.7's) is the one they are read from.
     let means = r.table("fig5.8", p.of("fig5.7"), "bootstrap_means")?;
@@ -320,12 +316,11 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     });
     let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();
     // "Holds" can only be asked where the ceiling leaves 80 % of the starts to win.
-    let reach80 = |d: i64| -> bool {
-        ceiling
-            .at_delay("reachable_pct", d)
-            .is_ok_and(|c| c.is_some_and(|c| c >= 80.0))
-    };
-    let nfq_testable: Vec<(i64, f64)> = nfq_low.iter().copied().filter(|p| reach80(p.0)).collect();
+    let nfq_testable: Vec<(i64, f64)> = nfq_low
+        .iter()
+        .copied()
+        .filter(|p| ceiling_allows(&ceiling, p.0, 80.0))
+        .collect();
     let nfq_high: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 > 10).collect();
     out.push(Claim {
         id: "fig5.7-nfq",
@@ -455,12 +450,7 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         Ok((hit, all))
     };
     // Only where the ceiling leaves 80 % of the starts to win can a run reach 80 %.
-    let winnable = |d: i64| {
-        bound
-            .at_delay("reachable_pct", d)
-            .is_ok_and(|c| c.is_some_and(|c| c >= 80.0))
-    };
-    let (eh, ea) = reached("esfq", &winnable)?;
+    let (eh, ea) = reached("esfq", &|d| ceiling_allows(&bound, d, 80.0))?;
     let (_, all_esfq) = reached("esfq", &|_| true)?;
     out.push(Claim {
         id: "fig5.10-esfq",
@@ -728,9 +718,15 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     // Fig 5.5's ranges: the share of the selected configurations inside each range the
     // thesis calls typical of successful ones, beside the share among all evaluated
     // configurations (what the search's own sampling puts there).
-    let share = |col: &str, lo: f64, hi: f64, all: bool| {
-        let v = if all { e.columns[col].clone() } else { e.picked(col) };
+    let inside = |v: &[f64], lo: f64, hi: f64| {
         100.0 * v.iter().filter(|&&x| (lo..=hi).contains(&x)).count() as f64 / v.len().max(1) as f64
+    };
+    let share = |col: &str, lo: f64, hi: f64, all: bool| {
+        if all {
+            inside(&e.columns[col], lo, hi)
+        } else {
+            inside(&e.picked(col), lo, hi)
+        }
     };
     let ranges = [
         ("ρ", "spectral_radius", 0.0001, 0.3),
@@ -757,12 +753,8 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
         ),
         verdict: if fallback {
             Verdict::NotTestable
-        } else if mostly == ranges.len() {
-            Verdict::Confirmed
-        } else if mostly > 0 {
-            Verdict::Partly
         } else {
-            Verdict::NotReproduced
+            all_some_none(mostly, ranges.len())
         },
         why: "needs configurations that reached 80 %; with them: a range holds if more than half of them lie in it and more than of all configurations; confirmed if every range holds, partly if some".into(),
     });
@@ -833,7 +825,6 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
             }
         }
     }
-    let best_narrow = nb.iter().map(|p| p.1).fold(0.0, f64::max);
     let nu = r.table("narrow-starts", p.of("narrow-starts"), "upper_bound")?;
     let (mut oracle_min, mut oracle_max) = (f64::INFINITY, f64::NEG_INFINITY);
     for row in 0..nu.frame().height() {
@@ -855,16 +846,29 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
             pct(oracle_min),
             pct(oracle_max)
         ),
-        verdict: if nb.iter().all(|p| p.1 > 90.0) {
-            Verdict::Confirmed
-        } else if best_narrow > 90.0 {
-            Verdict::Partly
-        } else {
-            Verdict::NotReproduced
-        },
+        verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
         why: "confirmed if the best run of an ESFQ variant is > 90 % at every delay, partly if at some".into(),
     });
     Ok(out)
+}
+
+/// Whether at delay `d` at least `pct` % of the test starts survive the delay (the
+/// `reachable_pct` of an `upper_bound` table): only there can a learner reach `pct`.
+fn ceiling_allows(bound: &Tab, d: i64, pct: f64) -> bool {
+    bound
+        .at_delay("reachable_pct", d)
+        .is_ok_and(|c| c.is_some_and(|c| c >= pct))
+}
+
+/// The verdict of a claim made of `of` parts of which `held` hold: all, some, none.
+fn all_some_none(held: usize, of: usize) -> Verdict {
+    if of > 0 && held == of {
+        Verdict::Confirmed
+    } else if held > 0 {
+        Verdict::Partly
+    } else {
+        Verdict::NotReproduced
+    }
 }
 
 /// Fig 5.9's rule: not testable where fewer than 10 % of the starts survive the 27

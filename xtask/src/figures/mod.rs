@@ -93,6 +93,19 @@ pub(super) struct ProgressRows {
 /// A labelled polyline: (label, points).
 pub(super) type NamedLine = (String, Vec<(f64, f64)>);
 
+/// The entry of `key` in `groups`, appended (empty) on its first appearance, so that
+/// groups keep the order in which their keys first appear.
+fn group<'a, T: Default>(groups: &'a mut Vec<(String, T)>, key: &str) -> &'a mut T {
+    let at = match groups.iter().position(|(k, _)| k == key) {
+        Some(at) => at,
+        None => {
+            groups.push((key.to_string(), T::default()));
+            groups.len() - 1
+        }
+    };
+    &mut groups[at].1
+}
+
 /// Per strategy (in order of first appearance): the best mean goal reach after k
 /// proposed configurations, averaged over delays (a search that has ended keeps its
 /// final best). Only configurations raced on every seed of their search count: a
@@ -116,15 +129,8 @@ pub(super) fn search_progress(rows: &ProgressRows) -> Vec<NamedLine> {
             continue;
         }
         let s = &rows.strategy[i];
-        let at = match curves.iter().position(|(n, _)| n == s) {
-            Some(at) => at,
-            None => {
-                curves.push((s.clone(), BTreeMap::new()));
-                curves.len() - 1
-            }
-        };
         let counts = rows.seeds[i] == full[&(s.as_str(), rows.delay[i])];
-        let c = curves[at].1.entry(rows.delay[i]).or_default();
+        let c = group(&mut curves, s).entry(rows.delay[i]).or_default();
         let before = c.last().copied().unwrap_or(0.0);
         c.push(if counts { before.max(rows.goal[i]) } else { before });
     }
@@ -149,14 +155,7 @@ pub(super) fn search_progress(rows: &ProgressRows) -> Vec<NamedLine> {
 pub(super) fn incumbents(strategy: &[String], delay: &[i64], loss: &[f64]) -> Vec<NamedLine> {
     let mut out: Vec<NamedLine> = Vec::new();
     for ((s, &d), &l) in strategy.iter().zip(delay).zip(loss) {
-        let at = match out.iter().position(|(n, _)| n == s) {
-            Some(at) => at,
-            None => {
-                out.push((s.clone(), Vec::new()));
-                out.len() - 1
-            }
-        };
-        out[at].1.push((d as f64, 100.0 - l));
+        group(&mut out, s).push((d as f64, 100.0 - l));
     }
     for (_, points) in &mut out {
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -616,7 +615,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
             };
             let progress = search_progress(&rows);
             let best = read_table(table_dir, "best_per_delay")?;
-            let per_delay = incumbents(
+            let mut per_delay = incumbents(
                 &strings(&best, "strategy")?,
                 &ints(&best, "delay")?
                     .into_iter()
@@ -628,7 +627,6 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
                     .collect::<Vec<_>>(),
             );
             // The same strategy keeps the same colour in both panels.
-            let mut per_delay = per_delay;
             per_delay.sort_by_key(|(s, _)| progress.iter().position(|(p, _)| p == s));
             let delays = per_delay.first().map_or(0, |(_, v)| v.len());
             let x_max = progress.iter().map(|(_, v)| v.len() as f64).fold(1.0, f64::max);
