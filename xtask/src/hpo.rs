@@ -179,27 +179,7 @@ fn drive(
             break;
         }
         round += 1;
-        // A configuration the library refuses (a degenerate reservoir, or one whose
-        // eigenvalues no solver finds) is a failed evaluation, scored as the worst
-        // loss, as SMAC scores a crashed run, rather than ending hours of search.
-        let mut infeasible: BTreeMap<String, String> = BTreeMap::new();
-        let mut unique: BTreeMap<String, Cell> = BTreeMap::new();
-        for (_, cells) in &pending {
-            for (_, c) in cells {
-                if unique.contains_key(&c.key) || infeasible.contains_key(&c.key) {
-                    continue;
-                }
-                match esfq::learner::Learner::new(&c.config) {
-                    Err(e @ (esfq::Error::DegenerateReservoir { .. } | esfq::Error::LinearAlgebra(_))) => {
-                        infeasible.insert(c.key.clone(), e.to_string());
-                    }
-                    _ => {
-                        unique.insert(c.key.clone(), c.clone());
-                    }
-                }
-            }
-        }
-        let cells: Vec<Cell> = unique.into_values().collect();
+        let (cells, infeasible) = feasible(&pending);
         if let Some((provenance, jobs)) = compute {
             eprint!("hpo ({profile}) round {round}: ");
             crate::run::ensure(&cells, cache, provenance, jobs, false)?;
@@ -258,6 +238,31 @@ fn drive(
         }
     }
     Ok(searches)
+}
+
+/// The distinct cells a round asks for, and (key → why) those the library refuses.
+/// A configuration the library refuses (a degenerate reservoir, or one whose
+/// eigenvalues no solver finds) is a failed evaluation, scored as the worst loss, as
+/// SMAC scores a crashed run, rather than ending hours of search.
+fn feasible(pending: &[(usize, Vec<(Ask, Cell)>)]) -> (Vec<Cell>, BTreeMap<String, String>) {
+    let mut infeasible: BTreeMap<String, String> = BTreeMap::new();
+    let mut unique: BTreeMap<String, Cell> = BTreeMap::new();
+    for (_, cells) in pending {
+        for (_, c) in cells {
+            if unique.contains_key(&c.key) || infeasible.contains_key(&c.key) {
+                continue;
+            }
+            match esfq::learner::Learner::new(&c.config) {
+                Err(e @ (esfq::Error::DegenerateReservoir { .. } | esfq::Error::LinearAlgebra(_))) => {
+                    infeasible.insert(c.key.clone(), e.to_string());
+                }
+                _ => {
+                    unique.insert(c.key.clone(), c.clone());
+                }
+            }
+        }
+    }
+    (unique.into_values().collect(), infeasible)
 }
 
 /// Every evaluated configuration as one row: search, configuration, its values,

@@ -61,77 +61,7 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
     writeln!(out, "profile: {profile}")?;
     match target.name {
         "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision"
-        | "narrow-starts" => {
-            if matches!(target.name, "fig5.7" | "fig5.8" | "narrow-starts") {
-                let b = read_table(dir, "upper_bound")?;
-                rows(
-                    &mut out,
-                    &b,
-                    "upper_bound",
-                    &[
-                        "delay",
-                        "plant",
-                        "reachable_pct",
-                        "oracle_beam_pct",
-                        "oracle_bang_bang_pct",
-                    ],
-                )?;
-            }
-            if target.name == "precision" {
-                let p = read_table(dir, "paired_differences")?;
-                rows(
-                    &mut out,
-                    &p,
-                    "paired_differences",
-                    &[
-                        "learner",
-                        "versus",
-                        "delay",
-                        "pairs",
-                        "mean_difference_pct",
-                        "ci95_low",
-                        "ci95_high",
-                    ],
-                )?;
-            }
-            if matches!(target.name, "fig5.8" | "narrow-starts") {
-                let m = read_table(dir, "bootstrap_means")?;
-                rows(
-                    &mut out,
-                    &m,
-                    "bootstrap_means",
-                    &[
-                        "learner",
-                        "delay",
-                        "seeds",
-                        "mean_max_goal_reach_pct",
-                        "ci95_low",
-                        "ci95_high",
-                    ],
-                )?;
-                let d = read_table(dir, "bootstrap_differences")?;
-                rows(
-                    &mut out,
-                    &d,
-                    "bootstrap_differences",
-                    &["learner", "versus", "delay", "difference_pct", "ci95_low", "ci95_high"],
-                )?;
-            }
-            let df = read_table(dir, "max_goal_reach")?;
-            rows(
-                &mut out,
-                &df,
-                "max_goal_reach",
-                &[
-                    "learner",
-                    "delay",
-                    "seeds",
-                    "max_over_seeds",
-                    "mean_over_seeds",
-                    "std_over_seeds",
-                ],
-            )?;
-        }
+        | "narrow-starts" => by_delay(&mut out, target.name, dir)?,
         "fig5.9" | "fig5.11" => {
             let df = read_table(dir, "learning_curves")?;
             let delays: Vec<i64> = df.column("delay")?.i64()?.iter().flatten().collect();
@@ -186,91 +116,8 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 &["parameter", "values", "optimized", "only_with_readout", "config_key"],
             )?;
         }
-        "fig5.4" | "fig5.5" | "fig5.6" => {
-            use crate::figures::search::{Correlations, Evaluations, Histograms, Trends};
-            let e = Evaluations::read(&read_table(dir, "evaluations")?)?;
-            writeln!(out, "selection: \"{}\"", e.rule)?;
-            let f = |x: f64| fmt(if x.is_nan() { None } else { Some(x) });
-            match target.name {
-                "fig5.4" => {
-                    let c = Correlations::new(String::new(), &e);
-                    writeln!(out, "pearson:")?;
-                    for (label, row) in c.labels.iter().zip(&c.r) {
-                        let cells: Vec<String> = row.iter().map(|&x| f(x)).collect();
-                        writeln!(out, "  {label}: [{}]", cells.join(", "))?;
-                    }
-                }
-                "fig5.5" => {
-                    let h = Histograms::new(String::new(), &e);
-                    writeln!(out, "tenths_of_the_range:")?;
-                    for (label, all, sel) in &h.panels {
-                        writeln!(out, "  - parameter: {label}\n    all: {all:?}\n    selected: {sel:?}")?;
-                    }
-                }
-                _ => {
-                    let t = Trends::new(String::new(), &e);
-                    writeln!(out, "mean_goal_reach_by_tenth:")?;
-                    for (label, pts) in &t.panels {
-                        writeln!(out, "  - parameter: {label}")?;
-                        for (x, m, sd, n) in pts {
-                            writeln!(
-                                out,
-                                "    - {{ bin_centre: {}, mean: {}, std: {}, n: {n} }}",
-                                f(*x),
-                                f(*m),
-                                f(*sd)
-                            )?;
-                        }
-                    }
-                }
-            }
-        }
-        "hpo" => {
-            let df = read_table(dir, "best_per_delay")?;
-            rows(
-                &mut out,
-                &df,
-                "best_per_delay",
-                &["strategy", "delay", "trial", "seeds", "loss"],
-            )?;
-            let df = read_table(dir, "strategy_comparison")?;
-            rows(
-                &mut out,
-                &df,
-                "strategy_comparison",
-                &[
-                    "strategy",
-                    "versus",
-                    "delays",
-                    "mean_loss_difference",
-                    "ci95_low",
-                    "ci95_high",
-                    "better",
-                    "worse",
-                    "equal",
-                ],
-            )?;
-            let e = read_table(dir, "evaluations")?;
-            let mut cols: Vec<String> = [
-                "strategy",
-                "delay",
-                "trial",
-                "origin",
-                "status",
-                "seeds",
-                "mean_goal_reach_pct",
-                "loss",
-            ]
-            .map(String::from)
-            .to_vec();
-            // The searched values, every column between `loss` and `failed`.
-            let names: Vec<String> = e.get_column_names().iter().map(|n| n.to_string()).collect();
-            let from = names.iter().position(|n| n == "loss").map_or(names.len(), |i| i + 1);
-            let to = names.iter().position(|n| n == "failed").unwrap_or(names.len());
-            cols.extend(names[from..to].iter().cloned());
-            let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
-            rows(&mut out, &e, "evaluations", &refs)?;
-        }
+        "fig5.4" | "fig5.5" | "fig5.6" => search_figures(&mut out, target.name, dir)?,
+        "hpo" => hpo(&mut out, dir)?,
         "fig5.3" => {
             let df = read_table(dir, "matrix_spectra")?;
             rows(
@@ -298,4 +145,169 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
         }
     }
     Ok(out)
+}
+
+/// fig 5.7, 5.8 and the other per-delay targets: the bounds, intervals and best runs.
+fn by_delay(out: &mut String, name: &str, dir: &Path) -> Result<()> {
+    if matches!(name, "fig5.7" | "fig5.8" | "narrow-starts") {
+        let b = read_table(dir, "upper_bound")?;
+        rows(
+            out,
+            &b,
+            "upper_bound",
+            &[
+                "delay",
+                "plant",
+                "reachable_pct",
+                "oracle_beam_pct",
+                "oracle_bang_bang_pct",
+            ],
+        )?;
+    }
+    if name == "precision" {
+        let p = read_table(dir, "paired_differences")?;
+        rows(
+            out,
+            &p,
+            "paired_differences",
+            &[
+                "learner",
+                "versus",
+                "delay",
+                "pairs",
+                "mean_difference_pct",
+                "ci95_low",
+                "ci95_high",
+            ],
+        )?;
+    }
+    if matches!(name, "fig5.8" | "narrow-starts") {
+        let m = read_table(dir, "bootstrap_means")?;
+        rows(
+            out,
+            &m,
+            "bootstrap_means",
+            &[
+                "learner",
+                "delay",
+                "seeds",
+                "mean_max_goal_reach_pct",
+                "ci95_low",
+                "ci95_high",
+            ],
+        )?;
+        let d = read_table(dir, "bootstrap_differences")?;
+        rows(
+            out,
+            &d,
+            "bootstrap_differences",
+            &["learner", "versus", "delay", "difference_pct", "ci95_low", "ci95_high"],
+        )?;
+    }
+    let df = read_table(dir, "max_goal_reach")?;
+    rows(
+        out,
+        &df,
+        "max_goal_reach",
+        &[
+            "learner",
+            "delay",
+            "seeds",
+            "max_over_seeds",
+            "mean_over_seeds",
+            "std_over_seeds",
+        ],
+    )?;
+    Ok(())
+}
+
+/// fig 5.4–5.6: what the search's evaluations show about each parameter.
+fn search_figures(out: &mut String, name: &str, dir: &Path) -> Result<()> {
+    use crate::figures::search::{Correlations, Evaluations, Histograms, Trends};
+    let e = Evaluations::read(&read_table(dir, "evaluations")?)?;
+    writeln!(out, "selection: \"{}\"", e.rule)?;
+    let f = |x: f64| fmt(if x.is_nan() { None } else { Some(x) });
+    match name {
+        "fig5.4" => {
+            let c = Correlations::new(String::new(), &e);
+            writeln!(out, "pearson:")?;
+            for (label, row) in c.labels.iter().zip(&c.r) {
+                let cells: Vec<String> = row.iter().map(|&x| f(x)).collect();
+                writeln!(out, "  {label}: [{}]", cells.join(", "))?;
+            }
+        }
+        "fig5.5" => {
+            let h = Histograms::new(String::new(), &e);
+            writeln!(out, "tenths_of_the_range:")?;
+            for (label, all, sel) in &h.panels {
+                writeln!(out, "  - parameter: {label}\n    all: {all:?}\n    selected: {sel:?}")?;
+            }
+        }
+        _ => {
+            let t = Trends::new(String::new(), &e);
+            writeln!(out, "mean_goal_reach_by_tenth:")?;
+            for (label, pts) in &t.panels {
+                writeln!(out, "  - parameter: {label}")?;
+                for (x, m, sd, n) in pts {
+                    writeln!(
+                        out,
+                        "    - {{ bin_centre: {}, mean: {}, std: {}, n: {n} }}",
+                        f(*x),
+                        f(*m),
+                        f(*sd)
+                    )?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The search: the incumbents, the strategies compared and every evaluation.
+fn hpo(out: &mut String, dir: &Path) -> Result<()> {
+    let df = read_table(dir, "best_per_delay")?;
+    rows(
+        out,
+        &df,
+        "best_per_delay",
+        &["strategy", "delay", "trial", "seeds", "loss"],
+    )?;
+    let df = read_table(dir, "strategy_comparison")?;
+    rows(
+        out,
+        &df,
+        "strategy_comparison",
+        &[
+            "strategy",
+            "versus",
+            "delays",
+            "mean_loss_difference",
+            "ci95_low",
+            "ci95_high",
+            "better",
+            "worse",
+            "equal",
+        ],
+    )?;
+    let e = read_table(dir, "evaluations")?;
+    let mut cols: Vec<String> = [
+        "strategy",
+        "delay",
+        "trial",
+        "origin",
+        "status",
+        "seeds",
+        "mean_goal_reach_pct",
+        "loss",
+    ]
+    .map(String::from)
+    .to_vec();
+    // The searched values, every column between `loss` and `failed`.
+    let names: Vec<String> = e.get_column_names().iter().map(|n| n.to_string()).collect();
+    let from = names.iter().position(|n| n == "loss").map_or(names.len(), |i| i + 1);
+    let to = names.iter().position(|n| n == "failed").unwrap_or(names.len());
+    cols.extend(names[from..to].iter().cloned());
+    let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
+    rows(out, &e, "evaluations", &refs)?;
+    Ok(())
 }

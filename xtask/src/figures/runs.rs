@@ -1,5 +1,6 @@
 //! Recorded test runs of a learned policy (fig 5.1, 5.2, 5.11).
 
+use super::charts::Curves;
 use super::*;
 
 /// A recorded test run: its cell and every series over t.

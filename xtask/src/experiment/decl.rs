@@ -1,0 +1,68 @@
+//! The declared file as serde reads it: the top-level tables of an experiment TOML
+//! with their spans, before any validation. Validation and expansion live in the
+//! modules beside it; nothing here knows what a run config means.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+use toml::{Spanned, Table};
+
+use super::space::{ParameterDecl, SearchProfile};
+use esfq::esn::ReservoirParams;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct FileDecl {
+    pub(super) description: String,
+    pub(super) base: Option<Spanned<Table>>,
+    #[serde(default)]
+    pub(super) learner: Vec<Spanned<Table>>,
+    #[serde(default)]
+    pub(super) matrix: Vec<MatrixDecl>,
+    #[serde(default)]
+    pub(super) profile: BTreeMap<String, Spanned<ProfileDecl>>,
+    pub(super) search: Option<SearchDecl>,
+    #[serde(default)]
+    pub(super) parameter: Vec<Spanned<ParameterDecl>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SearchDecl {
+    pub(super) base: Table,
+    #[serde(default)]
+    pub(super) profile: BTreeMap<String, Spanned<SearchProfile>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ProfileDecl {
+    pub(super) delays: Vec<usize>,
+    pub(super) seeds: u64,
+    pub(super) learners: Option<Vec<String>>,
+    /// The profile whose adopted search results this profile's searched learners use
+    /// (default: this profile), e.g. a full sweep using the default-profile search.
+    #[serde(default)]
+    pub(super) searched_from: Option<String>,
+    #[serde(default)]
+    pub(super) set: Table,
+    #[serde(default, rename = "override")]
+    pub(super) overrides: BTreeMap<String, Table>,
+}
+
+/// One reservoir matrix to draw (figure 5.3).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct MatrixDecl {
+    /// Panel name.
+    pub name: String,
+    /// Seed of the draw.
+    pub seed: u64,
+    /// Reservoir parameters.
+    pub reservoir: ReservoirParams,
+}
+
+/// The 1-based line of byte `offset` in `text`, for messages naming a line.
+pub(super) fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}

@@ -1,0 +1,169 @@
+//! Declared experiments (`experiments/*.toml`) and the cells they expand to.
+//!
+//! A learning experiment has a `[base]` run config shared by all cells, one
+//! `[[learner]]` table per learner (run-config keys that differ between learners) and
+//! three profiles, `quick`, `default` and `full`, each naming the delays, the number
+//! of seeds, optionally a subset of the learners, `set` (run-config keys for every
+//! learner) and `override.<learner>` (keys for one learner). A cell's declared config
+//! is base ← learner ← profile.set ← profile.override.<learner> ← {delay, seed},
+//! merged table by table.//!
+//! The modules follow a reader's questions: [`decl`] is the file as serde reads it,
+//! [`learning`] validates a learning experiment's learners and profiles, [`searched`]
+//! reads the settings a search found and adopted, [`space`] validates a search
+//! experiment's space and profiles, and [`cells`] expands a learning experiment into
+//! keyed cells. This module knows declarations only: it runs, caches and draws nothing.
+
+mod cells;
+mod decl;
+mod learning;
+mod searched;
+mod space;
+#[cfg(test)]
+mod tests;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, anyhow, bail};
+use toml::Table;
+
+pub use cells::{Cell, Identity, merge};
+use decl::FileDecl;
+pub use decl::MatrixDecl;
+pub use learning::Learning;
+pub use searched::Searched;
+pub use space::{ParameterDecl, ParameterKind, SearchProfile};
+
+/// The profiles every learning experiment declares.
+pub const PROFILES: [&str; 3] = ["quick", "default", "full"];
+
+/// A validated experiment file.
+#[derive(Debug, Clone)]
+pub struct Experiment {
+    /// The file stem, e.g. `esfq-vs-nfq`.
+    pub name: String,
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// One line for listings.
+    pub description: String,
+    /// What it declares.
+    pub body: Body,
+}
+
+/// The two kinds of experiment.
+#[derive(Debug, Clone)]
+pub enum Body {
+    /// Learning runs over learners × delays × seeds.
+    Learning(Learning),
+    /// Reservoir matrices drawn directly (no learning).
+    Matrices(Vec<MatrixDecl>),
+    /// A hyper-parameter search: the space, the objective's run config and the
+    /// profiles (run by `crate::hpo`).
+    Search {
+        /// The space, in declaration order.
+        parameters: Vec<ParameterDecl>,
+        /// The objective's run config (`[search.base]`).
+        base: Table,
+        /// `[search.profile.<name>]`.
+        profiles: BTreeMap<String, SearchProfile>,
+    },
+}
+
+impl Experiment {
+    /// Read and validate one file: every cell of every profile must build.
+    pub fn load(path: &Path) -> Result<Experiment> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let name = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default()
+            .to_string();
+        let decl: FileDecl = toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let description = decl.description.clone();
+        let body = if let Some(search) = decl.search {
+            space::search(path, &text, search, decl.parameter)?
+        } else if !decl.matrix.is_empty() {
+            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() {
+                bail!(
+                    "{}: a file declares either [[matrix]] or [base]/[[learner]]/[profile.*], not both",
+                    path.display()
+                );
+            }
+            for m in &decl.matrix {
+                m.reservoir
+                    .validate_at("matrix.reservoir")
+                    .map_err(|e| anyhow!("{}: matrix `{}`: {e}", path.display(), m.name))?;
+            }
+            Body::Matrices(decl.matrix)
+        } else {
+            Body::Learning(learning::learning(path, &text, decl)?)
+        };
+        let experiment = Experiment {
+            name,
+            path: path.to_path_buf(),
+            description,
+            body,
+        };
+        for p in PROFILES {
+            if experiment.missing_searched(p).is_none() {
+                experiment.cells(p)?;
+            }
+        }
+        Ok(experiment)
+    }
+
+    /// Why the cells of `profile` cannot be built yet: a learner's searched settings
+    /// have not been adopted (`cargo xtask adopt`).
+    pub fn missing_searched(&self, profile: &str) -> Option<&str> {
+        let Body::Learning(l) = &self.body else { return None };
+        l.searched
+            .values()
+            .filter_map(|m| m.get(profile))
+            .find_map(|r| r.as_ref().err().map(String::as_str))
+    }
+
+    /// The objective's base config and the profile `profile` of a search experiment.
+    pub fn search_profile(&self, profile: &str) -> Result<(&Table, &SearchProfile)> {
+        match &self.body {
+            Body::Search { base, profiles, .. } => {
+                let p = profiles
+                    .get(profile)
+                    .ok_or_else(|| anyhow!("{}: no [search.profile.{profile}]", self.path.display()))?;
+                Ok((base, p))
+            }
+            _ => bail!("{}: not a search experiment", self.path.display()),
+        }
+    }
+
+    /// The search space, for a search experiment.
+    pub fn parameters(&self) -> &[ParameterDecl] {
+        match &self.body {
+            Body::Search { parameters, .. } => parameters,
+            _ => &[],
+        }
+    }
+
+    /// The reservoir matrices, for a matrices experiment.
+    pub fn matrices(&self) -> &[MatrixDecl] {
+        match &self.body {
+            Body::Matrices(m) => m,
+            _ => &[],
+        }
+    }
+}
+
+/// Every experiment in `dir`, by name.
+pub fn load_all(dir: &Path) -> Result<BTreeMap<String, Experiment>> {
+    let mut out = BTreeMap::new();
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("reading {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    for p in paths {
+        let e = Experiment::load(&p)?;
+        out.insert(e.name.clone(), e);
+    }
+    Ok(out)
+}

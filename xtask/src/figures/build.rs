@@ -1,0 +1,361 @@
+//! One function per drawable target: read its tables, build its figure, render it.
+//! Each returns the files written and the tables they were drawn from (for the
+//! sidecar); `draw` in the module above dispatches a target to its function.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+
+use super::charts::{BySize, CurvePanels, CurvesWithBatch, SearchProgress, ToEighty};
+use super::matrices::Matrices;
+use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
+use super::*;
+
+/// What one target's drawing needs: its name and profile, where its tables are and
+/// where its files go (`stem` + extension).
+#[derive(Clone, Copy)]
+pub(super) struct Job<'a> {
+    pub(super) name: &'a str,
+    pub(super) profile: &'a str,
+    pub(super) table_dir: &'a Path,
+    pub(super) out_dir: &'a Path,
+    pub(super) stem: &'a Path,
+}
+
+impl Job<'_> {
+    /// `<target> · <what> · profile <profile>, <seeds>`.
+    fn title(&self, what: &str, seeds: &str) -> String {
+        format!("{} · {what} · profile {}, {seeds}", self.name, self.profile)
+    }
+}
+
+/// The files drawn and the tables they were drawn from.
+pub(super) type Drawn = (Vec<PathBuf>, Vec<&'static str>);
+
+/// Fig 5.7: the best run's goal reach per delay, with the ceiling and the oracle.
+pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "max_goal_reach")?;
+    let mut f = by_delay(
+        &df,
+        "max_over_seeds",
+        None,
+        job.title("best run's max goal reach", &seeds_label(&df)?),
+        "max over seeds and episodes of goal reach [%]",
+    )?;
+    (f.bound, f.oracle) = bounds(job.table_dir)?;
+    Ok((render(&f, job.stem)?, vec!["max_goal_reach", "upper_bound"]))
+}
+
+/// §5.5.3: ridge ESFQ's goal reach against the reservoir size, a line per delay.
+pub(super) fn large_reservoir(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "max_goal_reach")?;
+    let (delay, size, mean, std) = (
+        ints(&df, "delay")?,
+        ints(&df, "reservoir_size")?,
+        floats(&df, "mean_over_seeds")?,
+        floats(&df, "std_over_seeds")?,
+    );
+    let mut series: BTreeMap<i64, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    for i in 0..delay.len() {
+        let n = size[i].unwrap_or(0) as f64;
+        series
+            .entry(delay[i].unwrap_or(0))
+            .or_default()
+            .push((n, mean[i].unwrap_or(0.0), std[i].unwrap_or(0.0)));
+    }
+    for pts in series.values_mut() {
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    }
+    let max_size = series.values().flatten().map(|p| p.0).fold(20.0, f64::max);
+    let f = BySize {
+        title: job.title("ridge ESFQ: goal reach against reservoir size", &seeds_label(&df)?),
+        series,
+        max_size,
+    };
+    Ok((render(&f, job.stem)?, vec!["max_goal_reach"]))
+}
+
+/// Fig 5.8 and the other per-delay comparisons: mean ± std over seeds per delay.
+pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "max_goal_reach")?;
+    let mut f = by_delay(
+        &df,
+        "mean_over_seeds",
+        Some("std_over_seeds"),
+        job.title("max goal reach, mean ± std", &seeds_label(&df)?),
+        "max over episodes of goal reach [%]",
+    )?;
+    let mut used = vec!["max_goal_reach"];
+    if matches!(job.name, "fig5.8" | "narrow-starts") {
+        (f.bound, f.oracle) = bounds(job.table_dir)?;
+        used.push("upper_bound");
+    }
+    Ok((render(&f, job.stem)?, used))
+}
+
+/// Fig 5.4–5.6: what the search's evaluations say about its parameters.
+pub(super) fn search_evaluations(job: &Job) -> Result<Drawn> {
+    let profile = job.profile;
+    let df = read_table(job.table_dir, "evaluations")?;
+    let e = search::Evaluations::read(&df)?;
+    let what = match job.name {
+        "fig5.4" => "Pearson correlations",
+        "fig5.5" => "where the searched values fell",
+        _ => "goal reach against each parameter",
+    };
+    let seeds: Vec<i64> = ints(&df, "seeds")?.into_iter().flatten().collect();
+    let (lo, hi) = (
+        seeds.iter().copied().min().unwrap_or(0),
+        seeds.iter().copied().max().unwrap_or(0),
+    );
+    let t = format!(
+        "{} · {what} · profile {profile}, each configuration on {lo}–{hi} seeds\n{}",
+        job.name, e.rule
+    );
+    let files = match job.name {
+        "fig5.4" => render(&search::Correlations::new(t, &e), job.stem)?,
+        "fig5.5" => render(&search::Histograms::new(t, &e), job.stem)?,
+        _ => render(&search::Trends::new(t, &e), job.stem)?,
+    };
+    Ok((files, vec!["evaluations"]))
+}
+
+/// The search's progress: best so far against proposals, and each search's incumbent per delay.
+pub(super) fn hpo(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "evaluations")?;
+    let rows = ProgressRows {
+        strategy: strings(&df, "strategy")?,
+        delay: ints(&df, "delay")?.into_iter().map(|d| d.unwrap_or(0)).collect(),
+        search: ints(&df, "search")?.into_iter().map(|s| s.unwrap_or(0)).collect(),
+        seeds: ints(&df, "seeds")?.into_iter().map(|s| s.unwrap_or(0)).collect(),
+        goal: floats(&df, "mean_goal_reach_pct")?
+            .into_iter()
+            .map(|g| g.unwrap_or(0.0))
+            .collect(),
+    };
+    let progress = search_progress(&rows);
+    let best = read_table(job.table_dir, "best_per_delay")?;
+    let mut per_delay = incumbents(
+        &strings(&best, "strategy")?,
+        &ints(&best, "delay")?
+            .into_iter()
+            .map(|d| d.unwrap_or(0))
+            .collect::<Vec<_>>(),
+        &floats(&best, "loss")?
+            .into_iter()
+            .map(|l| l.unwrap_or(100.0))
+            .collect::<Vec<_>>(),
+    );
+    // The same strategy keeps the same colour in both panels.
+    per_delay.sort_by_key(|(s, _)| progress.iter().position(|(p, _)| p == s));
+    let delays = per_delay.first().map_or(0, |(_, v)| v.len());
+    let x_max = progress.iter().map(|(_, v)| v.len() as f64).fold(1.0, f64::max);
+    let d_max = per_delay.iter().flat_map(|(_, v)| v).map(|p| p.0).fold(1.0, f64::max);
+    let top = per_delay.iter().flat_map(|(_, v)| v).map(|p| p.1).fold(5.0, f64::max);
+    let f = SearchProgress {
+        title: job.title("SMAC-style (thick) vs random search", &format!("{delays} delays")),
+        progress,
+        per_delay,
+        x_max,
+        d_max,
+        y_max: ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0),
+    };
+    Ok((render(&f, job.stem)?, vec!["evaluations", "best_per_delay"]))
+}
+
+/// Learning curves, one panel per delay (precision, nfq-sanity, exploration).
+pub(super) fn curve_panels(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "learning_curves")?;
+    let mut delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+    delays.sort_unstable();
+    delays.dedup();
+    let seeds = seeds_label(&df)?;
+    let mut panels = delays
+        .iter()
+        .map(|&d| curves(&df, Some(d), format!("d = {d}")))
+        .collect::<Result<Vec<_>>>()?;
+    // One y range for all panels, just above the highest band: the learners
+    // may stay far below 100 %, and a shared scale keeps panels comparable.
+    let top = panels
+        .iter()
+        .flat_map(|c| c.series.values().flatten())
+        .map(|p| p.1 + p.2)
+        .fold(10.0f64, f64::max);
+    let y_max = ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0);
+    for (i, p) in panels.iter_mut().enumerate() {
+        p.y_max = y_max;
+        p.legend = i == 0;
+    }
+    let what = match job.name {
+        "precision" => "learning curves, f32 kernel vs f64 reference, mean ± std",
+        "exploration" => "augmented NFQ, greedy vs ε = 0.1, mean ± std",
+        _ => "no delay: NFQ and ESFQ variants, mean ± std",
+    };
+    let f = CurvePanels {
+        title: job.title(what, &seeds),
+        panels,
+    };
+    Ok((render(&f, job.stem)?, vec!["learning_curves"]))
+}
+
+/// Fig 5.1 and 5.2: the best seed's recorded final test run.
+pub(super) fn test_run(job: &Job) -> Result<Drawn> {
+    let profile = job.profile;
+    let trace = best_trace(job.table_dir)?;
+    let title = format!(
+        "{} · {} d = {}, seed {}: final policy's test run · profile {profile}",
+        job.name, trace.learner, trace.delay, trace.seed
+    );
+    let files = if job.name == "fig5.1" {
+        render(&Hill { title, trace }, job.stem)?
+    } else {
+        render(&Pendulum { title, trace }, job.stem)?
+    };
+    Ok((files, vec!["per_seed", "traces"]))
+}
+
+/// Fig 5.11: ridge ESFQ on the mountain car, its learning curve and a test run.
+pub(super) fn fig5_11(job: &Job) -> Result<Drawn> {
+    let profile = job.profile;
+    let df = read_table(job.table_dir, "learning_curves")?;
+    let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+    let d = curve_delay(&delays);
+    let curve = curves(&df, d, format!("learning curve, {}", seeds_label(&df)?))?;
+    let trace = best_trace(job.table_dir)?;
+    let title = format!(
+        "{} · ridge ESFQ, mountain car, d = {}: seed {}'s final test run · profile {profile}",
+        job.name, trace.delay, trace.seed
+    );
+    Ok((
+        render(&MountainCarRun { title, trace, curve }, job.stem)?,
+        vec!["learning_curves", "per_seed", "traces"],
+    ))
+}
+
+/// Fig 5.9: learning curves at delay 27 (or the largest run), with the batch size.
+pub(super) fn fig5_9(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "learning_curves")?;
+    let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
+    let d = curve_delay(&delays);
+    let label = format!("learning curves at d = {}", d.map_or("?".into(), |d| d.to_string()));
+    let curves = curves(&df, d, job.title(&label, &seeds_label(&df)?))?;
+    let (learner, delay, ep, size) = (
+        strings(&df, "learner")?,
+        ints(&df, "delay")?,
+        ints(&df, "episode")?,
+        floats(&df, "mean_batch_size")?,
+    );
+    let mut batch: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+    for i in 0..learner.len() {
+        if d.is_some() && delay[i] == d {
+            batch
+                .entry(learner[i].clone())
+                .or_default()
+                .push((ep[i].unwrap_or(0) as f64, size[i].unwrap_or(0.0)));
+        }
+    }
+    Ok((
+        render(&CurvesWithBatch { curves, batch }, job.stem)?,
+        vec!["learning_curves"],
+    ))
+}
+
+/// Fig 5.10: episodes to 80 % goal reach, a dot per seed.
+pub(super) fn fig5_10(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "per_seed")?;
+    let (learner, delay, first) = (
+        strings(&df, "learner")?,
+        ints(&df, "delay")?,
+        floats(&df, "first_episode_80")?,
+    );
+    let mut series: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+    let mut x_max: f64 = 1.0;
+    for i in 0..learner.len() {
+        let d = delay[i].unwrap_or(0) as f64;
+        x_max = x_max.max(d);
+        series.entry(learner[i].clone()).or_default().push((d, first[i]));
+    }
+    let seeds = read_table(job.table_dir, "episodes_to_80")?;
+    let f = ToEighty {
+        title: job.title("episodes to 80 % goal reach (each dot a seed)", &seeds_label(&seeds)?),
+        series,
+        x_max,
+        within: crate::aggregate::EPISODES_TO_80_WITHIN as f64,
+    };
+    Ok((render(&f, job.stem)?, vec!["per_seed", "episodes_to_80"]))
+}
+
+/// Fig 5.3: reservoir weight matrices (no learning).
+pub(super) fn fig5_3(job: &Job) -> Result<Drawn> {
+    let long = read_table(job.table_dir, "matrices")?;
+    let spectra = read_table(job.table_dir, "matrix_spectra")?;
+    let (panel, row, col, w) = (
+        strings(&long, "panel")?,
+        ints(&long, "row")?,
+        ints(&long, "col")?,
+        floats(&long, "weight")?,
+    );
+    let mut panels = Vec::new();
+    let (names, sizes, rhos, zeros) = (
+        strings(&spectra, "panel")?,
+        ints(&spectra, "size")?,
+        floats(&spectra, "spectral_radius")?,
+        floats(&spectra, "zero_fraction")?,
+    );
+    for k in 0..names.len() {
+        let n = sizes[k].unwrap_or(0) as usize;
+        let mut m = vec![0.0; n * n];
+        for i in 0..panel.len() {
+            if panel[i] == names[k] {
+                m[row[i].unwrap_or(0) as usize * n + col[i].unwrap_or(0) as usize] = w[i].unwrap_or(0.0);
+            }
+        }
+        panels.push((names[k].clone(), n, m, rhos[k].unwrap_or(0.0), zeros[k].unwrap_or(0.0)));
+    }
+    let f = Matrices {
+        title: format!("{} · reservoir weight matrices W, 20 units (no learning)", job.name),
+        panels,
+    };
+    Ok((render(&f, job.stem)?, vec!["matrices", "matrix_spectra"]))
+}
+
+/// Table 5.1 as Markdown, from the declared search space.
+pub(super) fn tab5_1(job: &Job) -> Result<Drawn> {
+    let profile = job.profile;
+    let df = read_table(job.table_dir, "search_space")?;
+    let (name, values, optimized, when, key) = (
+        strings(&df, "parameter")?,
+        strings(&df, "values")?,
+        df.column("optimized")?
+            .bool()?
+            .iter()
+            .map(|b| b.unwrap_or(false))
+            .collect::<Vec<_>>(),
+        strings(&df, "only_with_readout")?,
+        strings(&df, "config_key")?,
+    );
+    let mut md = format!(
+        "<!-- generated by `cargo xtask reproduce tab5.1` from experiments/hpo.toml; do not edit -->\n\n\
+         Table 5.1 (profile {profile}): the searched echo state parameters.\n\n\
+         | parameter | values | searched | config key |\n|---|---|---|---|\n"
+    );
+    for i in 0..name.len() {
+        let cond = if when[i].is_empty() {
+            String::new()
+        } else {
+            format!(" (only with a {} readout)", when[i])
+        };
+        md.push_str(&format!(
+            "| {} | {}{cond} | {} | `{}` |\n",
+            name[i],
+            values[i],
+            if optimized[i] { "yes" } else { "no" },
+            key[i]
+        ));
+    }
+    std::fs::create_dir_all(job.out_dir)?;
+    let path = with_suffix(job.stem, "md");
+    std::fs::write(&path, md)?;
+    Ok((vec![path], vec!["search_space"]))
+}

@@ -1,0 +1,313 @@
+//! The drawing helpers every figure shares: the canvas (size, bundled font, PNG and
+//! SVG output), the palette and the learners' fixed colours, the percentage chart,
+//! lines with error bars and the legend that hides the least. They know plotters, not
+//! the result tables or any target.
+
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use anyhow::{Context, Result};
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+
+/// Pixel size of every figure.
+pub const SIZE: (u32, u32) = (1000, 640);
+
+pub(super) static FONT: Once = Once::new();
+
+pub(super) fn register_font() {
+    FONT.call_once(|| {
+        plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("../../assets/DejaVuSans.ttf"),
+        )
+        .map_err(|_| ())
+        .expect("the bundled font parses");
+    });
+}
+
+/// Okabe–Ito colours (distinguishable with colour blindness), then grey.
+pub(super) const PALETTE: [RGBColor; 9] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(117, 60, 160),
+    RGBColor(240, 228, 66),
+    RGBColor(120, 120, 120),
+];
+
+/// The i-th colour of the palette (series that are not learners: delays, searches).
+pub(super) fn colour(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// Learners that keep one colour in every figure, whatever else is drawn beside them.
+pub(super) const LEARNER_COLOURS: [(&str, usize); 7] = [
+    ("esfq", 0),
+    ("esfq-searched", 1),
+    ("esfq-washout-1", 2),
+    ("esfq-action-feedback", 3),
+    ("nfq-delay-line", 4),
+    ("nfq-memoryless", 5),
+    ("nfq-augmented", 6),
+];
+
+/// Colours for the learners of one figure, in order: the main learners their fixed
+/// colour, every other one the next colour no learner of this figure uses.
+pub(super) fn learner_colours<S: AsRef<str>>(names: &[S]) -> Vec<RGBColor> {
+    let fixed = |n: &str| LEARNER_COLOURS.iter().find(|(l, _)| *l == n).map(|p| p.1);
+    let mut used: Vec<usize> = names.iter().filter_map(|n| fixed(n.as_ref())).collect();
+    names
+        .iter()
+        .map(|n| {
+            let i = fixed(n.as_ref()).unwrap_or_else(|| {
+                let free = (0..PALETTE.len()).find(|i| !used.contains(i)).unwrap_or(used.len());
+                used.push(free);
+                free
+            });
+            colour(i)
+        })
+        .collect()
+}
+
+/// Something that draws itself on any backend.
+pub(super) trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// `stem` + `.ext` (`with_extension` would eat the `.7` of `fig5.7`).
+pub(super) fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
+    let mut s = stem.as_os_str().to_owned();
+    s.push(".");
+    s.push(ext);
+    PathBuf::from(s)
+}
+
+pub(super) fn render(fig: &impl Figure, stem: &Path) -> Result<Vec<PathBuf>> {
+    register_font();
+    if let Some(dir) = stem.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let png = with_suffix(stem, "png");
+    let svg = with_suffix(stem, "svg");
+    {
+        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
+        root.fill(&WHITE)?;
+        fig.draw(&root)?;
+        root.present()?;
+    }
+    {
+        let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        root.fill(&WHITE)?;
+        fig.draw(&root)?;
+        root.present()?;
+    }
+    Ok(vec![png, svg])
+}
+
+/// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, y_max], with the figures'
+/// common fonts, integer tick labels and no minor grid.
+pub(super) fn percent_chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x_max, y_max): (f64, f64),
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0f64..x_max + 1.0, 0f64..y_max)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .y_label_formatter(&|y| format!("{y:.0}"))
+        .light_line_style(WHITE.mix(0.0))
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()?;
+    Ok(chart)
+}
+
+/// One learner's (or delay's) points: a line, dots, and a ± bar where `e` is given,
+/// clipped to [0, 100] %.
+pub(super) fn line_with_error_bars<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
+    points: &[(f64, f64, Option<f64>)],
+    label: &str,
+    c: RGBColor,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    for &(x, y, e) in points {
+        if let Some(e) = e {
+            chart.draw_series(std::iter::once(PathElement::new(
+                vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                c.stroke_width(2),
+            )))?;
+        }
+    }
+    chart
+        .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+    chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+    Ok(())
+}
+
+/// The legend position that hides the least of what a chart draws. Each candidate box,
+/// sized from the labels (about 6.5 px per character of the 15 px font, 21 px per row),
+/// is scored by how many points sampled along the drawn polylines fall inside it;
+/// ties keep the earlier candidate, so a chart whose upper right is free keeps its
+/// legend there. `lines` are in data coordinates of the ranges `x` and `y`; `pixels`
+/// is the plotting area's size.
+pub(super) fn clearest_legend_position(
+    lines: &[Vec<(f64, f64)>],
+    x: (f64, f64),
+    y: (f64, f64),
+    pixels: (f64, f64),
+    labels: &[&str],
+) -> SeriesLabelPosition {
+    use SeriesLabelPosition::*;
+    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as f64;
+    let (w, h) = (
+        ((chars * 6.5 + 50.0) / pixels.0).min(1.0),
+        ((labels.len() as f64 * 21.0 + 10.0) / pixels.1).min(1.0),
+    );
+    let (mx, my) = (10.0 / pixels.0, 10.0 / pixels.1);
+    let (left, centre, right) = (mx, 0.5 - w / 2.0, 1.0 - mx - w);
+    let (top, middle, bottom) = (1.0 - my - h, 0.5 - h / 2.0, my);
+    let candidates = [
+        (UpperRight, right, top),
+        (UpperMiddle, centre, top),
+        (UpperLeft, left, top),
+        (MiddleRight, right, middle),
+        (MiddleMiddle, centre, middle),
+        (MiddleLeft, left, middle),
+        (LowerRight, right, bottom),
+        (LowerMiddle, centre, bottom),
+        (LowerLeft, left, bottom),
+    ];
+    // Sample every segment in the plot's unit square.
+    let unit = |(a, b): (f64, f64)| ((a - x.0) / (x.1 - x.0), (b - y.0) / (y.1 - y.0));
+    let mut samples = Vec::new();
+    for line in lines {
+        for pair in line.windows(2) {
+            let (p, q) = (unit(pair[0]), unit(pair[1]));
+            samples.extend((0..=32).map(|k| {
+                let t = k as f64 / 32.0;
+                (p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1))
+            }));
+        }
+        if line.len() == 1 {
+            samples.push(unit(line[0]));
+        }
+    }
+    let covered = |x0: f64, y0: f64| {
+        samples
+            .iter()
+            .filter(|(a, b)| (x0..=x0 + w).contains(a) && (y0..=y0 + h).contains(b))
+            .count()
+    };
+    let mut best = (usize::MAX, UpperRight);
+    for (pos, x0, y0) in candidates {
+        let n = covered(x0, y0);
+        if n < best.0 {
+            best = (n, pos);
+        }
+    }
+    best.1
+}
+
+/// The legend box every figure uses.
+pub(super) fn legend<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
+    position: SeriesLabelPosition,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .label_font(("sans-serif", 15))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod legend_tests {
+    use super::*;
+
+    fn name(p: SeriesLabelPosition) -> &'static str {
+        match p {
+            SeriesLabelPosition::UpperRight => "upper right",
+            SeriesLabelPosition::UpperMiddle => "upper middle",
+            SeriesLabelPosition::UpperLeft => "upper left",
+            SeriesLabelPosition::MiddleRight => "middle right",
+            SeriesLabelPosition::MiddleMiddle => "middle middle",
+            SeriesLabelPosition::LowerRight => "lower right",
+            _ => "other",
+        }
+    }
+
+    #[test]
+    fn the_legend_avoids_what_it_would_hide() {
+        let labels = ["a label of twenty-five c", "b", "c"];
+        let at = |lines: &[Vec<(f64, f64)>]| {
+            name(clearest_legend_position(
+                lines,
+                (0.0, 31.0),
+                (0.0, 105.0),
+                (900.0, 520.0),
+                &labels,
+            ))
+        };
+        // A curve falling from the upper left leaves the upper right free: kept there.
+        assert_eq!(at(&[vec![(1.0, 100.0), (5.0, 50.0), (30.0, 0.0)]]), "upper right");
+        // A ceiling along the top that drops at the right end (fig 5.7 on near-upright
+        // starts) above learners near the bottom: only the middle is free.
+        let mut ceiling: Vec<(f64, f64)> = (1..=27).map(|d| (d as f64, 100.0)).collect();
+        ceiling.extend([(28.0, 87.0), (29.0, 70.0), (30.0, 58.0)]);
+        let learner: Vec<(f64, f64)> = (1..=30).map(|d| (d as f64, 10.0)).collect();
+        assert_eq!(at(&[ceiling, learner]), "middle middle");
+        // Lines across the top and the middle: the lower row is free, its right first.
+        let across = |y: f64| vec![(0.0, y), (31.0, y)];
+        assert_eq!(at(&[across(100.0), across(52.0)]), "lower right");
+        // Nothing drawn: the default.
+        assert_eq!(at(&[]), "upper right");
+    }
+}
+
+#[cfg(test)]
+mod colour_tests {
+    use super::*;
+
+    #[test]
+    fn main_learners_keep_their_colour_and_others_take_free_ones() {
+        let a = learner_colours(&["esfq", "nfq-delay-line"]);
+        let b = learner_colours(&["esfq-searched", "esfq", "ridge-n20", "nfq-delay-line", "ridge-n100"]);
+        assert_eq!((a[0], a[1]), (b[1], b[3]));
+        let all: Vec<RGBColor> = b.clone();
+        for (i, c) in all.iter().enumerate() {
+            assert!(!all[..i].contains(c), "two learners of one figure share a colour");
+        }
+    }
+}

@@ -1,0 +1,170 @@
+//! Fig 5.7: the best run's goal reach per delay, for ESFQ (the central claim), for
+//! delay-line NFQ, and again from near-upright starts where the oracle shows it possible.
+
+use anyhow::Result;
+
+use super::super::{Profiles, Results};
+use super::{Claim, Verdict, all_some_none, ceiling_allows, delay_list, pct, range};
+
+/// ESFQ's best run above 90 % at every delay; judged on the best of its variants.
+pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
+    let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
+    let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
+    let esfq = max.by_delay("esfq", "max_over_seeds")?;
+    // The thesis ran ESFQ with the reservoir SMAC found per delay; ours runs the spec's
+    // defaults, the search's incumbents and two variants, and the claim is judged on
+    // the best of them.
+    const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
+    let searched = max.by_delay("esfq-searched", "max_over_seeds")?;
+    let mut variants: Vec<(i64, f64)> = Vec::new();
+    for v in ESFQ_VARIANTS {
+        variants.extend(max.by_delay(v, "max_over_seeds")?);
+    }
+    let delays: Vec<i64> = esfq.iter().map(|p| p.0).collect();
+    let below90: Vec<i64> = delays
+        .iter()
+        .copied()
+        .filter(|&d| !ceiling_allows(&ceiling, d, 90.0))
+        .collect();
+    let oracle90: Vec<i64> = delays
+        .iter()
+        .copied()
+        .filter(|&d| {
+            ceiling
+                .at_delay("oracle_beam_pct", d)
+                .is_ok_and(|o| o.is_some_and(|o| o >= 90.0))
+        })
+        .collect();
+    let best_esfq = variants.iter().map(|p| p.1).fold(0.0, f64::max);
+    // How high a typical run gets, not only the luckiest: the upper end of the
+    // bootstrap interval of the mean best test over seeds, over every ESFQ variant.
+    // fig 5.8's tables aggregate the same cells as fig 5.7's, so the profile of the
+    // claim (fig 5.7's) is the one they are read from.
+    let means = r.table("fig5.8", p.of("fig5.7"), "bootstrap_means")?;
+    let mut mean_high: f64 = 0.0;
+    for v in ESFQ_VARIANTS {
+        mean_high = means
+            .by_delay(v, "ci95_high")?
+            .iter()
+            .map(|p| p.1)
+            .fold(mean_high, f64::max);
+    }
+    Ok(Claim {
+        id: "fig5.7-esfq",
+        profile: p.of("fig5.7").to_string(),
+        section: "Fig 5.7",
+        claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
+        thesis: "> 90 % at every delay",
+        ours: format!(
+            "ESFQ {} (searched reservoirs {}; best of all four ESFQ variants {}) over d = {}; the 95 % bootstrap interval of the variants' mean over seeds ends at or below {mean_high:.1} % at every delay; ceiling below 90 % from d = {}",
+            range(&esfq),
+            range(&searched),
+            pct(best_esfq),
+            delay_list(&delays),
+            below90.first().map_or("—".to_string(), |d| d.to_string())
+        ),
+        verdict: if best_esfq > 90.0 {
+            Verdict::Partly
+        } else {
+            Verdict::NotReproduced
+        },
+        why: format!(
+            "partly if the best run of any ESFQ variant exceeds 90 % at some delay, else not reproduced; \
+             at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
+             a model-based oracle reaches ≥ 90 % at d = {}",
+            below90.first().map_or("—".to_string(), |d| d.to_string()),
+            delay_list(&oracle90)
+        ),
+    })
+}
+
+/// Delay-line NFQ high up to d = 10, about 40 % beyond; judged where the ceiling allows 80 %.
+pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
+    let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
+    let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
+    let nfq = max.by_delay("nfq-delay-line", "max_over_seeds")?;
+    let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();
+    // "Holds" can only be asked where the ceiling leaves 80 % of the starts to win.
+    let nfq_testable: Vec<(i64, f64)> = nfq_low
+        .iter()
+        .copied()
+        .filter(|p| ceiling_allows(&ceiling, p.0, 80.0))
+        .collect();
+    let nfq_high: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 > 10).collect();
+    Ok(Claim {
+        id: "fig5.7-nfq",
+        profile: p.of("fig5.7").to_string(),
+        section: "Fig 5.7",
+        claim: "delay-line NFQ holds up to delay 10, then falls to about 40 %",
+        thesis: "high up to d = 10, ≈ 40 % beyond",
+        ours: format!(
+            "{} at d ≤ 10 ({} at the d = {} whose ceiling is ≥ 80 %), {} at d > 10",
+            if nfq_low.is_empty() {
+                "—".into()
+            } else {
+                range(&nfq_low)
+            },
+            if nfq_testable.is_empty() {
+                "—".into()
+            } else {
+                range(&nfq_testable)
+            },
+            delay_list(&nfq_testable.iter().map(|p| p.0).collect::<Vec<_>>()),
+            if nfq_high.is_empty() {
+                "—".into()
+            } else {
+                range(&nfq_high)
+            }
+        ),
+        verdict: if nfq_testable.is_empty() {
+            Verdict::NotTestable
+        } else if nfq_testable.iter().all(|p| p.1 >= 80.0) {
+            Verdict::Partly
+        } else {
+            Verdict::NotReproduced
+        },
+        why: "at the delays d ≤ 10 whose ceiling is ≥ 80 %: partly if NFQ's best run is ≥ 80 % at each (the fall beyond d = 10 is below the ceiling anyway), else not reproduced".into(),
+    })
+}
+
+/// The central claim from near-upright starts, on the best ESFQ variant per delay.
+pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
+    // The central claim again, from near-upright starts where the oracle shows it possible.
+    let narrow = r.table("narrow-starts", p.of("narrow-starts"), "max_goal_reach")?;
+    let ne = narrow.by_delay("esfq", "max_over_seeds")?;
+    // With the thesis' washout of 10, `esfq` gets few patterns from short episodes;
+    // the verdict takes, per delay, the best of the ESFQ variants run here.
+    let mut nb: Vec<(i64, f64)> = ne.clone();
+    for v in ["esfq-washout-1", "esfq-action-feedback"] {
+        for (d, x) in narrow.by_delay(v, "max_over_seeds")? {
+            match nb.iter_mut().find(|p| p.0 == d) {
+                Some(p) => p.1 = p.1.max(x),
+                None => nb.push((d, x)),
+            }
+        }
+    }
+    let nu = r.table("narrow-starts", p.of("narrow-starts"), "upper_bound")?;
+    let (mut oracle_min, mut oracle_max) = (f64::INFINITY, f64::NEG_INFINITY);
+    for row in 0..nu.frame().height() {
+        let v = nu.f("oracle_beam_pct", row)?.unwrap_or(f64::NAN);
+        oracle_min = oracle_min.min(v);
+        oracle_max = oracle_max.max(v);
+    }
+    Ok(Claim {
+        id: "fig5.7-narrow",
+        profile: p.of("narrow-starts").to_string(),
+        section: "Fig 5.7, near-upright starts (ours)",
+        claim: "the same claim where it is physically possible: θ₀ ~ U[−0.003, 0.003] rad",
+        thesis: "> 90 % at every delay",
+        ours: format!(
+            "ESFQ (`esfq`) {}, best of the ESFQ variants {} over d = {}; the beam oracle reaches {}–{}",
+            range(&ne),
+            range(&nb),
+            delay_list(&nb.iter().map(|p| p.0).collect::<Vec<_>>()),
+            pct(oracle_min),
+            pct(oracle_max)
+        ),
+        verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
+        why: "confirmed if the best run of an ESFQ variant is > 90 % at every delay, partly if at some".into(),
+    })
+}

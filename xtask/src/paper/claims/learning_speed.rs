@@ -1,0 +1,79 @@
+//! Fig 5.10: how many episodes a learner needs to reach 80 % goal reach.
+
+use anyhow::Result;
+
+use super::super::{Profiles, Results, Tab};
+use super::{Claim, Verdict, ceiling_allows, pct};
+
+/// ESFQ reaches 80 % in about 100 episodes; counted where the ceiling allows 80 %.
+pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
+    let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
+    let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
+    // Only where the ceiling leaves 80 % of the starts to win can a run reach 80 %.
+    let (eh, ea) = reached(&to80, "esfq", &|d| ceiling_allows(&bound, d, 80.0))?;
+    let (_, all_esfq) = reached(&to80, "esfq", &|_| true)?;
+    Ok(Claim {
+        id: "fig5.10-esfq",
+        profile: p.of("fig5.10").to_string(),
+        section: "Fig 5.10",
+        claim: "ESFQ needs about 100 episodes on average to reach 80 %",
+        thesis: "≈ 100 episodes",
+        ours: format!(
+            "{eh:.0} of the {ea:.0} ESFQ runs at delays whose ceiling is ≥ 80 % reach 80 % within 120 episodes ({all_esfq:.0} runs in all)"
+        ),
+        verdict: if ea == 0.0 {
+            Verdict::NotTestable
+        } else if eh == 0.0 {
+            Verdict::NotReproduced
+        } else {
+            Verdict::Partly
+        },
+        why: "over the delays whose ceiling is ≥ 80 %: not reproduced if no ESFQ run reaches 80 % within 120 episodes, else partly".into(),
+    })
+}
+
+/// Delay-line NFQ never reaches 80 % for most d > 15; not testable under the ceiling.
+pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
+    let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
+    let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
+    let (nh, na) = reached(&to80, "nfq-delay-line", &|d| d > 15)?;
+    // Above d = 15 the ceiling may already forbid 80 % to every controller; then the
+    // claim says nothing about NFQ.
+    let mut ceiling_above15: f64 = 0.0;
+    for row in 0..bound.frame().height() {
+        if bound.f("delay", row)?.unwrap_or(0.0) > 15.0 {
+            ceiling_above15 = ceiling_above15.max(bound.f("reachable_pct", row)?.unwrap_or(0.0));
+        }
+    }
+    Ok(Claim {
+        id: "fig5.10-nfq",
+        profile: p.of("fig5.10").to_string(),
+        section: "Fig 5.10",
+        claim: "delay-line NFQ never reaches 80 % for most delays above 15",
+        thesis: "never, for most d > 15",
+        ours: format!(
+            "{nh:.0} of {na:.0} NFQ runs at d > 15 reach 80 %; ceiling there ≤ {}",
+            pct(ceiling_above15)
+        ),
+        verdict: if na == 0.0 || ceiling_above15 < 80.0 {
+            Verdict::NotTestable
+        } else if nh == 0.0 {
+            Verdict::Confirmed
+        } else {
+            Verdict::Partly
+        },
+        why: "not testable where the ceiling at d > 15 is below 80 % (no controller could); else confirmed if no NFQ run reaches 80 %".into(),
+    })
+}
+
+/// The runs of `learner` at the delays `keep` accepts: (reached 80 %, all).
+fn reached(to80: &Tab, learner: &str, keep: &dyn Fn(i64) -> bool) -> Result<(f64, f64)> {
+    let (mut hit, mut all) = (0.0, 0.0);
+    for row in to80.rows(&[("learner", learner)])? {
+        if keep(to80.f("delay", row)?.unwrap_or(0.0) as i64) {
+            hit += to80.f("seeds_reached", row)?.unwrap_or(0.0);
+            all += to80.f("seeds", row)?.unwrap_or(0.0);
+        }
+    }
+    Ok((hit, all))
+}

@@ -1,0 +1,173 @@
+//! The claims table (spec §8): one function per thesis claim, each beside its rule,
+//! listed once in [`CLAIMS`], which the table, the `{{verdict …}}` placeholder and the
+//! tests iterate. A claim reads the result tables through [`Results`] and states what
+//! they say; it knows nothing of the template syntax or of how the tables were made.
+//!
+//! Adding a claim is one function in the module of its figure and one line in
+//! [`CLAIMS`]. The thesis' numbers in a claim are quoted from the thesis (they are its
+//! claims); ours come only from the tables (tested by replacing every result with a
+//! sentinel and checking that every "ours" cell follows).
+
+mod best_run;
+mod delay27;
+mod learning_speed;
+mod mean_over_seeds;
+mod mountain_car;
+mod readouts;
+mod search;
+
+use anyhow::{Result, anyhow};
+
+use super::Results;
+use super::profiles::Profiles;
+use super::tables::Tab;
+
+/// How a claim fared.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    Confirmed,
+    Partly,
+    NotReproduced,
+    NotTestable,
+}
+
+impl Verdict {
+    fn text(self) -> &'static str {
+        match self {
+            Verdict::Confirmed => "confirmed",
+            Verdict::Partly => "partly",
+            Verdict::NotReproduced => "not reproduced",
+            Verdict::NotTestable => "not testable",
+        }
+    }
+}
+
+/// One row of the claims table.
+pub struct Claim {
+    /// Short name for `{{verdict ID …}}`.
+    pub id: &'static str,
+    /// The profile its numbers come from.
+    pub profile: String,
+    pub section: &'static str,
+    pub claim: &'static str,
+    pub thesis: &'static str,
+    pub ours: String,
+    pub verdict: Verdict,
+    pub why: String,
+}
+
+/// A claim's judge: reads the tables `p` names and returns the claim's row.
+type Judge = fn(&Results, &Profiles) -> Result<Claim>;
+
+/// Every claim of spec §8, in the order of the claims table.
+const CLAIMS: [Judge; 16] = [
+    best_run::fig5_7_esfq,
+    best_run::fig5_7_nfq,
+    mean_over_seeds::fig5_8,
+    learning_speed::fig5_10_esfq,
+    learning_speed::fig5_10_nfq,
+    mountain_car::fig5_11,
+    mountain_car::fig5_11_trace,
+    readouts::ridge_pendulum,
+    readouts::large_reservoir,
+    search::fig5_5,
+    search::fig5_4,
+    search::fig5_6,
+    search::fig5_5_ranges,
+    delay27::fig5_9,
+    delay27::fig5_9_spread,
+    best_run::fig5_7_narrow,
+];
+
+/// Every claim of spec §8 measured on the tables `p` names.
+pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
+    CLAIMS.iter().map(|judge| judge(r, p)).collect()
+}
+
+/// The claims table in Markdown.
+pub fn claims_table(r: &Results, p: &Profiles) -> Result<String> {
+    let mut s =
+        "| where | claim | thesis | ours | profile | verdict | rule |\n|---|---|---|---|---|---|---|\n".to_string();
+    for c in claims(r, p)? {
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | `{}` | {} | {} |\n",
+            c.section,
+            c.claim,
+            c.thesis,
+            c.ours,
+            c.profile,
+            c.verdict.text(),
+            c.why
+        ));
+    }
+    Ok(s)
+}
+
+/// One claim's verdict, for the section that discusses it.
+pub fn verdict(r: &Results, id: &str, p: &Profiles) -> Result<String> {
+    let all = claims(r, p)?;
+    let ids: Vec<&str> = all.iter().map(|c| c.id).collect();
+    let c = all
+        .into_iter()
+        .find(|c| c.id == id)
+        .ok_or_else(|| anyhow!("no claim `{id}` (claims: {})", ids.join(", ")))?;
+    Ok(format!(
+        "**Verdict: {}.** {} (profile `{}`; rule: {}.)",
+        c.verdict.text(),
+        c.ours,
+        c.profile,
+        c.why
+    ))
+}
+
+fn pct(x: f64) -> String {
+    format!("{x:.0} %")
+}
+
+/// Delays as text, runs of consecutive ones as ranges: `1–5, 10, 20`; `—` for none.
+pub(super) fn delay_list(d: &[i64]) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < d.len() {
+        let mut j = i;
+        while j + 1 < d.len() && d[j + 1] == d[j] + 1 {
+            j += 1;
+        }
+        parts.push(match j - i {
+            0 => d[i].to_string(),
+            1 => format!("{}, {}", d[i], d[j]),
+            _ => format!("{}–{}", d[i], d[j]),
+        });
+        i = j + 1;
+    }
+    if parts.is_empty() {
+        "—".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
+fn range(v: &[(i64, f64)]) -> String {
+    let lo = v.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let hi = v.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    format!("{}–{}", pct(lo), pct(hi))
+}
+
+/// Whether at delay `d` at least `pct` % of the test starts survive the delay (the
+/// `reachable_pct` of an `upper_bound` table): only there can a learner reach `pct`.
+fn ceiling_allows(bound: &Tab, d: i64, pct: f64) -> bool {
+    bound
+        .at_delay("reachable_pct", d)
+        .is_ok_and(|c| c.is_some_and(|c| c >= pct))
+}
+
+/// The verdict of a claim made of `of` parts of which `held` hold: all, some, none.
+fn all_some_none(held: usize, of: usize) -> Verdict {
+    if of > 0 && held == of {
+        Verdict::Confirmed
+    } else if held > 0 {
+        Verdict::Partly
+    } else {
+        Verdict::NotReproduced
+    }
+}

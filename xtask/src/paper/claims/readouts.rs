@@ -1,0 +1,82 @@
+//! §5.5.2 and §5.5.3: the linear (ridge) readout, on the pendulum and with a very
+//! large reservoir.
+
+use anyhow::Result;
+
+use super::super::{Profiles, Results};
+use super::{Claim, Verdict, pct};
+
+/// A ridge readout fails on the pendulum (best ridge run below 20 %).
+pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
+    let rp = r.table("ridge-pendulum", p.of("ridge-pendulum"), "max_goal_reach")?;
+    let ridge = rp.by_delay("esfq-ridge", "max_over_seeds")?;
+    let mlp = rp.by_delay("esfq", "max_over_seeds")?;
+    let (rb, mb) = (
+        ridge.iter().map(|p| p.1).fold(0.0, f64::max),
+        mlp.iter().map(|p| p.1).fold(0.0, f64::max),
+    );
+    Ok(Claim {
+        id: "ridge-pendulum",
+        profile: p.of("ridge-pendulum").to_string(),
+        section: "§5.5.2",
+        claim: "a ridge readout fails on the pendulum",
+        thesis: "fails (the §5.5 opening; the section survives as a title)",
+        ours: format!(
+            "ridge best {} vs MLP best {}{}",
+            pct(rb),
+            pct(mb),
+            if mb < 20.0 {
+                "; the MLP readout fails as well, so this does not tell the readouts apart"
+            } else {
+                ""
+            }
+        ),
+        verdict: if rb < 20.0 {
+            Verdict::Confirmed
+        } else {
+            Verdict::NotReproduced
+        },
+        why: "fails = best ridge run below 20 %".into(),
+    })
+}
+
+/// A very large reservoir with a ridge readout does not rescue ESFQ.
+pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
+    let lr = r.table("large-reservoir", p.of("large-reservoir"), "max_goal_reach")?;
+    let (mut best_by_n, mut largest): (Vec<(f64, f64)>, f64) = (Vec::new(), 0.0);
+    for row in 0..lr.frame().height() {
+        let n = lr.f("reservoir_size", row)?.unwrap_or(0.0);
+        let v = lr.f("max_over_seeds", row)?.unwrap_or(0.0);
+        largest = largest.max(n);
+        best_by_n.push((n, v));
+    }
+    let at_largest = best_by_n
+        .iter()
+        .filter(|p| p.0 == largest)
+        .map(|p| p.1)
+        .fold(0.0, f64::max);
+    let smallest = best_by_n.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    let at_smallest = best_by_n
+        .iter()
+        .filter(|p| p.0 == smallest)
+        .map(|p| p.1)
+        .fold(0.0, f64::max);
+    Ok(Claim {
+        id: "large-reservoir",
+        profile: p.of("large-reservoir").to_string(),
+        section: "§5.5.3",
+        claim: "a very large reservoir with a linear readout does not rescue ESFQ",
+        thesis: "inferred from the title \"Very Large Reservoir\" and the §5.5 opening",
+        ours: format!(
+            "N = {largest:.0}: best {} (N = {smallest:.0}: {})",
+            pct(at_largest),
+            pct(at_smallest)
+        ),
+        verdict: if at_largest < 20.0 {
+            Verdict::Confirmed
+        } else {
+            Verdict::NotReproduced
+        },
+        why: "rescue = best run ≥ 20 %".into(),
+    })
+}

@@ -1,0 +1,104 @@
+//! Read access to the result tables for the write-up: a table under `results/` by
+//! target, profile and name, and lookups of its rows by key columns. It knows the
+//! tables' layout on disk (through `figures::read_table`), not what any claim means.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use polars::prelude::*;
+
+use crate::figures::read_table;
+
+/// The result tables under one `results/` folder.
+pub struct Results {
+    dir: PathBuf,
+}
+
+/// One loaded table with row lookups.
+pub struct Tab {
+    df: DataFrame,
+    what: String,
+}
+
+impl Results {
+    pub fn new(dir: &Path) -> Results {
+        Results { dir: dir.to_path_buf() }
+    }
+
+    /// `results/<target>/<profile>/<name>.parquet`.
+    pub fn table(&self, target: &str, profile: &str, name: &str) -> Result<Tab> {
+        let dir = self.dir.join(target).join(profile);
+        Ok(Tab {
+            df: read_table(&dir, name)?,
+            what: format!("{target}/{profile}/{name}"),
+        })
+    }
+}
+
+impl Tab {
+    /// Rows whose string or integer columns equal the given values.
+    pub fn rows(&self, filter: &[(&str, &str)]) -> Result<Vec<usize>> {
+        let mut out = Vec::new();
+        'row: for i in 0..self.df.height() {
+            for (c, v) in filter {
+                let text = self.text(c, i)?;
+                // `a|b|c` matches any of the alternatives.
+                if !v.split('|').any(|alt| alt == text) {
+                    continue 'row;
+                }
+            }
+            out.push(i);
+        }
+        Ok(out)
+    }
+
+    /// A cell as text (strings as they are, numbers as polars prints them).
+    pub fn text(&self, col: &str, row: usize) -> Result<String> {
+        let cell =
+            Context::with_context(self.df.column(col), || format!("{}: no column {col}", self.what))?.get(row)?;
+        Ok(match cell {
+            AnyValue::String(s) => s.to_string(),
+            AnyValue::StringOwned(s) => s.to_string(),
+            other => other.to_string(),
+        })
+    }
+
+    /// A float (or integer) cell; None for a null.
+    pub fn f(&self, col: &str, row: usize) -> Result<Option<f64>> {
+        let v = Context::with_context(self.df.column(col), || format!("{}: no column {col}", self.what))?.get(row)?;
+        Ok(match v {
+            AnyValue::Float64(x) => Some(x),
+            AnyValue::Float32(x) => Some(x as f64),
+            AnyValue::Int64(x) => Some(x as f64),
+            AnyValue::Int32(x) => Some(x as f64),
+            AnyValue::UInt32(x) => Some(x as f64),
+            AnyValue::UInt64(x) => Some(x as f64),
+            AnyValue::Null => None,
+            other => bail!("{}: {col} holds {other}, not a number", self.what),
+        })
+    }
+
+    /// `col` in the first row for `delay` (per-delay tables such as `upper_bound`);
+    /// None when no row has that delay or the cell is null.
+    pub fn at_delay(&self, col: &str, delay: impl std::fmt::Display) -> Result<Option<f64>> {
+        match self.rows(&[("delay", &delay.to_string())])?.first() {
+            Some(&row) => self.f(col, row),
+            None => Ok(None),
+        }
+    }
+
+    /// (delay, value of `col`) for the rows of `learner`, by delay.
+    pub fn by_delay(&self, learner: &str, col: &str) -> Result<Vec<(i64, f64)>> {
+        let mut out = Vec::new();
+        for r in self.rows(&[("learner", learner)])? {
+            let d = self.f("delay", r)?.unwrap_or(0.0) as i64;
+            out.push((d, self.f(col, r)?.unwrap_or(f64::NAN)));
+        }
+        out.sort_by_key(|p| p.0);
+        Ok(out)
+    }
+
+    pub fn frame(&self) -> &DataFrame {
+        &self.df
+    }
+}

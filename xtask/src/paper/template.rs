@@ -1,0 +1,141 @@
+//! The template expander: every `{{…}}` placeholder of a `paper/src/*.md` source (see
+//! the module above for the list) becomes text read from the result tables, and a
+//! `{{assert …}}` fails the generation when a sentence stops being true. It knows the
+//! placeholder syntax and table lookups; what a claim means lives in `claims`.
+
+use anyhow::{Context, Result, anyhow, bail};
+
+use super::Results;
+use super::claims::{claims_table, verdict};
+use super::pivot::pivot;
+use super::profiles::Profiles;
+use super::tables::Tab;
+
+/// `{{assert …}}`: a sentence of prose states a fact about the results in words; the
+/// assertion makes `cargo xtask paper` fail, naming it, once the results stop saying it.
+fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, filters: &[&str]) -> Result<String> {
+    let (t, rows) = matching(r, path, filters)?;
+    let bound: f64 = bound.parse().map_err(|_| anyhow!("bound `{bound}` is not a number"))?;
+    let holds = |x: f64| -> Result<bool> {
+        Ok(match op {
+            "<" => x < bound,
+            "<=" => x <= bound,
+            ">" => x > bound,
+            ">=" => x >= bound,
+            "==" => x == bound,
+            _ => bail!("comparison `{op}` (allowed: <, <=, >, >=, ==)"),
+        })
+    };
+    for row in rows {
+        let x = t.f(column, row)?.unwrap_or(f64::NAN);
+        if !holds(x)? {
+            bail!(
+                "the text around this assertion says every {column} of {path} {filters:?} is {op} {bound}, \
+                 but row {row} holds {x}: the results changed, revisit the sentence"
+            );
+        }
+    }
+    Ok(String::new())
+}
+
+/// The table at `path` and its rows matching `filters`, at least one.
+pub(super) fn matching(r: &Results, path: &str, filters: &[&str]) -> Result<(Tab, Vec<usize>)> {
+    let (target, profile, table) = split_path(path)?;
+    let t = r.table(target, profile, table)?;
+    let rows = t.rows(&parse_filters(filters)?)?;
+    if rows.is_empty() {
+        bail!("{path} {filters:?}: no row matches");
+    }
+    Ok((t, rows))
+}
+
+pub(super) fn parse_decimals(decimals: &str) -> Result<usize> {
+    decimals
+        .parse()
+        .map_err(|_| anyhow!("decimals `{decimals}` is not an integer"))
+}
+
+fn split_path(path: &str) -> Result<(&str, &str, &str)> {
+    let parts: Vec<&str> = path.split('/').collect();
+    let [target, profile, table] = parts.as_slice() else {
+        bail!("wants TARGET/PROFILE/TABLE, got {path}");
+    };
+    Ok((target, profile, table))
+}
+
+fn parse_filters<'a>(filters: &[&'a str]) -> Result<Vec<(&'a str, &'a str)>> {
+    filters
+        .iter()
+        .map(|kv| {
+            kv.split_once('=')
+                .ok_or_else(|| anyhow!("filter {kv} is not KEY=VALUE"))
+        })
+        .collect()
+}
+
+/// Expand every placeholder of `source`.
+pub fn render(source: &str, r: &Results) -> Result<String> {
+    let mut out = String::new();
+    let mut rest = source;
+    while let Some(start) = rest.find("{{") {
+        out.push_str(&rest[..start]);
+        let end = rest[start..].find("}}").ok_or_else(|| {
+            anyhow!(
+                "unclosed placeholder near `{}`",
+                &rest[start..(start + 40).min(rest.len())]
+            )
+        })?;
+        let inner = rest[start + 2..start + end].trim();
+        out.push_str(&Context::with_context(expand(inner, r), || {
+            format!("placeholder {{{{{inner}}}}}")
+        })?);
+        rest = &rest[start + end + 2..];
+    }
+    out.push_str(rest);
+    Ok(out)
+}
+
+fn expand(inner: &str, r: &Results) -> Result<String> {
+    let words: Vec<&str> = inner.split_whitespace().collect();
+    match words.as_slice() {
+        ["claims", profiles @ ..] => claims_table(r, &Profiles::parse(profiles)?),
+        ["verdict", id, profiles @ ..] => verdict(r, id, &Profiles::parse(profiles)?),
+        ["assert", path, column, op, bound, filters @ ..] => assert_rows(r, path, column, op, bound, filters),
+        [agg @ ("max" | "min"), path, column, decimals, filters @ ..] => {
+            let (t, rows) = matching(r, path, filters)?;
+            let d = parse_decimals(decimals)?;
+            let mut vals = Vec::new();
+            for row in rows {
+                vals.extend(t.f(column, row)?);
+            }
+            let v = if *agg == "max" {
+                vals.iter().copied().reduce(f64::max)
+            } else {
+                vals.iter().copied().reduce(f64::min)
+            };
+            Ok(v.map_or("—".into(), |v| format!("{v:.d$}")))
+        }
+        ["pivot", path, row_key, col_key, value, decimals, filters @ ..] => {
+            pivot(r, path, row_key, col_key, value, decimals, filters)
+        }
+        ["figure", target, profile] => Ok(format!(
+            "![{target}, profile {profile}](../figures/{target}-{profile}.png)"
+        )),
+        ["value", path, column, decimals, filters @ ..] => {
+            let (target, profile, table) = split_path(path)?;
+            let t = r.table(target, profile, table)?;
+            let f = parse_filters(filters)?;
+            let rows = t.rows(&f)?;
+            let [row] = rows.as_slice() else {
+                bail!("{path} {filters:?}: {} rows match, need exactly one", rows.len());
+            };
+            let d = parse_decimals(decimals)?;
+            Ok(t.f(column, *row)?.map_or("—".into(), |v| format!("{v:.d$}")))
+        }
+        _ => bail!(
+            "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | figure T P | \
+             value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
+             pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V…)"
+        ),
+    }
+}
