@@ -34,11 +34,38 @@ pub struct TestConfig {
     pub size: usize,
     /// Seed of the test set: shared by every run, independent of the run's seed. Default 2015.
     pub seed: u64,
+    /// A second, held-out set of test starts on which, after the last episode, the
+    /// policy of the best episode (chosen on the test set above) and the final policy
+    /// are evaluated: the best of many evaluations on one set is biased upwards, an
+    /// evaluation on starts the choice never saw is not. Default: none (left out of
+    /// the serialised config, so runs without it keep their cache keys).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub held_out: Option<HeldOutConfig>,
 }
 
 impl Default for TestConfig {
     fn default() -> Self {
-        TestConfig { size: 100, seed: 2015 }
+        TestConfig {
+            size: 100,
+            seed: 2015,
+            held_out: None,
+        }
+    }
+}
+
+/// The held-out test set.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct HeldOutConfig {
+    /// Number of held-out starts, ≥ 1. Default 1000 (so that one start is 0.1 %).
+    pub size: usize,
+    /// Its seed, which must differ from the test set's. Default 2016.
+    pub seed: u64,
+}
+
+impl Default for HeldOutConfig {
+    fn default() -> Self {
+        HeldOutConfig { size: 1000, seed: 2016 }
     }
 }
 
@@ -168,6 +195,21 @@ impl RunConfig {
         if self.test.size == 0 {
             return Err(Error::invalid("test.size", 0, "an integer ≥ 1"));
         }
+        if let Some(h) = &self.test.held_out {
+            if h.size == 0 {
+                return Err(Error::invalid("test.held_out.size", 0, "an integer ≥ 1"));
+            }
+            if h.seed == self.test.seed {
+                return Err(Error::invalid(
+                    "test.held_out.seed",
+                    h.seed,
+                    &format!(
+                        "a seed other than test.seed = {} (else it is the same set)",
+                        self.test.seed
+                    ),
+                ));
+            }
+        }
         if let Some(i) = self.trace_start
             && i >= self.test.size
         {
@@ -273,6 +315,20 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(e.contains("memory.washout"), "{e}");
+    }
+
+    #[test]
+    fn a_held_out_set_is_left_out_until_asked_for_and_must_differ_from_the_test_set() {
+        let mut c = RunConfig::new(Plant::by_name("cartpole").unwrap());
+        assert!(
+            !c.to_toml().contains("held_out"),
+            "a run without it keeps its cache key"
+        );
+        c.test.held_out = Some(HeldOutConfig::default());
+        assert_eq!(RunConfig::from_toml(&c.to_toml()).unwrap(), c);
+        c.test.held_out = Some(HeldOutConfig { size: 10, seed: 2015 });
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("test.held_out.seed") && e.contains("2015"), "{e}");
     }
 
     #[test]

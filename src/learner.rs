@@ -86,6 +86,58 @@ pub struct RunRecord {
     /// The final policy's greedy run from `trace_start`, when the config asks for it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trace: Option<Trace>,
+    /// The best and the final policy on the held-out starts, when the config asks for
+    /// them (`test.held_out`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub held_out: Option<HeldOutRecord>,
+}
+
+/// The held-out evaluation of one run: the policy a "best test" figure picks, and the
+/// final one, on starts that picked neither.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HeldOutRecord {
+    /// The episode whose policy reached the most goals on the test set (the first of
+    /// equals): the one every best-run figure reports.
+    pub best_episode: usize,
+    /// That policy on the held-out starts.
+    pub best: TestResult,
+    /// The policy after the last episode on the held-out starts.
+    pub last: TestResult,
+    /// The best episode's readout parameters ([`QReadout::weights`]); with the run's
+    /// config (which rebuilds the memory) they are the whole policy, so it can be
+    /// evaluated on other starts without training again.
+    pub best_weights: Weights,
+}
+
+/// Readout parameters stored bit for bit: little-endian f64, base64.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Weights(pub Vec<f64>);
+
+impl Serialize for Weights {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use base64::Engine;
+        let bytes: Vec<u8> = self.0.iter().flat_map(|w| w.to_le_bytes()).collect();
+        s.serialize_str(&base64::engine::general_purpose::STANDARD.encode(bytes))
+    }
+}
+
+impl<'de> Deserialize<'de> for Weights {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        use base64::Engine;
+        let text = String::deserialize(d)?;
+        let bytes = base64::engine::general_purpose::STANDARD
+            .decode(text.as_bytes())
+            .map_err(serde::de::Error::custom)?;
+        if bytes.len() % 8 != 0 {
+            return Err(serde::de::Error::custom("weights: not a whole number of f64"));
+        }
+        Ok(Weights(
+            bytes
+                .chunks_exact(8)
+                .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+                .collect(),
+        ))
+    }
 }
 
 impl RunRecord {
@@ -175,18 +227,53 @@ impl Learner {
     pub fn run(config: &RunConfig, observer: &mut dyn Observer) -> Result<RunRecord> {
         let mut learner = Learner::new(config)?;
         let mut episodes = Vec::with_capacity(config.episodes);
+        // (episode, goal reach on the test set, readout weights) of the best so far,
+        // kept only when a held-out evaluation will need the policy.
+        let mut best: Option<(usize, f64, Vec<f64>)> = None;
         for episode in 1..=config.episodes {
             let record = learner.episode(episode)?;
             observer.episode(&record, config.episodes);
+            if config.test.held_out.is_some() && best.as_ref().is_none_or(|b| record.test.goal_reach_pct > b.1) {
+                best = Some((episode, record.test.goal_reach_pct, learner.readout.weights()));
+            }
             episodes.push(record);
         }
         let trace = config.trace_start.map(|i| learner.trace(i));
+        // After training, so that it changes nothing the episodes recorded.
+        let held_out = match (&config.test.held_out, best) {
+            (Some(h), Some((best_episode, _, weights))) => {
+                let starts = TestSet::draw(&learner.plant, h.size, h.seed);
+                let last = learner.evaluate_on(&starts);
+                learner.readout.set_weights(&weights)?;
+                let best = learner.evaluate_on(&starts);
+                Some(HeldOutRecord {
+                    best_episode,
+                    best,
+                    last,
+                    best_weights: Weights(weights),
+                })
+            }
+            _ => None,
+        };
         Ok(RunRecord {
             learner: config.learner_name(),
             test_set: learner.test_set.clone(),
             episodes,
             trace,
+            held_out,
         })
+    }
+
+    /// The greedy policy with the readout's current weights on `starts`.
+    pub fn evaluate_on(&mut self, starts: &TestSet) -> TestResult {
+        let (mut policy, _, config) = self.policy();
+        evaluate(&mut policy, starts, config.cycles(), &config.costs)
+    }
+
+    /// Replace the readout's weights (as a [`HeldOutRecord`] stores them), e.g. to
+    /// evaluate a stored policy on other starts without training.
+    pub fn set_readout_weights(&mut self, weights: &[f64]) -> Result<()> {
+        self.readout.set_weights(weights)
     }
 
     /// One step of the protocol: a training episode, one Q iteration over the whole
@@ -357,6 +444,54 @@ impl Learner {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The held-out evaluation runs after training and changes nothing the episodes
+    /// recorded; its stored weights restore the best episode's policy exactly, for
+    /// every readout kind.
+    #[test]
+    fn the_held_out_evaluation_restores_the_best_policy_and_leaves_training_alone() {
+        for readout in [
+            "kind = \"mlp\"",
+            "kind = \"mlp\"\nprecision = \"f64\"",
+            "kind = \"ridge\"",
+        ] {
+            let mut c = RunConfig::from_toml(&format!(
+                "delay = 1\nepisodes = 6\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"delay_line\"\n[readout]\n{readout}\n"
+            ))
+            .unwrap();
+            c.test.size = 30;
+            if let crate::readout::ReadoutConfig::Mlp(m) = &mut c.readout {
+                m.epochs = 40;
+            }
+            let plain = Learner::run(&c, &mut ()).unwrap();
+            assert!(plain.held_out.is_none());
+            c.test.held_out = Some(crate::config::HeldOutConfig { size: 50, seed: 99 });
+            let with = Learner::run(&c, &mut ()).unwrap();
+            assert_eq!(
+                plain.without_timing().episodes,
+                with.without_timing().episodes,
+                "{readout}"
+            );
+            let h = with.held_out.clone().expect("asked for");
+            // The best episode is the first one at the maximum.
+            let first_max = with
+                .episodes
+                .iter()
+                .find(|e| e.test.goal_reach_pct == with.max_goal_reach())
+                .unwrap()
+                .episode;
+            assert_eq!(h.best_episode, first_max, "{readout}");
+            // The stored weights, in a learner that never trained, give the same result.
+            let starts = TestSet::draw(&c.plant, 50, 99);
+            let mut fresh = Learner::new(&c).unwrap();
+            fresh.set_readout_weights(&h.best_weights.0).unwrap();
+            assert_eq!(fresh.evaluate_on(&starts), h.best, "{readout}");
+            // And they survive the cell file's JSON bit for bit.
+            let back: HeldOutRecord = serde_json::from_str(&serde_json::to_string(&h).unwrap()).unwrap();
+            assert_eq!(back, h);
+            assert!(fresh.set_readout_weights(&h.best_weights.0[1..]).is_err());
+        }
+    }
 
     /// The test rollout steps its episodes as one batch and drops the finished ones;
     /// each episode must come out as if it ran alone (the readout's and the memory's

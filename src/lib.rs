@@ -18,6 +18,7 @@ pub mod config;
 pub mod error;
 pub mod esn;
 pub mod evaluation;
+pub mod floor;
 pub mod learner;
 mod linalg;
 pub mod memory;

@@ -78,6 +78,35 @@ impl QReadout {
         }
     }
 
+    /// Every trained parameter, enough to restore this Q-function exactly in a readout
+    /// built from the same config (the ridge models, or the MLP's f64 master weights
+    /// from which the f32 inference net is loaded).
+    pub fn weights(&self) -> Vec<f64> {
+        match self {
+            QReadout::Ridge(r) => r.all_weights().to_vec(),
+            QReadout::Mlp(m) => m.mlp.weights().to_vec(),
+        }
+    }
+
+    /// Restore the parameters [`QReadout::weights`] returned; the length must match.
+    pub fn set_weights(&mut self, weights: &[f64]) -> Result<()> {
+        match self {
+            QReadout::Ridge(r) => r.set_all_weights(weights),
+            QReadout::Mlp(m) => {
+                if weights.len() != m.mlp.num_weights() {
+                    return Err(crate::error::Error::invalid(
+                        "readout weights",
+                        weights.len(),
+                        &format!("{} numbers (the MLP's weights)", m.mlp.num_weights()),
+                    ));
+                }
+                m.mlp.weights_mut().copy_from_slice(weights);
+                m.infer_net.load(&m.mlp);
+                Ok(())
+            }
+        }
+    }
+
     /// Fit to `targets`: pattern i is feature row `patterns[i].0` of `rows` (row-major,
     /// `features` wide) with action index `patterns[i].1`.
     pub fn fit(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> Result<FitReport> {

@@ -74,6 +74,25 @@ impl Ridge {
         &self.weights[a * w..(a + 1) * w]
     }
 
+    /// Every action's weights, row-major `actions × (features + bias)`: the whole
+    /// fitted model.
+    pub fn all_weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// Replace the whole model by `weights` (as [`Ridge::all_weights`] returns them).
+    pub fn set_all_weights(&mut self, weights: &[f64]) -> Result<()> {
+        if weights.len() != self.weights.len() {
+            return Err(crate::error::Error::invalid(
+                "readout weights",
+                weights.len(),
+                &format!("{} numbers (actions × (features + bias))", self.weights.len()),
+            ));
+        }
+        self.weights.copy_from_slice(weights);
+        Ok(())
+    }
+
     /// Q-values of row-major `batch × features` into row-major `batch × actions`.
     pub fn q_values(&self, features: &[f64], out: &mut [f64]) {
         let f = self.features;

@@ -118,6 +118,7 @@ pub fn per_seed(episodes: &DataFrame) -> Result<DataFrame> {
             .sort_by([col("episode")], SortMultipleOptions::default())
             .last()
             .alias("final_goal_reach_pct"),
+        goal.clone().mean().alias("mean_goal_reach_pct"),
         col("episode").filter(reached).min().alias("first_episode_80"),
         col("episode").max().alias("episodes"),
         col("batch_size").max().alias("final_batch_size"),
@@ -127,8 +128,44 @@ pub fn per_seed(episodes: &DataFrame) -> Result<DataFrame> {
     Ok(sorted(lf, &keys).collect()?)
 }
 
+/// One row per cell with a held-out evaluation (`test.held_out`): the episode whose
+/// policy did best on the test set, that policy's and the final policy's goal reach on
+/// the held-out starts.
+pub fn held_out(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    let (mut experiment, mut learner, mut delay, mut seed) = (vec![], vec![], vec![], vec![]);
+    let (mut episode, mut best, mut last) = (vec![], vec![], vec![]);
+    for (cell, record) in cells {
+        let Some(h) = &record.held_out else { continue };
+        let id = &cell.identity;
+        experiment.push(id.experiment.clone());
+        learner.push(id.learner.clone());
+        delay.push(id.delay as i64);
+        seed.push(id.seed as i64);
+        episode.push(h.best_episode as i64);
+        best.push(h.best.goal_reach_pct);
+        last.push(h.last.goal_reach_pct);
+    }
+    Ok(df!(
+        "experiment" => experiment, "learner" => learner, "delay" => delay, "seed" => seed,
+        "best_episode" => episode, "held_out_best_pct" => best, "held_out_last_pct" => last,
+    )?)
+}
+
+/// `per_seed` with the cells' held-out columns (null for cells without them).
+pub fn with_held_out(per_seed: DataFrame, held_out: DataFrame) -> Result<DataFrame> {
+    let keys = ["experiment", "learner", "delay", "seed"].map(col);
+    let mut args = JoinArgs::new(JoinType::Left);
+    args.maintain_order = MaintainOrderJoin::Left;
+    Ok(per_seed
+        .lazy()
+        .join(held_out.lazy(), keys.clone(), keys, args)
+        .collect()?)
+}
+
 /// Per (learner, delay): max, mean and std (ddof 1) over seeds of the max goal reach
-/// (fig 5.7 and 5.8).
+/// (fig 5.7 and 5.8), and beside it what is not picked on the test set: the mean over
+/// seeds of the final goal reach, of the mean over episodes, and of the best episode's
+/// policy on the held-out starts (null without them).
 pub fn max_goal_reach(per_seed: &DataFrame) -> Result<DataFrame> {
     let keys = ["experiment", "learner", "delay"];
     let m = col("max_goal_reach_pct");
@@ -138,6 +175,11 @@ pub fn max_goal_reach(per_seed: &DataFrame) -> Result<DataFrame> {
         m.clone().mean().alias("mean_over_seeds"),
         m.clone().std(1).alias("std_over_seeds"),
         m.min().alias("min_over_seeds"),
+        col("final_goal_reach_pct").mean().alias("mean_final_over_seeds"),
+        col("mean_goal_reach_pct").mean().alias("mean_over_episodes_and_seeds"),
+        col("held_out_best_pct").max().alias("max_held_out_best"),
+        col("held_out_best_pct").mean().alias("mean_held_out_best"),
+        col("held_out_last_pct").mean().alias("mean_held_out_last"),
         col("reservoir_size").first().alias("reservoir_size"),
     ]);
     Ok(sorted(lf, &keys).collect()?)
@@ -305,17 +347,7 @@ pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
     use rayon::prelude::*;
     /// Beam width of the search oracle (1024 gives the same numbers on the thesis' test set).
     const BEAM: usize = 256;
-    let mut seen = std::collections::BTreeMap::new();
-    for (cell, _) in cells {
-        seen.entry(cell.identity.delay).or_insert(&cell.config);
-    }
-    let (lo, hi) = match (seen.keys().next(), seen.keys().next_back()) {
-        (Some(&lo), Some(&hi)) => (lo, hi),
-        _ => (0, 0),
-    };
-    let jobs: Vec<(usize, &esfq::config::RunConfig)> = (lo..=hi)
-        .filter_map(|d| seen.range(..=d).next_back().map(|(_, c)| (d, *c)))
-        .collect();
+    let jobs = every_delay(cells);
     /// (delay, plant, reachable, beam oracle, bang-bang oracle)
     type Row = (i64, String, f64, Option<f64>, Option<f64>);
     let rows: Vec<Row> = jobs
@@ -338,6 +370,69 @@ pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         "oracle_beam_pct" => rows.iter().map(|r| r.3).collect::<Vec<_>>(),
         "oracle_bang_bang_pct" => rows.iter().map(|r| r.4).collect::<Vec<_>>(),
     )?)
+}
+
+/// Every delay from the smallest to the largest of `cells`, each with the config of
+/// the nearest cell at or below it (its plant, test set, null action and cycles).
+fn every_delay(cells: &[(Cell, RunRecord)]) -> Vec<(usize, &esfq::config::RunConfig)> {
+    let mut seen = std::collections::BTreeMap::new();
+    for (cell, _) in cells {
+        seen.entry(cell.identity.delay).or_insert(&cell.config);
+    }
+    let (lo, hi) = match (seen.keys().next(), seen.keys().next_back()) {
+        (Some(&lo), Some(&hi)) => (lo, hi),
+        _ => (0, 0),
+    };
+    (lo..=hi)
+        .filter_map(|d| seen.range(..=d).next_back().map(|(_, c)| (d, *c)))
+        .collect()
+}
+
+/// For every delay as in [`upper_bound`], what policies that learn nothing reach on
+/// the test set [%] (`esfq::floor`): the plant's lowest and highest force held
+/// constant, a uniformly random force, and the null force; `best_floor_pct` is the
+/// largest of them, the level a learner must clear before it is said to learn.
+pub fn floors(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    use rayon::prelude::*;
+    let jobs = every_delay(cells);
+    /// (delay, plant, one goal reach per standard floor)
+    type Row = (i64, String, Vec<f64>);
+    let rows: Vec<Row> = jobs
+        .par_iter()
+        .map(|&(d, config)| {
+            let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
+            let (null, cycles) = (config.null_action, config.cycles());
+            let reach = esfq::floor::standard(&config.plant, null)
+                .into_iter()
+                .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &tests, d, null, cycles, p))
+                .collect();
+            (d as i64, config.plant.name().to_string(), reach)
+        })
+        .collect();
+    let names: Vec<&str> = match jobs.first() {
+        Some((_, c)) => esfq::floor::standard(&c.plant, c.null_action)
+            .into_iter()
+            .map(|(n, _)| n)
+            .collect(),
+        None => vec!["constant_low", "constant_high", "random", "null"],
+    };
+    let mut columns = vec![
+        Column::new("delay".into(), rows.iter().map(|r| r.0).collect::<Vec<_>>()),
+        Column::new("plant".into(), rows.iter().map(|r| r.1.clone()).collect::<Vec<_>>()),
+    ];
+    for (k, name) in names.iter().enumerate() {
+        columns.push(Column::new(
+            format!("{name}_pct").into(),
+            rows.iter().map(|r| r.2[k]).collect::<Vec<_>>(),
+        ));
+    }
+    columns.push(Column::new(
+        "best_floor_pct".into(),
+        rows.iter()
+            .map(|r| r.2.iter().copied().fold(0.0, f64::max))
+            .collect::<Vec<_>>(),
+    ));
+    Ok(DataFrame::new(rows.len(), columns)?)
 }
 
 /// Tables longer than this get no CSV mirror: the full profile's per-episode table
@@ -381,12 +476,12 @@ pub fn write_tables(
     let needs_cells = tables.iter().any(|t| {
         !matches!(
             t,
-            Table::Matrices | Table::SearchSpace | Table::Evaluations | Table::UpperBound
+            Table::Matrices | Table::SearchSpace | Table::Evaluations | Table::UpperBound | Table::Floors
         )
     });
     let (episodes, seeds) = if needs_cells {
         let e = episodes_frame(cells)?;
-        let s = per_seed(&e)?;
+        let s = with_held_out(per_seed(&e)?, held_out(cells)?)?;
         (Some(e), Some(s))
     } else {
         (None, None)
@@ -424,6 +519,7 @@ pub fn write_tables(
             // Written by the search driver (`crate::hpo::write`) before aggregation.
             Table::Evaluations => {}
             Table::UpperBound => written.extend(write(dir, "upper_bound", &mut upper_bound(cells)?)?),
+            Table::Floors => written.extend(write(dir, "floors", &mut floors(cells)?)?),
             Table::Bootstrap => {
                 let (mut means, mut diffs) = crate::stats::bootstrap(seeds.as_ref().expect("built"))?;
                 written.extend(write(dir, "bootstrap_means", &mut means)?);

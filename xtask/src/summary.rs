@@ -163,6 +163,20 @@ fn by_delay(out: &mut String, name: &str, dir: &Path) -> Result<()> {
                 "oracle_bang_bang_pct",
             ],
         )?;
+        let f = read_table(dir, "floors")?;
+        rows(
+            out,
+            &f,
+            "floors",
+            &[
+                "delay",
+                "constant_low_pct",
+                "constant_high_pct",
+                "random_pct",
+                "null_pct",
+                "best_floor_pct",
+            ],
+        )?;
     }
     if name == "precision" {
         let p = read_table(dir, "paired_differences")?;
@@ -216,6 +230,10 @@ fn by_delay(out: &mut String, name: &str, dir: &Path) -> Result<()> {
             "max_over_seeds",
             "mean_over_seeds",
             "std_over_seeds",
+            "mean_final_over_seeds",
+            "mean_over_episodes_and_seeds",
+            "mean_held_out_best",
+            "mean_held_out_last",
         ],
     )?;
     Ok(())

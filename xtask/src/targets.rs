@@ -39,6 +39,9 @@ pub enum Table {
     /// Per delay: the share of test starts not already lost before the first chosen
     /// action acts, the ceiling of every learner's goal reach.
     UpperBound,
+    /// Per delay: what policies that learn nothing (a constant, a random and the null
+    /// force) reach on the test set, the floor a learner must clear (`esfq::floor`).
+    Floors,
     /// Bootstrap 95 % intervals over seeds of each learner's mean max goal reach and of
     /// its difference to delay-line NFQ (`crate::stats`).
     Bootstrap,
@@ -104,13 +107,13 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.7",
         description: "maximum goal reach against delay: ESFQ vs delay-line NFQ and baselines",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors],
     },
     Target {
         name: "fig5.8",
         description: "mean ± std over seeds of the maximum goal reach against delay",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Bootstrap],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors, Bootstrap],
     },
     Target {
         name: "fig5.9",
@@ -122,13 +125,13 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.10",
         description: "episodes to reach 80 % goal reach against delay",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, PerSeed, EpisodesTo80],
+        tables: &[Episodes, PerSeed, EpisodesTo80, Floors],
     },
     Target {
         name: "fig5.11",
         description: "ridge ESFQ on the mountain car, delay 2 (thesis 5.5.1)",
         experiments: &["ridge-mountain-car"],
-        tables: &[Episodes, PerSeed, LearningCurves, EpisodesTo80, Traces],
+        tables: &[Episodes, PerSeed, LearningCurves, EpisodesTo80, Traces, Floors],
     },
     Target {
         name: "ridge-pendulum",
@@ -152,13 +155,20 @@ pub const TARGETS: &[Target] = &[
         name: "narrow-starts",
         description: "ESFQ vs NFQ from near-upright starts, where the thesis' claims are physically possible",
         experiments: &["narrow-starts"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Bootstrap],
+        tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors, Bootstrap],
     },
     Target {
         name: "nfq-sanity",
         description: "memoryless NFQ and ESFQ on the undelayed cart-pole: do the learners learn at all? (not in the thesis)",
         experiments: &["nfq-sanity"],
-        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, PairedDifferences],
+        tables: &[
+            Episodes,
+            PerSeed,
+            MaxGoalReach,
+            LearningCurves,
+            PairedDifferences,
+            Floors,
+        ],
     },
     Target {
         name: "exploration",

@@ -30,6 +30,9 @@ impl Job<'_> {
     }
 }
 
+/// The thesis' statement for fig 5.7, drawn at its level.
+const THESIS_90: &str = "thesis: ESFQ's best run > 90 % at every delay";
+
 /// The files drawn and the tables they were drawn from.
 pub(super) type Drawn = (Vec<PathBuf>, Vec<&'static str>);
 
@@ -44,7 +47,9 @@ pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
         "max over seeds and episodes of goal reach [%]",
     )?;
     (f.bound, f.oracle) = bounds(job.table_dir)?;
-    Ok((render(&f, job.stem)?, vec!["max_goal_reach", "upper_bound"]))
+    f.floor = floor(job.table_dir)?;
+    f.thesis = Some((90.0, THESIS_90));
+    Ok((render(&f, job.stem)?, vec!["max_goal_reach", "upper_bound", "floors"]))
 }
 
 /// §5.5.3: ridge ESFQ's goal reach against the reservoir size, a line per delay.
@@ -89,7 +94,8 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
     let mut used = vec!["max_goal_reach"];
     if matches!(job.name, "fig5.8" | "narrow-starts") {
         (f.bound, f.oracle) = bounds(job.table_dir)?;
-        used.push("upper_bound");
+        f.floor = floor(job.table_dir)?;
+        used.extend(["upper_bound", "floors"]);
     }
     Ok((render(&f, job.stem)?, used))
 }

@@ -1,6 +1,7 @@
 //! Line charts over delay, reservoir size and episodes (fig 5.7–5.10, 5.5.2, 5.5.3).
 
 use super::*;
+use plotters::element::DashedPathElement;
 
 /// One line series per learner over delay (fig 5.7, 5.8, 5.5.2, 5.5.3).
 pub(super) struct ByDelay {
@@ -14,11 +15,17 @@ pub(super) struct ByDelay {
     /// (delay, %): what a beam search with the exact model reaches (a lower bound on
     /// the true ceiling).
     pub(super) oracle: Vec<(f64, f64)>,
+    /// (delay, %): the best policy that learns nothing (a constant, random or null
+    /// force), drawn as a band from 0: a learner inside it has shown nothing.
+    pub(super) floor: Vec<(f64, f64)>,
+    /// A level the thesis states for every delay, drawn as a line with its label.
+    pub(super) thesis: Option<(f64, &'static str)>,
 }
 
-/// Legend labels of the two reference lines, shared by the series and the legend's sizing.
+/// Legend labels of the reference lines, shared by the series and the legend's sizing.
 const BOUND_LABEL: &str = "upper bound: starts not lost during the delay";
 const ORACLE_LABEL: &str = "oracle: beam search with the exact model";
+const FLOOR_LABEL: &str = "floor: best of constant, random, null force";
 
 impl Figure for ByDelay {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
@@ -32,19 +39,39 @@ impl Figure for ByDelay {
             "action delay d [cycles]",
             self.y_desc.as_str(),
         )?;
+        if !self.floor.is_empty() {
+            let fill = RGBColor(150, 150, 150).mix(0.3);
+            chart
+                .draw_series(AreaSeries::new(self.floor.iter().copied(), 0.0, fill.filled()))?
+                .label(FLOOR_LABEL)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 24, y + 6)], fill.filled()));
+        }
+        if let Some((level, label)) = self.thesis {
+            let style = RGBColor(200, 0, 0).stroke_width(1);
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(0.0, level), (self.x_max + 1.0, level)],
+                    12,
+                    4,
+                    style,
+                ))?
+                .label(label)
+                .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 12, 4, style));
+        }
+        // Legend glyphs are dashed and dotted as the lines are.
         if !self.bound.is_empty() {
             let style = BLACK.stroke_width(2);
             chart
                 .draw_series(DashedLineSeries::new(self.bound.iter().copied(), 8, 6, style))?
                 .label(BOUND_LABEL)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+                .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 8, 6, style));
         }
         if !self.oracle.is_empty() {
             let style = RGBColor(90, 90, 90).stroke_width(2);
             chart
                 .draw_series(DashedLineSeries::new(self.oracle.iter().copied(), 2, 4, style))?
                 .label(ORACLE_LABEL)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+                .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 2, 4, style));
         }
         let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
         for ((learner, points), c) in self.series.iter().zip(colours) {
@@ -52,7 +79,10 @@ impl Figure for ByDelay {
         }
         // Place the legend where it hides least: the lines, their ± bars, the ceiling
         // and the oracle (on near-upright starts the oracle drops in the upper right).
-        let mut lines: Vec<Vec<(f64, f64)>> = vec![self.bound.clone(), self.oracle.clone()];
+        let mut lines: Vec<Vec<(f64, f64)>> = vec![self.bound.clone(), self.oracle.clone(), self.floor.clone()];
+        if let Some((level, _)) = self.thesis {
+            lines.push(vec![(0.0, level), (self.x_max + 1.0, level)]);
+        }
         for points in self.series.values() {
             lines.push(points.iter().map(|p| (p.0, p.1)).collect());
             for &(x, y, e) in points {
@@ -62,6 +92,12 @@ impl Figure for ByDelay {
             }
         }
         let mut labels: Vec<&str> = self.series.keys().map(String::as_str).collect();
+        if !self.floor.is_empty() {
+            labels.push(FLOOR_LABEL);
+        }
+        if let Some((_, label)) = self.thesis {
+            labels.push(label);
+        }
         if !self.bound.is_empty() {
             labels.push(BOUND_LABEL);
         }

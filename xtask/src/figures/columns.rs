@@ -155,6 +155,8 @@ pub(super) fn by_delay(df: &DataFrame, value: &str, err: Option<&str>, title: St
         x_max,
         bound: Vec::new(),
         oracle: Vec::new(),
+        floor: Vec::new(),
+        thesis: None,
     })
 }
 
@@ -173,6 +175,17 @@ pub(super) fn bounds(table_dir: &Path) -> Result<(Line, Line)> {
             .collect())
     };
     Ok((line("reachable_pct")?, line("oracle_beam_pct")?))
+}
+
+/// The floor line of fig 5.7, 5.8 and narrow-starts, (delay, %): the best policy that
+/// learns nothing, from the `floors` table.
+pub(super) fn floor(table_dir: &Path) -> Result<Line> {
+    let df = read_table(table_dir, "floors")?;
+    Ok(ints(&df, "delay")?
+        .iter()
+        .zip(floats(&df, "best_floor_pct")?)
+        .filter_map(|(d, v)| v.map(|v| (d.unwrap_or(0) as f64, v)))
+        .collect())
 }
 
 /// The delay fig 5.9 shows: 27 if present, else the largest one run.

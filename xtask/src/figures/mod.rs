@@ -212,6 +212,8 @@ mod tests {
             "reachable_pct" => [100.0, 0.0], "oracle_beam_pct" => [99.0, 0.0])
         .unwrap();
         write(dir, "upper_bound", &mut bound).unwrap();
+        let mut floors = df!("delay" => [1i64, 27], "best_floor_pct" => [7.0, 0.0]).unwrap();
+        write(dir, "floors", &mut floors).unwrap();
     }
 
     #[test]
