@@ -391,12 +391,13 @@ fn every_delay(cells: &[(Cell, RunRecord)]) -> Vec<(usize, &esfq::config::RunCon
 /// For every delay as in [`upper_bound`], what policies that learn nothing reach on
 /// the test set [%] (`esfq::floor`): the plant's lowest and highest force held
 /// constant, a uniformly random force, and the null force; `best_floor_pct` is the
-/// largest of them, the level a learner must clear before it is said to learn.
+/// largest of them, the level a learner must clear before it is said to learn;
+/// `best_floor_held_out_pct` the same on the held-out starts (null without them).
 pub fn floors(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
     use rayon::prelude::*;
     let jobs = every_delay(cells);
-    /// (delay, plant, one goal reach per standard floor)
-    type Row = (i64, String, Vec<f64>);
+    /// (delay, plant, one goal reach per standard floor, best floor on the held-out starts)
+    type Row = (i64, String, Vec<f64>, Option<f64>);
     let rows: Vec<Row> = jobs
         .par_iter()
         .map(|&(d, config)| {
@@ -406,7 +407,15 @@ pub fn floors(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
                 .into_iter()
                 .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &tests, d, null, cycles, p))
                 .collect();
-            (d as i64, config.plant.name().to_string(), reach)
+            // The same floors on the held-out starts, where the runs have them.
+            let held = config.test.held_out.as_ref().map(|h| {
+                let starts = esfq::evaluation::TestSet::draw(&config.plant, h.size, h.seed);
+                esfq::floor::standard(&config.plant, null)
+                    .into_iter()
+                    .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &starts, d, null, cycles, p))
+                    .fold(0.0, f64::max)
+            });
+            (d as i64, config.plant.name().to_string(), reach, held)
         })
         .collect();
     let names: Vec<&str> = match jobs.first() {
@@ -431,6 +440,10 @@ pub fn floors(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         rows.iter()
             .map(|r| r.2.iter().copied().fold(0.0, f64::max))
             .collect::<Vec<_>>(),
+    ));
+    columns.push(Column::new(
+        "best_floor_held_out_pct".into(),
+        rows.iter().map(|r| r.3).collect::<Vec<_>>(),
     ));
     Ok(DataFrame::new(rows.len(), columns)?)
 }

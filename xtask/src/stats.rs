@@ -1,8 +1,15 @@
-//! Bootstrap intervals over seeds (issue 7): for each learner and delay, a 95 %
-//! percentile interval of the mean over seeds of the maximum goal reach, and of the
-//! difference of that mean between each learner and the thesis' baseline
-//! (delay-line NFQ). Seeds of different learners are independent runs, so the two
-//! groups are resampled independently.
+//! Bootstrap intervals over seeds: for each learner and delay, a 95 % interval of the
+//! mean over seeds of the maximum goal reach, and of the difference of that mean
+//! between each learner and the thesis' baseline (delay-line NFQ). Seeds of different
+//! learners are independent runs, so the two groups are resampled independently.
+//!
+//! The intervals are studentised (bootstrap-t): each resample's mean is divided by its
+//! own standard error, and the interval is x̄ − t*·se at the 97.5 % and 2.5 % points of
+//! those ratios, clipped to the values the statistic can take. With 10 seeds the
+//! percentile interval is too short (simulated coverage of a nominal 95 % interval:
+//! 70–91 %, lowest for values piled at a floor with rare high ones, which is what a
+//! learner's best test per seed looks like), and so is BCa (81–93 %); the studentised
+//! interval holds 90–97 % (unit test `intervals_hold_their_coverage_with_ten_seeds`).
 //!
 //! For learners that run on another learner's seeds (`seeds_of`), the paired
 //! differences per seed index are resampled as whole pairs instead ([`paired`]).
@@ -31,14 +38,192 @@ fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len().max(1) as f64
 }
 
+#[cfg(test)]
 /// Means of `RESAMPLES` resamples (with replacement, same size) of `v`.
 fn resampled_means(v: &[f64], rng: &mut Pcg64) -> Vec<f64> {
+    resampled_means_of(v, rng, RESAMPLES)
+}
+
+#[cfg(test)]
+/// Means of `count` resamples (with replacement, same size) of `v`.
+fn resampled_means_of(v: &[f64], rng: &mut Pcg64, count: usize) -> Vec<f64> {
     let n = v.len();
-    (0..RESAMPLES)
+    (0..count)
         .map(|_| (0..n).map(|_| v[rng.random_range(0..n)]).sum::<f64>() / n as f64)
         .collect()
 }
 
+#[cfg(test)]
+/// Φ, the standard normal distribution function.
+fn phi(z: f64) -> f64 {
+    0.5 * libm::erfc(-z / std::f64::consts::SQRT_2)
+}
+
+#[cfg(test)]
+/// Φ⁻¹ by bisection: Φ is monotone, and 200 halvings of [−40, 40] reach the
+/// resolution of f64; it is called twice per interval.
+fn phi_inv(p: f64) -> f64 {
+    if p <= 0.0 {
+        return f64::NEG_INFINITY;
+    }
+    if p >= 1.0 {
+        return f64::INFINITY;
+    }
+    let (mut lo, mut hi) = (-40.0, 40.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if phi(mid) < p {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The q-quantile (nearest rank) of sorted `v`.
+fn quantile(v: &[f64], q: f64) -> f64 {
+    v[((q * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1]
+}
+
+#[cfg(test)]
+/// The 95 % bias-corrected and accelerated (BCa) interval (Efron 1987) from the
+/// bootstrap replicates `boot` of a statistic whose value on the data is `theta` and
+/// whose empirical influence values are `influence` (for a mean, (x_i − x̄)/n): the
+/// percentiles are moved by the replicates' median bias z₀ and by the skewness a of
+/// the statistic, which the plain percentile interval ignores and which makes it
+/// too short for small, skewed samples.
+fn bca(mut boot: Vec<f64>, theta: f64, influence: &[f64]) -> (f64, f64) {
+    boot.sort_by(f64::total_cmp);
+    let b = boot.len() as f64;
+    let below = boot.iter().filter(|&&x| x < theta).count() as f64;
+    let equal = boot.iter().filter(|&&x| x == theta).count() as f64;
+    // Ties count half; the share is kept inside (0, 1) so that z₀ stays finite.
+    let share = ((below + 0.5 * equal) / b).clamp(0.5 / b, 1.0 - 0.5 / b);
+    let z0 = phi_inv(share);
+    let (s2, s3) = influence
+        .iter()
+        .fold((0.0, 0.0), |(s2, s3), l| (s2 + l * l, s3 + l * l * l));
+    let a = if s2 > 0.0 { s3 / (6.0 * s2.powf(1.5)) } else { 0.0 };
+    let at = |alpha: f64| {
+        let z = phi_inv(alpha);
+        let w = z0 + z;
+        quantile(&boot, phi(z0 + w / (1.0 - a * w)))
+    };
+    (at(0.025), at(0.975))
+}
+
+#[cfg(test)]
+/// Empirical influence values of the mean of `v`: (v_i − v̄)/n.
+fn influence_of_mean(v: &[f64]) -> Vec<f64> {
+    let (m, n) = (mean(v), v.len().max(1) as f64);
+    v.iter().map(|x| (x - m) / n).collect()
+}
+
+#[cfg(test)]
+/// The 95 % BCa interval of the mean of `v` from its resampled means.
+fn bca_mean(v: &[f64], means: Vec<f64>) -> (f64, f64) {
+    bca(means, mean(v), &influence_of_mean(v))
+}
+
+/// The standard error of the mean of `v` (ddof 1); 0 for fewer than two values.
+fn standard_error(v: &[f64]) -> f64 {
+    let n = v.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let m = mean(v);
+    (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1) as f64 / n as f64).sqrt()
+}
+
+/// The studentised statistic of one replicate: (estimate − theta) / se; a replicate
+/// with se = 0 (every resampled value equal) is 0 where it equals theta and ±∞
+/// beyond, its limit.
+fn studentised(estimate: f64, theta: f64, se: f64) -> f64 {
+    let d = estimate - theta;
+    if se > 0.0 {
+        d / se
+    } else if d == 0.0 {
+        0.0
+    } else {
+        d.signum() * f64::INFINITY
+    }
+}
+
+/// The 95 % studentised (bootstrap-t) interval from the data's estimate `theta`, its
+/// standard error `se` and the replicates' studentised statistics `t`.
+fn bootstrap_t(theta: f64, se: f64, mut t: Vec<f64>) -> (f64, f64) {
+    if se == 0.0 {
+        return (theta, theta);
+    }
+    t.sort_by(f64::total_cmp);
+    (theta - quantile(&t, 0.975) * se, theta - quantile(&t, 0.025) * se)
+}
+
+/// `count` resamples (with replacement, same size) of `v`: each one's mean and the
+/// standard error of that mean.
+fn replicates(v: &[f64], rng: &mut Pcg64, count: usize) -> Vec<(f64, f64)> {
+    let n = v.len();
+    let mut r = vec![0.0; n];
+    (0..count)
+        .map(|_| {
+            for x in r.iter_mut() {
+                *x = v[rng.random_range(0..n)];
+            }
+            (mean(&r), standard_error(&r))
+        })
+        .collect()
+}
+
+/// The 95 % studentised interval of a mean from the data `v` and its replicates,
+/// clipped to `range`, the values the mean can take (a share of test starts lies in
+/// [0, 100] %), and to the span of the data: a replicate whose values are all equal
+/// has no spread and sends an end to infinity, which says only that the data cannot
+/// bound that side, and no resample reaches beyond the data's smallest and largest
+/// value.
+fn mean_interval(v: &[f64], reps: &[(f64, f64)], range: (f64, f64)) -> (f64, f64) {
+    let m = mean(v);
+    let t = reps.iter().map(|&(mb, se)| studentised(mb, m, se)).collect();
+    let (lo, hi) = bootstrap_t(m, standard_error(v), t);
+    clip((lo, hi), range, span(v))
+}
+
+/// The smallest and largest value of `v`: no resampled mean leaves this span.
+fn span(v: &[f64]) -> (f64, f64) {
+    v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+        (lo.min(x), hi.max(x))
+    })
+}
+
+/// An interval clipped to `range` (what the statistic can be) and to `reach` (what any
+/// resample of the data can give: an end beyond it comes from resamples without
+/// spread, not from the data).
+fn clip((lo, hi): (f64, f64), range: (f64, f64), reach: (f64, f64)) -> (f64, f64) {
+    let (a, b) = (range.0.max(reach.0), range.1.min(reach.1));
+    (lo.clamp(a, b.max(a)), hi.clamp(a, b.max(a)))
+}
+
+/// The 95 % studentised interval of mean(a) − mean(b), a and b independent, from
+/// their replicates paired by index (each resampled on its own), clipped to `range`.
+fn difference_interval(a: &[f64], b: &[f64], ra: &[(f64, f64)], rb: &[(f64, f64)], range: (f64, f64)) -> (f64, f64) {
+    let d = mean(a) - mean(b);
+    let se = (standard_error(a).powi(2) + standard_error(b).powi(2)).sqrt();
+    let t = ra
+        .iter()
+        .zip(rb)
+        .map(|(&(ma, sa), &(mb, sb))| studentised(ma - mb, d, (sa * sa + sb * sb).sqrt()))
+        .collect();
+    let (lo, hi) = bootstrap_t(d, se, t);
+    let ((a_lo, a_hi), (b_lo, b_hi)) = (span(a), span(b));
+    clip((lo, hi), range, (a_lo - b_hi, a_hi - b_lo))
+}
+
+/// What a mean of goal reach [%] can be.
+pub const PERCENT: (f64, f64) = (0.0, 100.0);
+/// What a difference of two such means can be.
+pub const PERCENT_DIFFERENCE: (f64, f64) = (-100.0, 100.0);
+
+#[cfg(test)]
 /// The 2.5 % and 97.5 % percentiles (nearest rank) of `v`.
 fn interval(mut v: Vec<f64>) -> (f64, f64) {
     v.sort_by(f64::total_cmp);
@@ -47,7 +232,8 @@ fn interval(mut v: Vec<f64>) -> (f64, f64) {
 }
 
 /// Per (learner, delay): seeds, mean of the per-seed max goal reach and its 95 %
-/// bootstrap interval; and per (learner ≠ baseline, delay) the difference of the
+/// bootstrap interval, and the same for the best episode's policy on the held-out
+/// starts (null where the cells have none); and per (learner ≠ baseline, delay) the difference of the
 /// means to the baseline with its interval. Needs the `per_seed` table.
 pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
     let learner = per_seed.column("learner")?.str()?.clone();
@@ -59,22 +245,46 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
             groups.entry((l.to_string(), d)).or_default().push(v);
         }
     }
+    // The best episode's policy on the held-out starts, where the cells have it.
+    let mut held: BTreeMap<(String, i64), Vec<f64>> = BTreeMap::new();
+    if let Ok(c) = per_seed.column("held_out_best_pct") {
+        let c = c.f64()?.clone();
+        for i in 0..per_seed.height() {
+            if let (Some(l), Some(d), Some(v)) = (learner.get(i), delay.get(i), c.get(i)) {
+                held.entry((l.to_string(), d)).or_default().push(v);
+            }
+        }
+    }
     let (mut ml, mut md, mut mn, mut mm, mut mlo, mut mhi) = (vec![], vec![], vec![], vec![], vec![], vec![]);
-    let mut boot: BTreeMap<(String, i64), Vec<f64>> = BTreeMap::new();
+    let (mut hm, mut hlo, mut hhi) = (vec![], vec![], vec![]);
+    let mut boot: BTreeMap<(String, i64), Vec<(f64, f64)>> = BTreeMap::new();
     for ((l, d), v) in &groups {
-        let means = resampled_means(v, &mut rng_for(&format!("{l}/{d}")));
-        let (lo, hi) = interval(means.clone());
+        let reps = replicates(v, &mut rng_for(&format!("{l}/{d}")), RESAMPLES);
+        let (lo, hi) = mean_interval(v, &reps, PERCENT);
         ml.push(l.clone());
         md.push(*d);
         mn.push(v.len() as i64);
         mm.push(mean(v));
         mlo.push(lo);
         mhi.push(hi);
-        boot.insert((l.clone(), *d), means);
+        boot.insert((l.clone(), *d), reps);
+        let h = held.get(&(l.clone(), *d)).filter(|h| h.len() == v.len());
+        let (m, lo, hi) = match h {
+            Some(h) => {
+                let reps = replicates(h, &mut rng_for(&format!("held-out/{l}/{d}")), RESAMPLES);
+                let (lo, hi) = mean_interval(h, &reps, PERCENT);
+                (Some(mean(h)), Some(lo), Some(hi))
+            }
+            None => (None, None, None),
+        };
+        hm.push(m);
+        hlo.push(lo);
+        hhi.push(hi);
     }
     let means = df!(
         "learner" => ml, "delay" => md, "seeds" => mn,
         "mean_max_goal_reach_pct" => mm, "ci95_low" => mlo, "ci95_high" => mhi,
+        "mean_held_out_best_pct" => hm, "held_out_ci95_low" => hlo, "held_out_ci95_high" => hhi,
     )?;
     let (mut dl, mut dd, mut dm, mut dlo, mut dhi) = (vec![], vec![], vec![], vec![], vec![]);
     for ((l, d), v) in &groups {
@@ -84,9 +294,8 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
         if l == BASELINE {
             continue;
         }
-        let (a, b) = (&boot[&(l.clone(), *d)], &boot[&(BASELINE.to_string(), *d)]);
-        let diffs: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
-        let (lo, hi) = interval(diffs);
+        let (ra, rb) = (&boot[&(l.clone(), *d)], &boot[&(BASELINE.to_string(), *d)]);
+        let (lo, hi) = difference_interval(v, base, ra, rb, PERCENT_DIFFERENCE);
         dl.push(l.clone());
         dd.push(*d);
         dm.push(mean(v) - mean(base));
@@ -137,10 +346,8 @@ pub fn paired(per_seed: &DataFrame, pairs: &[(String, String)]) -> Result<DataFr
             } else {
                 f64::NAN
             };
-            let (lo, hi) = interval(resampled_means(
-                &diffs,
-                &mut rng_for(&format!("paired/{l}/{versus}/{d}")),
-            ));
+            let reps = replicates(&diffs, &mut rng_for(&format!("paired/{l}/{versus}/{d}")), RESAMPLES);
+            let (lo, hi) = mean_interval(&diffs, &reps, PERCENT_DIFFERENCE);
             ll.push(l.clone());
             lv.push(versus.clone());
             ld.push(d);
@@ -188,10 +395,8 @@ pub fn strategies(best: &DataFrame, versus: &str) -> Result<DataFrame> {
         if diffs.is_empty() {
             continue;
         }
-        let (lo, hi) = interval(resampled_means(
-            &diffs,
-            &mut rng_for(&format!("strategies/{name}/{versus}")),
-        ));
+        let reps = replicates(&diffs, &mut rng_for(&format!("strategies/{name}/{versus}")), RESAMPLES);
+        let (lo, hi) = mean_interval(&diffs, &reps, PERCENT_DIFFERENCE);
         sn.push(name.clone());
         sv.push(versus.to_string());
         sd.push(diffs.len() as i64);
@@ -211,6 +416,87 @@ pub fn strategies(best: &DataFrame, versus: &str) -> Result<DataFrame> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Coverage of the 95 % intervals of a mean over 10 draws, by simulation: the share
+    /// of 1000 samples whose interval contains the true mean, for the percentile, the
+    /// BCa and the studentised interval (2000 resamples each).
+    fn coverage(draw: &dyn Fn(&mut Pcg64) -> f64, truth: f64) -> [f64; 3] {
+        let mut rng = rng_for("coverage");
+        let mut hits = [0usize; 3];
+        let reps = 1000;
+        for _ in 0..reps {
+            let v: Vec<f64> = (0..10).map(|_| draw(&mut rng)).collect();
+            let means = resampled_means_of(&v, &mut rng, 2000);
+            let boot = replicates(&v, &mut rng, 2000);
+            let unbounded = (f64::NEG_INFINITY, f64::INFINITY);
+            for (k, (lo, hi)) in [
+                interval(means.clone()),
+                bca_mean(&v, means),
+                mean_interval(&v, &boot, unbounded),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                hits[k] += usize::from(lo <= truth && truth <= hi);
+            }
+        }
+        hits.map(|h| h as f64 / reps as f64)
+    }
+
+    #[test]
+    fn intervals_hold_their_coverage_with_ten_seeds() {
+        // Like a learner's best test per seed: mostly at a floor, now and then far up.
+        let floor = |r: &mut Pcg64| {
+            let u = r.random::<f64>();
+            if u < 0.8 {
+                0.0
+            } else if u < 0.95 {
+                7.0
+            } else {
+                40.0
+            }
+        };
+        let exponential = |r: &mut Pcg64| -(1.0 - r.random::<f64>()).ln();
+        let uniform = |r: &mut Pcg64| r.random::<f64>();
+        for (name, draw, truth) in [
+            ("floor", &floor as &dyn Fn(&mut Pcg64) -> f64, 0.15 * 7.0 + 0.05 * 40.0),
+            ("exponential", &exponential, 1.0),
+            ("uniform", &uniform, 0.5),
+        ] {
+            let [percentile, bca, studentised] = coverage(draw, truth);
+            eprintln!("{name}: percentile {percentile:.3}, BCa {bca:.3}, studentised {studentised:.3}");
+            // 1000 samples: a coverage of 95 % is measured within about ±1.4 points.
+            assert!(studentised >= 0.895, "{name}: studentised covers {studentised}");
+            assert!(studentised >= percentile && studentised >= bca, "{name}");
+        }
+        // The percentile interval, used before, under-covers the floor-heavy case badly.
+        assert!(coverage(&floor, 3.05)[0] < 0.8);
+    }
+
+    #[test]
+    fn the_normal_distribution_and_its_inverse_agree() {
+        assert!((phi(1.959963984540054) - 0.975).abs() < 1e-12);
+        assert!((phi_inv(0.025) + 1.959963984540054).abs() < 1e-9);
+        assert_eq!(phi(0.0), 0.5);
+    }
+
+    #[test]
+    fn studentised_intervals_are_clipped_to_what_the_statistic_can_be() {
+        // Nine runs at 0 and one at 7: many resamples have no spread, so the upper end
+        // is unbounded by the t ratios and stops at the largest value, 7; the lower
+        // end stays at or above 0.
+        let mut v = vec![0.0; 9];
+        v.push(7.0);
+        let reps = replicates(&v, &mut rng_for("clip"), RESAMPLES);
+        let (lo, hi) = mean_interval(&v, &reps, PERCENT);
+        assert!((0.0..=0.7).contains(&lo) && hi == 7.0, "{lo} {hi}");
+        // A constant has the interval of a point.
+        let c = vec![7.0; 5];
+        assert_eq!(
+            mean_interval(&c, &replicates(&c, &mut rng_for("c"), 100), PERCENT),
+            (7.0, 7.0)
+        );
+    }
 
     #[test]
     fn paired_differences_cancel_what_the_pair_shares() {
@@ -264,7 +550,11 @@ mod tests {
         assert_eq!(d, 40.0);
         let lo = diffs.column("ci95_low").unwrap().f64().unwrap().get(0).unwrap();
         let hi = diffs.column("ci95_high").unwrap().f64().unwrap().get(0).unwrap();
-        assert!((30.0..=40.0).contains(&lo) && (40.0..=50.0).contains(&hi), "{lo} {hi}");
+        // Two seeds a side: wide, but around the difference and inside what it can be.
+        assert!(
+            (-100.0..40.0).contains(&lo) && (40.0..=100.0).contains(&hi) && hi > lo,
+            "{lo} {hi}"
+        );
         // Deterministic.
         let (_, again) = bootstrap(&df).unwrap();
         assert!(diffs.equals(&again));
@@ -284,7 +574,7 @@ mod tests {
         let f = |c: &str| t.column(c).unwrap().f64().unwrap().get(0).unwrap();
         let i = |c: &str| t.column(c).unwrap().i64().unwrap().get(0).unwrap();
         assert_eq!(f("mean_loss_difference"), -1.0);
-        assert!(f("ci95_low") >= -2.0 && f("ci95_high") <= 1.0 && f("ci95_low") < f("ci95_high"));
+        assert!(f("ci95_low") < -1.0 && f("ci95_high") > -1.0 && f("ci95_low") >= -100.0 && f("ci95_high") <= 100.0);
         assert_eq!((i("delays"), i("better"), i("worse"), i("equal")), (3, 2, 1, 0));
         // A delay only one strategy searched is not compared.
         let t = strategies(&df.slice(0, 5), "random").unwrap();

@@ -63,7 +63,7 @@ pub const TARGETS: &[Target] = &[
     },
     Target {
         name: "fig5.2",
-        description: "cart-pole: regions and a learned ESFQ policy's test run",
+        description: "cart-pole: regions and a trained ESFQ policy's test run",
         experiments: &["cartpole-trajectory"],
         tables: &[Episodes, PerSeed, Traces],
     },
@@ -119,7 +119,7 @@ pub const TARGETS: &[Target] = &[
         name: "fig5.9",
         description: "learning curves at delay 27, mean ± std over seeds",
         experiments: &["esfq-vs-nfq"],
-        tables: &[Episodes, LearningCurves],
+        tables: &[Episodes, LearningCurves, UpperBound],
     },
     Target {
         name: "fig5.10",
@@ -153,7 +153,7 @@ pub const TARGETS: &[Target] = &[
     },
     Target {
         name: "narrow-starts",
-        description: "ESFQ vs NFQ from near-upright starts, where the thesis' claims are physically possible",
+        description: "ESFQ vs NFQ from near-upright starts, where no start is lost during the delay",
         experiments: &["narrow-starts"],
         tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors, Bootstrap],
     },

@@ -1,12 +1,12 @@
 # fig5.4 (default profile): the numbers its figure shows; floats to 2 decimals
 target: fig5.4
 profile: default
-selection: "0 of 288 configurations reached 80 % (best 31 %): the best 72 by mean goal reach instead"
+selection: "0 of 288 configurations reached 80 % (best: 31 %); shown instead: each delay's best quarter by mean goal reach (60)"
 pearson:
-  spectral rad. ρ: [1.00, 0.16, -0.04, -0.22, 0.18, -0.12, -0.17]
-  leaking rate a: [0.16, 1.00, 0.15, -0.03, 0.23, 0.15, -0.05]
-  size N: [-0.04, 0.15, 1.00, 0.19, -0.23, 0.27, -0.19]
-  W sparsity: [-0.22, -0.03, 0.19, 1.00, -0.08, 0.06, 0.03]
-  W_in sparsity: [0.18, 0.23, -0.23, -0.08, 1.00, 0.19, -0.09]
-  delay d: [-0.12, 0.15, 0.27, 0.06, 0.19, 1.00, -0.41]
-  goal reach: [-0.17, -0.05, -0.19, 0.03, -0.09, -0.41, 1.00]
+  spectral rad. ρ: [1.00, 0.16, -0.18, -0.11, -0.06, 0.19, -0.32]
+  leaking rate a: [0.16, 1.00, 0.29, 0.21, 0.11, -0.20, 0.08]
+  size N: [-0.18, 0.29, 1.00, 0.16, -0.28, -0.13, -0.02]
+  W sparsity: [-0.11, 0.21, 0.16, 1.00, -0.04, -0.38, 0.29]
+  W_in sparsity: [-0.06, 0.11, -0.28, -0.04, 1.00, -0.01, 0.13]
+  delay d: [0.19, -0.20, -0.13, -0.38, -0.01, 1.00, -0.88]
+  goal reach: [-0.32, 0.08, -0.02, 0.29, 0.13, -0.88, 1.00]

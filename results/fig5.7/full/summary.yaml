@@ -152,6 +152,187 @@ upper_bound:
     reachable_pct: 0.00
     oracle_beam_pct: 0.00
     oracle_bang_bang_pct: 0.00
+floors:
+  - delay: 1
+    constant_low_pct: 5.00
+    constant_high_pct: 0.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 2
+    constant_low_pct: 4.00
+    constant_high_pct: 0.00
+    random_pct: 3.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 3
+    constant_low_pct: 4.00
+    constant_high_pct: 1.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 4
+    constant_low_pct: 2.00
+    constant_high_pct: 2.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 2.00
+  - delay: 5
+    constant_low_pct: 3.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 6
+    constant_low_pct: 1.00
+    constant_high_pct: 3.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 7
+    constant_low_pct: 0.00
+    constant_high_pct: 3.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 8
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 9
+    constant_low_pct: 1.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 10
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 11
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 12
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 13
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 14
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 15
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 16
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 17
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 18
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 19
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 20
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 21
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 22
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 23
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 24
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 25
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 26
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 27
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 28
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 29
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 30
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 1
@@ -159,1257 +340,2097 @@ max_goal_reach:
     max_over_seeds: 10.00
     mean_over_seeds: 8.50
     std_over_seeds: 1.90
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.13
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 6.00
     std_over_seeds: 1.83
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 3.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 3
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.20
     std_over_seeds: 1.48
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 3.56
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 4
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.40
     std_over_seeds: 1.17
+    mean_final_over_seeds: 2.40
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 5
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 3.90
     std_over_seeds: 0.88
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.83
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 6
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.82
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.06
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 7
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.16
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.15
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.76
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 10
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 11
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 15
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 16
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 17
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 18
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 21
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 1
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 9.80
     std_over_seeds: 3.43
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.10
     std_over_seeds: 2.13
+    mean_final_over_seeds: 3.10
+    mean_over_episodes_and_seeds: 3.35
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 3
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.30
     std_over_seeds: 1.57
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 3.46
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 4
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.10
     std_over_seeds: 1.73
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 2.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 5
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 3.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.69
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 6
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.90
     std_over_seeds: 0.88
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 7
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 3.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.20
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.47
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.17
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 0.83
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.57
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.57
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.11
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 1
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 7.60
     std_over_seeds: 3.78
+    mean_final_over_seeds: 4.60
+    mean_over_episodes_and_seeds: 4.49
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 2
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.78
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 3.74
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 3
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.51
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.84
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 4
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 2.60
     std_over_seeds: 0.84
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 1.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 5
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 3.60
     std_over_seeds: 0.97
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 2.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 6
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.30
     std_over_seeds: 1.06
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 7
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.47
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 9
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 0.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 11
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.51
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.22
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 1
     seeds: 10
     max_over_seeds: 20.00
     mean_over_seeds: 9.10
     std_over_seeds: 4.25
+    mean_final_over_seeds: 5.00
+    mean_over_episodes_and_seeds: 4.10
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 6.50
     std_over_seeds: 2.72
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 3.23
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 3
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 6.80
     std_over_seeds: 2.04
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 4
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.07
+    mean_final_over_seeds: 1.70
+    mean_over_episodes_and_seeds: 1.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 5
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.82
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.51
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 6
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 4.10
     std_over_seeds: 0.88
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 0.97
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 7
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 2.90
     std_over_seeds: 0.74
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.95
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.75
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 10
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 15
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 18
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 21
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 1
     seeds: 10
     max_over_seeds: 63.00
     mean_over_seeds: 28.40
     std_over_seeds: 17.94
+    mean_final_over_seeds: 6.60
+    mean_over_episodes_and_seeds: 6.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 2
     seeds: 10
     max_over_seeds: 83.00
     mean_over_seeds: 30.80
     std_over_seeds: 28.20
+    mean_final_over_seeds: 15.90
+    mean_over_episodes_and_seeds: 7.91
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 3
     seeds: 10
     max_over_seeds: 47.00
     mean_over_seeds: 13.70
     std_over_seeds: 11.81
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 4.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 4
     seeds: 10
     max_over_seeds: 19.00
     mean_over_seeds: 10.20
     std_over_seeds: 4.02
+    mean_final_over_seeds: 4.20
+    mean_over_episodes_and_seeds: 3.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 5
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.70
     std_over_seeds: 1.64
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 1.80
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 6
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.43
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 1.36
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 7
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 4.40
     std_over_seeds: 1.17
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 0.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.67
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.14
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.67
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.10
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 1
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 10.60
     std_over_seeds: 1.51
+    mean_final_over_seeds: 4.80
+    mean_over_episodes_and_seeds: 4.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 2
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 7.30
     std_over_seeds: 1.25
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 2.89
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 3
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 8.20
     std_over_seeds: 1.03
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 2.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 4
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.90
     std_over_seeds: 0.99
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.31
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 5
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 6.20
     std_over_seeds: 0.63
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.11
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 6
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 5.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.60
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 7
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 4.00
     std_over_seeds: 0.67
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.77
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.10
     std_over_seeds: 0.57
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.29
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 9
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.47
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.27
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.13
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 0.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 12
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.21
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.06
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 1
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.60
     std_over_seeds: 2.32
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 2
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 7.70
     std_over_seeds: 1.42
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 3.12
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 3
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.20
     std_over_seeds: 1.69
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 2.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 4
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.50
     std_over_seeds: 1.08
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.89
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 5
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.20
     std_over_seeds: 1.55
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 6
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.20
     std_over_seeds: 0.79
+    mean_final_over_seeds: 1.30
+    mean_over_episodes_and_seeds: 1.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 7
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.82
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.80
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.39
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.21
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 12
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.22
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null

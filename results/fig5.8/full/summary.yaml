@@ -152,67 +152,248 @@ upper_bound:
     reachable_pct: 0.00
     oracle_beam_pct: 0.00
     oracle_bang_bang_pct: 0.00
+floors:
+  - delay: 1
+    constant_low_pct: 5.00
+    constant_high_pct: 0.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 2
+    constant_low_pct: 4.00
+    constant_high_pct: 0.00
+    random_pct: 3.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 3
+    constant_low_pct: 4.00
+    constant_high_pct: 1.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 4
+    constant_low_pct: 2.00
+    constant_high_pct: 2.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 2.00
+  - delay: 5
+    constant_low_pct: 3.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 6
+    constant_low_pct: 1.00
+    constant_high_pct: 3.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 7
+    constant_low_pct: 0.00
+    constant_high_pct: 3.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 8
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 9
+    constant_low_pct: 1.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 10
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 11
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 12
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 1.00
+  - delay: 13
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 14
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 15
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 16
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 17
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 18
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 19
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 20
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 21
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 22
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 23
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 24
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 25
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 26
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 27
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 28
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 29
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
+  - delay: 30
+    constant_low_pct: 0.00
+    constant_high_pct: 0.00
+    random_pct: 0.00
+    null_pct: 0.00
+    best_floor_pct: 0.00
 bootstrap_means:
   - learner: esfq
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 8.50
-    ci95_low: 7.30
-    ci95_high: 9.60
+    ci95_low: 6.26
+    ci95_high: 9.64
   - learner: esfq
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 6.00
     ci95_low: 5.00
-    ci95_high: 7.20
+    ci95_high: 8.31
   - learner: esfq
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 6.20
-    ci95_low: 5.30
-    ci95_high: 7.00
+    ci95_low: 4.95
+    ci95_high: 7.14
   - learner: esfq
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 4.40
-    ci95_low: 3.70
-    ci95_high: 5.10
+    ci95_low: 3.54
+    ci95_high: 5.27
   - learner: esfq
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 3.90
-    ci95_low: 3.40
-    ci95_high: 4.40
+    ci95_low: 3.41
+    ci95_high: 4.75
   - learner: esfq
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 3.70
-    ci95_low: 3.20
-    ci95_high: 4.20
+    ci95_low: 3.18
+    ci95_high: 4.38
   - learner: esfq
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 2.90
-    ci95_low: 2.70
+    ci95_low: 2.00
     ci95_high: 3.00
   - learner: esfq
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 1.30
-    ci95_low: 1.00
-    ci95_high: 1.60
+    ci95_low: 1.02
+    ci95_high: 2.00
   - learner: esfq
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 1.30
-    ci95_low: 1.00
-    ci95_high: 1.60
+    ci95_low: 1.02
+    ci95_high: 2.00
   - learner: esfq
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: esfq
     delay: 11
     seeds: 10
@@ -229,14 +410,14 @@ bootstrap_means:
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: esfq
     delay: 15
     seeds: 10
@@ -265,14 +446,14 @@ bootstrap_means:
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 0.10
     ci95_low: 0.00
-    ci95_high: 0.30
+    ci95_high: 1.00
   - learner: esfq
     delay: 21
     seeds: 10
@@ -337,128 +518,128 @@ bootstrap_means:
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 9.80
-    ci95_low: 7.80
-    ci95_high: 11.80
+    ci95_low: 7.24
+    ci95_high: 12.31
   - learner: esfq-action-feedback
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 7.10
-    ci95_low: 5.80
-    ci95_high: 8.30
+    ci95_low: 5.15
+    ci95_high: 8.49
   - learner: esfq-action-feedback
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 6.30
-    ci95_low: 5.40
-    ci95_high: 7.20
+    ci95_low: 5.25
+    ci95_high: 7.87
   - learner: esfq-action-feedback
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 5.10
-    ci95_low: 4.10
-    ci95_high: 6.10
+    ci95_low: 3.93
+    ci95_high: 6.40
   - learner: esfq-action-feedback
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 3.50
-    ci95_low: 3.20
-    ci95_high: 3.80
+    ci95_low: 3.12
+    ci95_high: 3.88
   - learner: esfq-action-feedback
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 3.90
-    ci95_low: 3.40
-    ci95_high: 4.40
+    ci95_low: 3.27
+    ci95_high: 4.56
   - learner: esfq-action-feedback
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 3.20
     ci95_low: 3.00
-    ci95_high: 3.50
+    ci95_high: 4.00
   - learner: esfq-action-feedback
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 1.00
-    ci95_low: 0.70
-    ci95_high: 1.30
+    ci95_low: 0.71
+    ci95_high: 1.29
   - learner: esfq-action-feedback
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 1.20
     ci95_low: 1.00
-    ci95_high: 1.50
+    ci95_high: 2.00
   - learner: esfq-action-feedback
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.60
-    ci95_high: 1.20
+    ci95_low: 0.00
+    ci95_high: 1.23
   - learner: esfq-action-feedback
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.60
-    ci95_high: 1.20
+    ci95_low: 0.00
+    ci95_high: 1.23
   - learner: esfq-action-feedback
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.40
-    ci95_low: 0.10
-    ci95_high: 0.70
+    ci95_low: 0.08
+    ci95_high: 0.89
   - learner: esfq-action-feedback
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 0.10
     ci95_low: 0.00
-    ci95_high: 0.30
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
+    ci95_low: 0.02
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 0.60
-    ci95_low: 0.30
-    ci95_high: 0.90
+    ci95_low: 0.11
+    ci95_high: 0.92
   - learner: esfq-action-feedback
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: esfq-action-feedback
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     delay: 22
     seeds: 10
@@ -517,50 +698,50 @@ bootstrap_means:
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 7.60
-    ci95_low: 5.70
-    ci95_high: 10.10
+    ci95_low: 5.63
+    ci95_high: 16.00
   - learner: esfq-searched
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 5.40
-    ci95_low: 4.40
-    ci95_high: 6.50
+    ci95_low: 4.42
+    ci95_high: 8.30
   - learner: esfq-searched
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 5.40
-    ci95_low: 4.60
-    ci95_high: 6.30
+    ci95_low: 4.45
+    ci95_high: 6.79
   - learner: esfq-searched
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 2.60
-    ci95_low: 2.10
-    ci95_high: 3.10
+    ci95_low: 2.11
+    ci95_high: 3.93
   - learner: esfq-searched
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 3.60
-    ci95_low: 3.10
-    ci95_high: 4.20
+    ci95_low: 3.13
+    ci95_high: 5.13
   - learner: esfq-searched
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 5.30
-    ci95_low: 4.60
-    ci95_high: 5.90
+    ci95_low: 4.44
+    ci95_high: 5.97
   - learner: esfq-searched
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 3.70
-    ci95_low: 3.40
-    ci95_high: 4.00
+    ci95_low: 3.00
+    ci95_high: 3.98
   - learner: esfq-searched
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 1.00
-    ci95_low: 0.70
-    ci95_high: 1.30
+    ci95_low: 0.71
+    ci95_high: 1.29
   - learner: esfq-searched
     delay: 9
     seeds: 10
@@ -572,61 +753,61 @@ bootstrap_means:
     seeds: 10
     mean_max_goal_reach_pct: 1.20
     ci95_low: 1.00
-    ci95_high: 1.50
+    ci95_high: 2.00
   - learner: esfq-searched
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq-searched
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: esfq-searched
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: esfq-searched
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq-searched
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
+    ci95_low: 0.02
+    ci95_high: 1.00
   - learner: esfq-searched
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 0.60
-    ci95_low: 0.30
-    ci95_high: 0.90
+    ci95_low: 0.11
+    ci95_high: 0.92
   - learner: esfq-searched
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq-searched
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 0.40
-    ci95_low: 0.10
-    ci95_high: 0.70
+    ci95_low: 0.08
+    ci95_high: 0.89
   - learner: esfq-searched
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: esfq-searched
     delay: 20
     seeds: 10
@@ -637,8 +818,8 @@ bootstrap_means:
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 0.90
+    ci95_low: 0.39
+    ci95_high: 0.98
   - learner: esfq-searched
     delay: 22
     seeds: 10
@@ -697,86 +878,86 @@ bootstrap_means:
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 9.10
-    ci95_low: 7.00
-    ci95_high: 11.90
+    ci95_low: 6.99
+    ci95_high: 14.17
   - learner: esfq-washout-1
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 6.50
-    ci95_low: 4.90
-    ci95_high: 8.10
+    ci95_low: 4.53
+    ci95_high: 8.49
   - learner: esfq-washout-1
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 6.80
-    ci95_low: 5.70
-    ci95_high: 8.10
+    ci95_low: 5.50
+    ci95_high: 8.52
   - learner: esfq-washout-1
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 5.40
-    ci95_low: 4.80
-    ci95_high: 6.00
+    ci95_low: 4.54
+    ci95_high: 6.10
   - learner: esfq-washout-1
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 3.70
-    ci95_low: 3.20
-    ci95_high: 4.20
+    ci95_low: 3.18
+    ci95_high: 4.38
   - learner: esfq-washout-1
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 4.10
-    ci95_low: 3.60
-    ci95_high: 4.60
+    ci95_low: 3.44
+    ci95_high: 4.73
   - learner: esfq-washout-1
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 2.90
-    ci95_low: 2.40
-    ci95_high: 3.30
+    ci95_low: 1.00
+    ci95_high: 3.28
   - learner: esfq-washout-1
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 1.30
-    ci95_low: 0.70
-    ci95_high: 1.90
+    ci95_low: 0.65
+    ci95_high: 2.05
   - learner: esfq-washout-1
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 1.40
-    ci95_low: 1.10
-    ci95_high: 1.70
+    ci95_low: 1.08
+    ci95_high: 1.89
   - learner: esfq-washout-1
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: esfq-washout-1
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 1.20
     ci95_low: 1.00
-    ci95_high: 1.50
+    ci95_high: 2.00
   - learner: esfq-washout-1
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: esfq-washout-1
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq-washout-1
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: esfq-washout-1
     delay: 15
     seeds: 10
@@ -787,14 +968,14 @@ bootstrap_means:
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 0.40
-    ci95_low: 0.10
-    ci95_high: 0.70
+    ci95_low: 0.08
+    ci95_high: 0.89
   - learner: esfq-washout-1
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: esfq-washout-1
     delay: 18
     seeds: 10
@@ -805,14 +986,14 @@ bootstrap_means:
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: esfq-washout-1
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
+    ci95_low: 0.02
+    ci95_high: 1.00
   - learner: esfq-washout-1
     delay: 21
     seeds: 10
@@ -877,50 +1058,50 @@ bootstrap_means:
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 28.40
-    ci95_low: 18.60
-    ci95_high: 39.50
+    ci95_low: 17.89
+    ci95_high: 63.00
   - learner: nfq-augmented
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 30.80
-    ci95_low: 15.70
-    ci95_high: 48.20
+    ci95_low: 15.69
+    ci95_high: 83.00
   - learner: nfq-augmented
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 13.70
-    ci95_low: 9.30
-    ci95_high: 21.40
+    ci95_low: 8.56
+    ci95_high: 47.00
   - learner: nfq-augmented
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 10.20
-    ci95_low: 8.00
-    ci95_high: 12.70
+    ci95_low: 7.84
+    ci95_high: 14.24
   - learner: nfq-augmented
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 6.70
-    ci95_low: 5.80
-    ci95_high: 7.70
+    ci95_low: 5.61
+    ci95_high: 8.20
   - learner: nfq-augmented
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 5.40
-    ci95_low: 4.50
-    ci95_high: 6.20
+    ci95_low: 4.29
+    ci95_high: 6.37
   - learner: nfq-augmented
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 4.40
-    ci95_low: 3.80
-    ci95_high: 5.10
+    ci95_low: 3.71
+    ci95_high: 5.43
   - learner: nfq-augmented
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 2.00
-    ci95_low: 1.60
-    ci95_high: 2.40
+    ci95_low: 1.53
+    ci95_high: 2.41
   - learner: nfq-augmented
     delay: 9
     seeds: 10
@@ -931,14 +1112,14 @@ bootstrap_means:
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 1.50
-    ci95_low: 1.10
-    ci95_high: 1.90
+    ci95_low: 0.61
+    ci95_high: 1.88
   - learner: nfq-augmented
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 1.30
-    ci95_low: 0.90
-    ci95_high: 1.70
+    ci95_low: 0.74
+    ci95_high: 1.73
   - learner: nfq-augmented
     delay: 12
     seeds: 10
@@ -949,31 +1130,31 @@ bootstrap_means:
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 0.60
-    ci95_low: 0.30
-    ci95_high: 0.90
+    ci95_low: 0.11
+    ci95_high: 0.92
   - learner: nfq-augmented
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: nfq-augmented
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: nfq-augmented
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-augmented
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-augmented
     delay: 18
@@ -985,20 +1166,20 @@ bootstrap_means:
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-augmented
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-augmented
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: nfq-augmented
     delay: 22
     seeds: 10
@@ -1057,115 +1238,115 @@ bootstrap_means:
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 10.60
-    ci95_low: 9.80
-    ci95_high: 11.50
+    ci95_low: 9.65
+    ci95_high: 12.03
   - learner: nfq-delay-line
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 7.30
-    ci95_low: 6.60
-    ci95_high: 8.00
+    ci95_low: 6.37
+    ci95_high: 8.18
   - learner: nfq-delay-line
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 8.20
-    ci95_low: 7.60
-    ci95_high: 8.70
+    ci95_low: 7.13
+    ci95_high: 8.78
   - learner: nfq-delay-line
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 6.90
-    ci95_low: 6.40
-    ci95_high: 7.50
+    ci95_low: 6.35
+    ci95_high: 7.86
   - learner: nfq-delay-line
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 6.20
-    ci95_low: 5.80
-    ci95_high: 6.60
+    ci95_low: 5.71
+    ci95_high: 6.80
   - learner: nfq-delay-line
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 5.50
-    ci95_low: 5.10
-    ci95_high: 5.90
+    ci95_low: 4.61
+    ci95_high: 5.88
   - learner: nfq-delay-line
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 4.00
-    ci95_low: 3.60
-    ci95_high: 4.40
+    ci95_low: 3.53
+    ci95_high: 4.52
   - learner: nfq-delay-line
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 2.10
-    ci95_low: 1.80
-    ci95_high: 2.40
+    ci95_low: 1.77
+    ci95_high: 3.00
   - learner: nfq-delay-line
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 2.00
-    ci95_low: 1.70
-    ci95_high: 2.30
+    ci95_low: 1.71
+    ci95_high: 2.29
   - learner: nfq-delay-line
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 1.60
-    ci95_low: 1.30
-    ci95_high: 1.90
+    ci95_low: 1.11
+    ci95_high: 1.92
   - learner: nfq-delay-line
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 1.50
-    ci95_low: 1.20
-    ci95_high: 1.80
+    ci95_low: 1.12
+    ci95_high: 1.88
   - learner: nfq-delay-line
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 1.10
     ci95_low: 1.00
-    ci95_high: 1.30
+    ci95_high: 2.00
   - learner: nfq-delay-line
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 0.40
-    ci95_low: 0.10
-    ci95_high: 0.70
+    ci95_low: 0.08
+    ci95_high: 0.89
   - learner: nfq-delay-line
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: nfq-delay-line
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
+    ci95_low: 0.02
+    ci95_high: 1.00
   - learner: nfq-delay-line
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
+    ci95_low: 0.02
+    ci95_high: 1.00
   - learner: nfq-delay-line
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: nfq-delay-line
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-delay-line
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-delay-line
     delay: 20
@@ -1177,7 +1358,7 @@ bootstrap_means:
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 0.90
-    ci95_low: 0.70
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-delay-line
     delay: 22
@@ -1237,50 +1418,50 @@ bootstrap_means:
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 11.60
-    ci95_low: 10.20
-    ci95_high: 12.90
+    ci95_low: 9.61
+    ci95_high: 13.03
   - learner: nfq-memoryless
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 7.70
-    ci95_low: 7.00
-    ci95_high: 8.60
+    ci95_low: 6.95
+    ci95_high: 9.70
   - learner: nfq-memoryless
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 7.20
-    ci95_low: 6.20
-    ci95_high: 8.20
+    ci95_low: 6.02
+    ci95_high: 8.48
   - learner: nfq-memoryless
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 6.50
-    ci95_low: 5.90
-    ci95_high: 7.20
+    ci95_low: 5.91
+    ci95_high: 7.65
   - learner: nfq-memoryless
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 5.20
-    ci95_low: 4.30
-    ci95_high: 6.10
+    ci95_low: 4.19
+    ci95_high: 6.40
   - learner: nfq-memoryless
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 5.20
-    ci95_low: 4.80
-    ci95_high: 5.70
+    ci95_low: 4.78
+    ci95_high: 7.00
   - learner: nfq-memoryless
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 3.70
-    ci95_low: 3.20
+    ci95_low: 2.72
     ci95_high: 4.20
   - learner: nfq-memoryless
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 2.30
-    ci95_low: 2.00
-    ci95_high: 2.60
+    ci95_low: 2.02
+    ci95_high: 3.00
   - learner: nfq-memoryless
     delay: 9
     seeds: 10
@@ -1291,20 +1472,20 @@ bootstrap_means:
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 1.30
-    ci95_low: 1.00
-    ci95_high: 1.60
+    ci95_low: 1.02
+    ci95_high: 2.00
   - learner: nfq-memoryless
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 1.70
-    ci95_low: 1.40
-    ci95_high: 2.00
+    ci95_low: 1.00
+    ci95_high: 1.98
   - learner: nfq-memoryless
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 1.10
     ci95_low: 1.00
-    ci95_high: 1.30
+    ci95_high: 2.00
   - learner: nfq-memoryless
     delay: 13
     seeds: 10
@@ -1315,31 +1496,31 @@ bootstrap_means:
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-memoryless
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 0.30
-    ci95_low: 0.00
-    ci95_high: 0.60
+    ci95_low: 0.02
+    ci95_high: 1.00
   - learner: nfq-memoryless
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: nfq-memoryless
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: nfq-memoryless
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: nfq-memoryless
     delay: 19
@@ -1418,128 +1599,128 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 1
     difference_pct: -2.10
-    ci95_low: -3.60
-    ci95_high: -0.70
+    ci95_low: -4.02
+    ci95_high: -0.64
   - learner: esfq
     versus: nfq-delay-line
     delay: 2
     difference_pct: -1.30
-    ci95_low: -2.50
-    ci95_high: 0.10
+    ci95_low: -2.59
+    ci95_high: 0.61
   - learner: esfq
     versus: nfq-delay-line
     delay: 3
     difference_pct: -2.00
-    ci95_low: -3.10
-    ci95_high: -0.90
+    ci95_low: -3.24
+    ci95_high: -0.80
   - learner: esfq
     versus: nfq-delay-line
     delay: 4
     difference_pct: -2.50
-    ci95_low: -3.40
-    ci95_high: -1.60
+    ci95_low: -3.61
+    ci95_high: -1.53
   - learner: esfq
     versus: nfq-delay-line
     delay: 5
     difference_pct: -2.30
-    ci95_low: -2.90
-    ci95_high: -1.60
+    ci95_low: -2.92
+    ci95_high: -1.42
   - learner: esfq
     versus: nfq-delay-line
     delay: 6
     difference_pct: -1.80
-    ci95_low: -2.40
-    ci95_high: -1.20
+    ci95_low: -2.43
+    ci95_high: -0.96
   - learner: esfq
     versus: nfq-delay-line
     delay: 7
     difference_pct: -1.10
-    ci95_low: -1.50
-    ci95_high: -0.70
+    ci95_low: -1.68
+    ci95_high: -0.64
   - learner: esfq
     versus: nfq-delay-line
     delay: 8
     difference_pct: -0.80
-    ci95_low: -1.20
-    ci95_high: -0.40
+    ci95_low: -1.25
+    ci95_high: -0.27
   - learner: esfq
     versus: nfq-delay-line
     delay: 9
     difference_pct: -0.70
     ci95_low: -1.10
-    ci95_high: -0.30
+    ci95_high: -0.19
   - learner: esfq
     versus: nfq-delay-line
     delay: 10
     difference_pct: -1.10
-    ci95_low: -1.50
-    ci95_high: -0.70
+    ci95_low: -1.54
+    ci95_high: -0.61
   - learner: esfq
     versus: nfq-delay-line
     delay: 11
     difference_pct: -0.50
-    ci95_low: -0.80
-    ci95_high: -0.20
+    ci95_low: -0.88
+    ci95_high: -0.12
   - learner: esfq
     versus: nfq-delay-line
     delay: 12
     difference_pct: -0.10
-    ci95_low: -0.30
+    ci95_low: -1.00
     ci95_high: 0.00
   - learner: esfq
     versus: nfq-delay-line
     delay: 13
     difference_pct: 0.50
-    ci95_low: 0.10
-    ci95_high: 0.80
+    ci95_low: 0.07
+    ci95_high: 0.84
   - learner: esfq
     versus: nfq-delay-line
     delay: 14
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.30
+    ci95_high: 0.63
   - learner: esfq
     versus: nfq-delay-line
     delay: 15
     difference_pct: -0.30
-    ci95_low: -0.60
-    ci95_high: 0.00
+    ci95_low: -1.00
+    ci95_high: -0.02
   - learner: esfq
     versus: nfq-delay-line
     delay: 16
     difference_pct: -0.30
-    ci95_low: -0.60
-    ci95_high: 0.00
+    ci95_low: -1.00
+    ci95_high: -0.02
   - learner: esfq
     versus: nfq-delay-line
     delay: 17
     difference_pct: -0.50
-    ci95_low: -0.80
-    ci95_high: -0.20
+    ci95_low: -0.88
+    ci95_high: -0.12
   - learner: esfq
     versus: nfq-delay-line
     delay: 18
     difference_pct: -0.80
     ci95_low: -1.00
-    ci95_high: -0.50
+    ci95_high: 0.00
   - learner: esfq
     versus: nfq-delay-line
     delay: 19
     difference_pct: -0.10
-    ci95_low: -0.40
-    ci95_high: 0.20
+    ci95_low: -1.00
+    ci95_high: 0.21
   - learner: esfq
     versus: nfq-delay-line
     delay: 20
     difference_pct: -0.90
     ci95_low: -1.00
-    ci95_high: -0.70
+    ci95_high: 0.00
   - learner: esfq
     versus: nfq-delay-line
     delay: 21
     difference_pct: -0.90
     ci95_low: -1.00
-    ci95_high: -0.70
+    ci95_high: 0.00
   - learner: esfq
     versus: nfq-delay-line
     delay: 22
@@ -1598,128 +1779,128 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 1
     difference_pct: -0.80
-    ci95_low: -3.00
-    ci95_high: 1.40
+    ci95_low: -3.52
+    ci95_high: 1.77
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 2
     difference_pct: -0.20
-    ci95_low: -1.70
-    ci95_high: 1.20
+    ci95_low: -2.04
+    ci95_high: 1.38
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 3
     difference_pct: -1.90
-    ci95_low: -3.00
-    ci95_high: -0.80
+    ci95_low: -3.05
+    ci95_high: -0.47
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 4
     difference_pct: -1.80
-    ci95_low: -3.00
-    ci95_high: -0.70
+    ci95_low: -3.18
+    ci95_high: -0.48
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 5
     difference_pct: -2.70
-    ci95_low: -3.20
-    ci95_high: -2.20
+    ci95_low: -3.24
+    ci95_high: -2.14
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 6
     difference_pct: -1.60
-    ci95_low: -2.20
-    ci95_high: -0.90
+    ci95_low: -2.28
+    ci95_high: -0.77
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 7
     difference_pct: -0.80
-    ci95_low: -1.30
-    ci95_high: -0.30
+    ci95_low: -1.28
+    ci95_high: -0.22
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 8
     difference_pct: -1.10
-    ci95_low: -1.50
-    ci95_high: -0.70
+    ci95_low: -1.62
+    ci95_high: -0.62
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 9
     difference_pct: -0.80
-    ci95_low: -1.10
-    ci95_high: -0.40
+    ci95_low: -1.17
+    ci95_high: -0.20
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 10
     difference_pct: -0.70
-    ci95_low: -1.10
-    ci95_high: -0.20
+    ci95_low: -1.21
+    ci95_high: -0.19
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 11
     difference_pct: -0.60
-    ci95_low: -1.10
-    ci95_high: -0.10
+    ci95_low: -1.12
+    ci95_high: -0.08
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 12
     difference_pct: -0.20
-    ci95_low: -0.50
+    ci95_low: -2.00
     ci95_high: 0.00
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 13
     difference_pct: -0.20
     ci95_low: -0.60
-    ci95_high: 0.20
+    ci95_high: 0.26
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 14
     difference_pct: -0.10
-    ci95_low: -0.50
-    ci95_high: 0.30
+    ci95_low: -0.54
+    ci95_high: 0.39
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 15
     difference_pct: -0.20
-    ci95_low: -0.50
-    ci95_high: 0.10
+    ci95_low: -0.75
+    ci95_high: 0.13
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 16
     difference_pct: -0.10
-    ci95_low: -0.50
-    ci95_high: 0.30
+    ci95_low: -0.56
+    ci95_high: 0.32
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 17
     difference_pct: -0.30
-    ci95_low: -0.70
-    ci95_high: 0.10
+    ci95_low: -0.72
+    ci95_high: 0.21
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 18
     difference_pct: -0.50
-    ci95_low: -0.80
-    ci95_high: -0.10
+    ci95_low: -0.86
+    ci95_high: -0.04
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 19
     difference_pct: -0.30
-    ci95_low: -0.60
-    ci95_high: 0.10
+    ci95_low: -0.71
+    ci95_high: 0.05
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 20
     difference_pct: -0.50
-    ci95_low: -0.80
-    ci95_high: -0.20
+    ci95_low: -0.88
+    ci95_high: -0.12
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 21
     difference_pct: -0.70
-    ci95_low: -1.00
-    ci95_high: -0.40
+    ci95_low: -0.96
+    ci95_high: 1.00
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 22
@@ -1778,116 +1959,116 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 1
     difference_pct: -3.00
-    ci95_low: -5.10
-    ci95_high: -0.40
+    ci95_low: -5.17
+    ci95_high: 2.10
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 2
     difference_pct: -1.90
-    ci95_low: -3.10
-    ci95_high: -0.60
+    ci95_low: -3.16
+    ci95_high: -0.03
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 3
     difference_pct: -2.80
-    ci95_low: -3.80
-    ci95_high: -1.70
+    ci95_low: -3.87
+    ci95_high: -1.37
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 4
     difference_pct: -4.30
-    ci95_low: -5.10
-    ci95_high: -3.60
+    ci95_low: -5.19
+    ci95_high: -3.48
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 5
     difference_pct: -2.60
-    ci95_low: -3.20
-    ci95_high: -1.90
+    ci95_low: -3.23
+    ci95_high: -1.56
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 6
     difference_pct: -0.20
-    ci95_low: -0.90
-    ci95_high: 0.50
+    ci95_low: -1.08
+    ci95_high: 0.63
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 7
     difference_pct: -0.30
-    ci95_low: -0.80
+    ci95_low: -0.88
     ci95_high: 0.20
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 8
     difference_pct: -1.10
-    ci95_low: -1.50
-    ci95_high: -0.70
+    ci95_low: -1.62
+    ci95_high: -0.64
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 9
     difference_pct: -1.00
-    ci95_low: -1.30
-    ci95_high: -0.70
+    ci95_low: -1.29
+    ci95_high: -0.71
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 10
     difference_pct: -0.40
-    ci95_low: -0.80
-    ci95_high: 0.00
+    ci95_low: -0.79
+    ci95_high: 0.20
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 11
     difference_pct: -0.60
-    ci95_low: -1.00
-    ci95_high: -0.30
+    ci95_low: -0.98
+    ci95_high: -0.19
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 12
     difference_pct: -0.40
-    ci95_low: -0.80
-    ci95_high: -0.10
+    ci95_low: -0.95
+    ci95_high: -0.08
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 13
     difference_pct: 0.10
-    ci95_low: -0.30
-    ci95_high: 0.50
+    ci95_low: -0.39
+    ci95_high: 0.59
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 14
     difference_pct: 0.40
-    ci95_low: 0.00
-    ci95_high: 0.70
+    ci95_low: 0.02
+    ci95_high: 0.76
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 15
     difference_pct: 0.00
-    ci95_low: -0.40
-    ci95_high: 0.40
+    ci95_low: -0.44
+    ci95_high: 0.44
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 16
     difference_pct: 0.30
-    ci95_low: -0.10
+    ci95_low: -0.24
     ci95_high: 0.70
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 17
     difference_pct: 0.40
-    ci95_low: 0.00
-    ci95_high: 0.80
+    ci95_low: -0.15
+    ci95_high: 0.76
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 18
     difference_pct: -0.40
-    ci95_low: -0.80
-    ci95_high: 0.00
+    ci95_low: -0.79
+    ci95_high: 0.20
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 19
     difference_pct: -0.20
-    ci95_low: -0.50
-    ci95_high: 0.10
+    ci95_low: -0.75
+    ci95_high: 0.13
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 20
@@ -1898,8 +2079,8 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 21
     difference_pct: -0.20
-    ci95_low: -0.50
-    ci95_high: 0.10
+    ci95_low: -0.75
+    ci95_high: 0.13
   - learner: esfq-searched
     versus: nfq-delay-line
     delay: 22
@@ -1958,128 +2139,128 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 1
     difference_pct: -1.50
-    ci95_low: -3.80
-    ci95_high: 1.40
+    ci95_low: -3.79
+    ci95_high: 2.97
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 2
     difference_pct: -0.80
-    ci95_low: -2.60
-    ci95_high: 1.00
+    ci95_low: -2.91
+    ci95_high: 1.28
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 3
     difference_pct: -1.40
-    ci95_low: -2.70
-    ci95_high: 0.00
+    ci95_low: -2.76
+    ci95_high: 0.45
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 4
     difference_pct: -1.50
-    ci95_low: -2.40
-    ci95_high: -0.70
+    ci95_low: -2.62
+    ci95_high: -0.62
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 5
     difference_pct: -2.50
-    ci95_low: -3.10
-    ci95_high: -1.90
+    ci95_low: -3.14
+    ci95_high: -1.74
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 6
     difference_pct: -1.40
-    ci95_low: -2.10
-    ci95_high: -0.70
+    ci95_low: -2.12
+    ci95_high: -0.61
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 7
     difference_pct: -1.10
-    ci95_low: -1.70
-    ci95_high: -0.50
+    ci95_low: -1.93
+    ci95_high: -0.53
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 8
     difference_pct: -0.80
-    ci95_low: -1.40
-    ci95_high: -0.10
+    ci95_low: -1.52
+    ci95_high: -0.04
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 9
     difference_pct: -0.60
-    ci95_low: -1.00
-    ci95_high: -0.20
+    ci95_low: -1.03
+    ci95_high: -0.13
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 10
     difference_pct: -1.40
-    ci95_low: -1.80
-    ci95_high: -1.00
+    ci95_low: -1.78
+    ci95_high: -0.80
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 11
     difference_pct: -0.30
-    ci95_low: -0.70
-    ci95_high: 0.10
+    ci95_low: -0.72
+    ci95_high: 0.21
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 12
     difference_pct: -0.40
-    ci95_low: -0.80
-    ci95_high: -0.10
+    ci95_low: -0.95
+    ci95_high: -0.08
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 13
     difference_pct: 0.40
-    ci95_low: 0.00
-    ci95_high: 0.80
+    ci95_low: -0.20
+    ci95_high: 0.79
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 14
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.30
+    ci95_high: 0.63
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 15
     difference_pct: -0.30
-    ci95_low: -0.60
-    ci95_high: 0.00
+    ci95_low: -1.00
+    ci95_high: -0.02
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 16
     difference_pct: 0.10
-    ci95_low: -0.30
-    ci95_high: 0.50
+    ci95_low: -0.37
+    ci95_high: 0.57
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 17
     difference_pct: -0.30
-    ci95_low: -0.70
-    ci95_high: 0.10
+    ci95_low: -0.72
+    ci95_high: 0.21
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 18
     difference_pct: -0.80
     ci95_low: -1.00
-    ci95_high: -0.50
+    ci95_high: 0.00
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 19
     difference_pct: -0.40
-    ci95_low: -0.70
-    ci95_high: 0.00
+    ci95_low: -0.76
+    ci95_high: -0.02
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 20
     difference_pct: -0.70
-    ci95_low: -1.00
-    ci95_high: -0.40
+    ci95_low: -0.98
+    ci95_high: 0.00
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 21
     difference_pct: -0.90
     ci95_low: -1.00
-    ci95_high: -0.70
+    ci95_high: 0.00
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 22
@@ -2138,128 +2319,128 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 1
     difference_pct: 17.80
-    ci95_low: 8.00
-    ci95_high: 29.10
+    ci95_low: 7.22
+    ci95_high: 52.86
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 2
     difference_pct: 23.50
-    ci95_low: 8.50
-    ci95_high: 41.10
+    ci95_low: 8.31
+    ci95_high: 78.00
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 3
     difference_pct: 5.50
-    ci95_low: 0.90
-    ci95_high: 13.30
+    ci95_low: 0.27
+    ci95_high: 41.00
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 4
     difference_pct: 3.30
-    ci95_low: 1.00
-    ci95_high: 5.90
+    ci95_low: 0.88
+    ci95_high: 7.20
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 5
     difference_pct: 0.50
-    ci95_low: -0.50
-    ci95_high: 1.60
+    ci95_low: -0.64
+    ci95_high: 1.88
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 6
     difference_pct: -0.10
-    ci95_low: -1.10
-    ci95_high: 0.80
+    ci95_low: -1.24
+    ci95_high: 1.02
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 7
     difference_pct: 0.40
-    ci95_low: -0.30
-    ci95_high: 1.20
+    ci95_low: -0.40
+    ci95_high: 1.43
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 8
     difference_pct: -0.10
-    ci95_low: -0.60
-    ci95_high: 0.40
+    ci95_low: -0.69
+    ci95_high: 0.45
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 9
     difference_pct: 0.00
-    ci95_low: -0.30
-    ci95_high: 0.30
+    ci95_low: -0.29
+    ci95_high: 0.29
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 10
     difference_pct: -0.10
-    ci95_low: -0.60
-    ci95_high: 0.40
+    ci95_low: -0.76
+    ci95_high: 0.45
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 11
     difference_pct: -0.20
-    ci95_low: -0.70
-    ci95_high: 0.30
+    ci95_low: -0.81
+    ci95_high: 0.36
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 12
     difference_pct: -0.10
-    ci95_low: -0.30
+    ci95_low: -1.00
     ci95_high: 0.00
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 13
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.31
+    ci95_high: 0.64
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 14
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.30
+    ci95_high: 0.63
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 15
     difference_pct: 0.40
-    ci95_low: 0.00
-    ci95_high: 0.80
+    ci95_low: -0.21
+    ci95_high: 0.77
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 16
     difference_pct: 0.60
-    ci95_low: 0.20
-    ci95_high: 0.90
+    ci95_low: 0.05
+    ci95_high: 0.92
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 17
     difference_pct: 0.40
-    ci95_low: 0.00
-    ci95_high: 0.70
+    ci95_low: 0.02
+    ci95_high: 0.76
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 18
     difference_pct: 0.20
     ci95_low: 0.00
-    ci95_high: 0.50
+    ci95_high: 1.00
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 19
     difference_pct: -0.10
-    ci95_low: -0.40
-    ci95_high: 0.20
+    ci95_low: -1.00
+    ci95_high: 0.21
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 20
     difference_pct: -0.20
-    ci95_low: -0.50
+    ci95_low: -1.00
     ci95_high: 0.00
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 21
     difference_pct: -0.20
-    ci95_low: -0.50
-    ci95_high: 0.10
+    ci95_low: -0.75
+    ci95_high: 0.13
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 22
@@ -2318,116 +2499,116 @@ bootstrap_differences:
     versus: nfq-delay-line
     delay: 1
     difference_pct: 1.00
-    ci95_low: -0.70
-    ci95_high: 2.60
+    ci95_low: -1.13
+    ci95_high: 2.69
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 2
     difference_pct: 0.40
-    ci95_low: -0.60
-    ci95_high: 1.60
+    ci95_low: -0.71
+    ci95_high: 1.89
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 3
     difference_pct: -1.00
-    ci95_low: -2.20
-    ci95_high: 0.20
+    ci95_low: -2.26
+    ci95_high: 0.45
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 4
     difference_pct: -0.40
-    ci95_low: -1.20
-    ci95_high: 0.50
+    ci95_low: -1.35
+    ci95_high: 0.58
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 5
     difference_pct: -1.00
-    ci95_low: -2.00
-    ci95_high: 0.00
+    ci95_low: -2.09
+    ci95_high: 0.22
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 6
     difference_pct: -0.30
     ci95_low: -0.90
-    ci95_high: 0.40
+    ci95_high: 0.60
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 7
     difference_pct: -0.30
-    ci95_low: -0.90
-    ci95_high: 0.30
+    ci95_low: -1.07
+    ci95_high: 0.35
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 8
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.25
+    ci95_high: 0.75
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 9
     difference_pct: 0.00
-    ci95_low: -0.30
-    ci95_high: 0.30
+    ci95_low: -0.29
+    ci95_high: 0.29
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 10
     difference_pct: -0.30
     ci95_low: -0.70
-    ci95_high: 0.10
+    ci95_high: 0.24
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 11
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.30
+    ci95_high: 0.63
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 12
     difference_pct: 0.00
-    ci95_low: -0.30
-    ci95_high: 0.30
+    ci95_low: -0.28
+    ci95_high: 0.28
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 13
     difference_pct: 0.60
-    ci95_low: 0.30
-    ci95_high: 0.90
+    ci95_low: 0.11
+    ci95_high: 0.92
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 14
     difference_pct: 0.30
-    ci95_low: -0.10
-    ci95_high: 0.70
+    ci95_low: -0.21
+    ci95_high: 0.72
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 15
     difference_pct: 0.00
-    ci95_low: -0.40
-    ci95_high: 0.40
+    ci95_low: -0.44
+    ci95_high: 0.44
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 16
     difference_pct: 0.20
-    ci95_low: -0.20
-    ci95_high: 0.60
+    ci95_low: -0.30
+    ci95_high: 0.63
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 17
     difference_pct: -0.30
-    ci95_low: -0.70
-    ci95_high: 0.10
+    ci95_low: -0.72
+    ci95_high: 0.21
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 18
     difference_pct: 0.00
-    ci95_low: -0.30
-    ci95_high: 0.30
+    ci95_low: -0.37
+    ci95_high: 0.37
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 19
     difference_pct: 0.10
     ci95_low: 0.00
-    ci95_high: 0.30
+    ci95_high: 1.00
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 20
@@ -2439,7 +2620,7 @@ bootstrap_differences:
     delay: 21
     difference_pct: 0.10
     ci95_low: 0.00
-    ci95_high: 0.30
+    ci95_high: 1.00
   - learner: nfq-memoryless
     versus: nfq-delay-line
     delay: 22
@@ -2501,1257 +2682,2097 @@ max_goal_reach:
     max_over_seeds: 10.00
     mean_over_seeds: 8.50
     std_over_seeds: 1.90
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.13
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 6.00
     std_over_seeds: 1.83
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 3.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 3
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.20
     std_over_seeds: 1.48
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 3.56
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 4
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.40
     std_over_seeds: 1.17
+    mean_final_over_seeds: 2.40
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 5
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 3.90
     std_over_seeds: 0.88
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.83
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 6
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.82
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.06
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 7
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.16
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.15
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.76
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 10
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 11
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 15
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 16
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 17
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 18
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 21
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 1
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 9.80
     std_over_seeds: 3.43
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.10
     std_over_seeds: 2.13
+    mean_final_over_seeds: 3.10
+    mean_over_episodes_and_seeds: 3.35
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 3
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.30
     std_over_seeds: 1.57
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 3.46
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 4
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.10
     std_over_seeds: 1.73
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 2.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 5
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 3.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.69
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 6
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.90
     std_over_seeds: 0.88
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 7
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 3.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.20
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.47
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.17
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 0.83
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.57
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.57
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.11
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 1
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 7.60
     std_over_seeds: 3.78
+    mean_final_over_seeds: 4.60
+    mean_over_episodes_and_seeds: 4.49
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 2
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.78
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 3.74
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 3
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.51
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.84
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 4
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 2.60
     std_over_seeds: 0.84
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 1.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 5
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 3.60
     std_over_seeds: 0.97
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 2.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 6
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.30
     std_over_seeds: 1.06
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 7
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 8
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.47
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 9
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 0.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 11
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.51
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.22
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-searched
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 1
     seeds: 10
     max_over_seeds: 20.00
     mean_over_seeds: 9.10
     std_over_seeds: 4.25
+    mean_final_over_seeds: 5.00
+    mean_over_episodes_and_seeds: 4.10
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 6.50
     std_over_seeds: 2.72
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 3.23
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 3
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 6.80
     std_over_seeds: 2.04
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 4
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.07
+    mean_final_over_seeds: 1.70
+    mean_over_episodes_and_seeds: 1.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 5
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.82
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.51
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 6
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 4.10
     std_over_seeds: 0.88
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 0.97
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 7
     seeds: 10
     max_over_seeds: 4.00
     mean_over_seeds: 2.90
     std_over_seeds: 0.74
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.95
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.75
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 10
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 15
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 18
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 21
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 1
     seeds: 10
     max_over_seeds: 63.00
     mean_over_seeds: 28.40
     std_over_seeds: 17.94
+    mean_final_over_seeds: 6.60
+    mean_over_episodes_and_seeds: 6.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 2
     seeds: 10
     max_over_seeds: 83.00
     mean_over_seeds: 30.80
     std_over_seeds: 28.20
+    mean_final_over_seeds: 15.90
+    mean_over_episodes_and_seeds: 7.91
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 3
     seeds: 10
     max_over_seeds: 47.00
     mean_over_seeds: 13.70
     std_over_seeds: 11.81
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 4.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 4
     seeds: 10
     max_over_seeds: 19.00
     mean_over_seeds: 10.20
     std_over_seeds: 4.02
+    mean_final_over_seeds: 4.20
+    mean_over_episodes_and_seeds: 3.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 5
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.70
     std_over_seeds: 1.64
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 1.80
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 6
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.43
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 1.36
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 7
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 4.40
     std_over_seeds: 1.17
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 0.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.67
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.14
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.67
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 12
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.10
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 1
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 10.60
     std_over_seeds: 1.51
+    mean_final_over_seeds: 4.80
+    mean_over_episodes_and_seeds: 4.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 2
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 7.30
     std_over_seeds: 1.25
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 2.89
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 3
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 8.20
     std_over_seeds: 1.03
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 2.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 4
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.90
     std_over_seeds: 0.99
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.31
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 5
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 6.20
     std_over_seeds: 0.63
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.11
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 6
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 5.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.60
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 7
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 4.00
     std_over_seeds: 0.67
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.77
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.10
     std_over_seeds: 0.57
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.29
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 9
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.47
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.27
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.60
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.13
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 0.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 12
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.21
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.90
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.06
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 1
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.60
     std_over_seeds: 2.32
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 2
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 7.70
     std_over_seeds: 1.42
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 3.12
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 3
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.20
     std_over_seeds: 1.69
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 2.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 4
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.50
     std_over_seeds: 1.08
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.89
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 5
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.20
     std_over_seeds: 1.55
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 6
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.20
     std_over_seeds: 0.79
+    mean_final_over_seeds: 1.30
+    mean_over_episodes_and_seeds: 1.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 7
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 3.70
     std_over_seeds: 0.82
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.80
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 8
     seeds: 10
     max_over_seeds: 3.00
     mean_over_seeds: 2.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.39
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 9
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 2.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 10
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 11
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.21
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 12
     seeds: 10
     max_over_seeds: 2.00
     mean_over_seeds: 1.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.22
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 13
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 14
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 15
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.30
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 16
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 17
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.20
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 18
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 19
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 20
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 21
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 22
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 23
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 24
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 25
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 26
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 27
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 28
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 29
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-memoryless
     delay: 30
     seeds: 10
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null

@@ -67,8 +67,8 @@ strategy_comparison:
     versus: random
     delays: 6
     mean_loss_difference: 0.23
-    ci95_low: -0.04
-    ci95_high: 0.75
+    ci95_low: -0.06
+    ci95_high: 1.52
     better: 2
     worse: 3
     equal: 1

@@ -307,7 +307,7 @@ strategy_comparison:
     versus: random
     delays: 30
     mean_loss_difference: -0.04
-    ci95_low: -0.09
+    ci95_low: -0.10
     ci95_high: 0.00
     better: 12
     worse: 9

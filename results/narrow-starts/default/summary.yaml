@@ -137,6 +137,169 @@ upper_bound:
     reachable_pct: 100.00
     oracle_beam_pct: 99.00
     oracle_bang_bang_pct: 75.00
+floors:
+  - delay: 1
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 2
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 3
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 4
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 5
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 6
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 7
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 8
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 9
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 10
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 11
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 2.00
+  - delay: 12
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 2.00
+  - delay: 13
+    constant_low_pct: 0.00
+    constant_high_pct: 2.00
+    random_pct: 6.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 14
+    constant_low_pct: 0.00
+    constant_high_pct: 3.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 15
+    constant_low_pct: 0.00
+    constant_high_pct: 4.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 16
+    constant_low_pct: 1.00
+    constant_high_pct: 4.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 17
+    constant_low_pct: 1.00
+    constant_high_pct: 6.00
+    random_pct: 3.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 18
+    constant_low_pct: 1.00
+    constant_high_pct: 6.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 19
+    constant_low_pct: 2.00
+    constant_high_pct: 6.00
+    random_pct: 6.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 20
+    constant_low_pct: 2.00
+    constant_high_pct: 7.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 7.00
+  - delay: 21
+    constant_low_pct: 3.00
+    constant_high_pct: 6.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 22
+    constant_low_pct: 4.00
+    constant_high_pct: 8.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 8.00
+  - delay: 23
+    constant_low_pct: 6.00
+    constant_high_pct: 6.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 24
+    constant_low_pct: 4.00
+    constant_high_pct: 5.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 25
+    constant_low_pct: 4.00
+    constant_high_pct: 5.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 26
+    constant_low_pct: 4.00
+    constant_high_pct: 4.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 27
+    constant_low_pct: 4.00
+    constant_high_pct: 0.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
 bootstrap_means:
   - learner: esfq
     delay: 1
@@ -470,177 +633,297 @@ max_goal_reach:
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 3
     seeds: 2
     max_over_seeds: 1.00
     mean_over_seeds: 1.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 5
     seeds: 2
     max_over_seeds: 18.00
     mean_over_seeds: 15.50
     std_over_seeds: 3.54
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 1.05
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 10
     seeds: 2
     max_over_seeds: 9.00
     mean_over_seeds: 4.50
     std_over_seeds: 6.36
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.23
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 20
     seeds: 2
     max_over_seeds: 12.00
     mean_over_seeds: 12.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 3.73
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 27
     seeds: 2
     max_over_seeds: 7.00
     mean_over_seeds: 6.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 1.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 1
     seeds: 2
     max_over_seeds: 24.00
     mean_over_seeds: 14.50
     std_over_seeds: 13.44
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.62
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 3
     seeds: 2
     max_over_seeds: 12.00
     mean_over_seeds: 6.00
     std_over_seeds: 8.49
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 5
     seeds: 2
     max_over_seeds: 13.00
     mean_over_seeds: 10.00
     std_over_seeds: 4.24
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.83
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 10
     seeds: 2
     max_over_seeds: 11.00
     mean_over_seeds: 10.00
     std_over_seeds: 1.41
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 20
     seeds: 2
     max_over_seeds: 13.00
     mean_over_seeds: 10.50
     std_over_seeds: 3.54
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.45
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 27
     seeds: 2
     max_over_seeds: 7.00
     mean_over_seeds: 7.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 1.73
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 1
     seeds: 2
     max_over_seeds: 13.00
     mean_over_seeds: 10.00
     std_over_seeds: 4.24
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 2.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 3
     seeds: 2
     max_over_seeds: 21.00
     mean_over_seeds: 16.00
     std_over_seeds: 7.07
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 1.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 5
     seeds: 2
     max_over_seeds: 13.00
     mean_over_seeds: 10.50
     std_over_seeds: 3.54
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.48
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 10
     seeds: 2
     max_over_seeds: 6.00
     mean_over_seeds: 3.00
     std_over_seeds: 4.24
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.15
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 20
     seeds: 2
     max_over_seeds: 12.00
     mean_over_seeds: 11.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 4.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 27
     seeds: 2
     max_over_seeds: 8.00
     mean_over_seeds: 8.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 2.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 1
     seeds: 2
     max_over_seeds: 93.00
     mean_over_seeds: 69.00
     std_over_seeds: 33.94
+    mean_final_over_seeds: 36.00
+    mean_over_episodes_and_seeds: 16.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 3
     seeds: 2
     max_over_seeds: 37.00
     mean_over_seeds: 27.00
     std_over_seeds: 14.14
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 7.58
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 5
     seeds: 2
     max_over_seeds: 46.00
     mean_over_seeds: 37.00
     std_over_seeds: 12.73
+    mean_final_over_seeds: 20.00
+    mean_over_episodes_and_seeds: 7.68
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 10
     seeds: 2
     max_over_seeds: 46.00
     mean_over_seeds: 35.00
     std_over_seeds: 15.56
+    mean_final_over_seeds: 6.00
+    mean_over_episodes_and_seeds: 5.75
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 20
     seeds: 2
     max_over_seeds: 19.00
     mean_over_seeds: 15.00
     std_over_seeds: 5.66
+    mean_final_over_seeds: 8.00
+    mean_over_episodes_and_seeds: 5.60
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 27
     seeds: 2
     max_over_seeds: 8.00
     mean_over_seeds: 7.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 3.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 1
     seeds: 2
     max_over_seeds: 11.00
     mean_over_seeds: 10.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 2.20
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 3
     seeds: 2
     max_over_seeds: 7.00
     mean_over_seeds: 6.00
     std_over_seeds: 1.41
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 2.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 5
     seeds: 2
     max_over_seeds: 7.00
     mean_over_seeds: 6.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 1.69
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 10
     seeds: 2
     max_over_seeds: 4.00
     mean_over_seeds: 3.50
     std_over_seeds: 0.71
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 1.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 20
     seeds: 2
     max_over_seeds: 10.00
     mean_over_seeds: 10.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 6.00
+    mean_over_episodes_and_seeds: 5.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 27
     seeds: 2
     max_over_seeds: 5.00
     mean_over_seeds: 5.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 2.42
+    mean_held_out_best: null
+    mean_held_out_last: null

@@ -152,1628 +152,1809 @@ upper_bound:
     reachable_pct: 100.00
     oracle_beam_pct: 58.00
     oracle_bang_bang_pct: 41.00
+floors:
+  - delay: 1
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 2
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 3
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 4
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 5
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 6
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 7
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 8
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 9
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 10
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 11
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 2.00
+  - delay: 12
+    constant_low_pct: 0.00
+    constant_high_pct: 1.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 2.00
+  - delay: 13
+    constant_low_pct: 0.00
+    constant_high_pct: 2.00
+    random_pct: 6.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 14
+    constant_low_pct: 0.00
+    constant_high_pct: 3.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 15
+    constant_low_pct: 0.00
+    constant_high_pct: 4.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 16
+    constant_low_pct: 1.00
+    constant_high_pct: 4.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 17
+    constant_low_pct: 1.00
+    constant_high_pct: 6.00
+    random_pct: 3.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 18
+    constant_low_pct: 1.00
+    constant_high_pct: 6.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 19
+    constant_low_pct: 2.00
+    constant_high_pct: 6.00
+    random_pct: 6.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 20
+    constant_low_pct: 2.00
+    constant_high_pct: 7.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 7.00
+  - delay: 21
+    constant_low_pct: 3.00
+    constant_high_pct: 6.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 22
+    constant_low_pct: 4.00
+    constant_high_pct: 8.00
+    random_pct: 5.00
+    null_pct: 0.00
+    best_floor_pct: 8.00
+  - delay: 23
+    constant_low_pct: 6.00
+    constant_high_pct: 6.00
+    random_pct: 4.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 24
+    constant_low_pct: 4.00
+    constant_high_pct: 5.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 25
+    constant_low_pct: 4.00
+    constant_high_pct: 5.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 5.00
+  - delay: 26
+    constant_low_pct: 4.00
+    constant_high_pct: 4.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 27
+    constant_low_pct: 4.00
+    constant_high_pct: 0.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 4.00
+  - delay: 28
+    constant_low_pct: 6.00
+    constant_high_pct: 1.00
+    random_pct: 1.00
+    null_pct: 0.00
+    best_floor_pct: 6.00
+  - delay: 29
+    constant_low_pct: 3.00
+    constant_high_pct: 1.00
+    random_pct: 2.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
+  - delay: 30
+    constant_low_pct: 1.00
+    constant_high_pct: 2.00
+    random_pct: 3.00
+    null_pct: 0.00
+    best_floor_pct: 3.00
 bootstrap_means:
   - learner: esfq
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 0.10
     ci95_low: 0.00
-    ci95_high: 0.30
+    ci95_high: 1.00
   - learner: esfq
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 0.70
-    ci95_low: 0.40
-    ci95_high: 1.00
+    ci95_low: 0.00
+    ci95_high: 0.98
   - learner: esfq
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 0.50
-    ci95_low: 0.20
-    ci95_high: 0.80
+    ci95_low: 0.12
+    ci95_high: 0.88
   - learner: esfq
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 0.80
-    ci95_low: 0.50
+    ci95_low: 0.00
     ci95_high: 1.00
   - learner: esfq
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 11.70
-    ci95_low: 8.00
-    ci95_high: 15.30
+    ci95_low: 7.11
+    ci95_high: 16.34
   - learner: esfq
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 8.30
-    ci95_low: 5.90
-    ci95_high: 10.60
+    ci95_low: 4.92
+    ci95_high: 10.88
   - learner: esfq
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 9.30
-    ci95_low: 7.90
-    ci95_high: 10.30
+    ci95_low: 4.00
+    ci95_high: 10.39
   - learner: esfq
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 8.50
-    ci95_low: 7.10
-    ci95_high: 9.80
+    ci95_low: 6.21
+    ci95_high: 9.85
   - learner: esfq
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 10.90
-    ci95_low: 9.70
-    ci95_high: 12.40
+    ci95_low: 9.61
+    ci95_high: 13.66
   - learner: esfq
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 9.40
-    ci95_low: 5.90
-    ci95_high: 13.60
+    ci95_low: 5.77
+    ci95_high: 14.93
   - learner: esfq
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 8.70
-    ci95_low: 7.50
-    ci95_high: 9.80
+    ci95_low: 6.56
+    ci95_high: 9.99
   - learner: esfq
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 7.00
-    ci95_low: 5.30
-    ci95_high: 8.60
+    ci95_low: 4.75
+    ci95_high: 8.86
   - learner: esfq
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 7.80
-    ci95_low: 6.00
-    ci95_high: 9.60
+    ci95_low: 5.60
+    ci95_high: 10.20
   - learner: esfq
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 11.00
-    ci95_low: 9.20
-    ci95_high: 12.80
+    ci95_low: 8.87
+    ci95_high: 13.37
   - learner: esfq
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 9.70
-    ci95_low: 7.80
-    ci95_high: 11.30
+    ci95_low: 6.13
+    ci95_high: 11.49
   - learner: esfq
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 10.90
-    ci95_low: 9.30
-    ci95_high: 12.20
+    ci95_low: 8.09
+    ci95_high: 12.23
   - learner: esfq
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 12.00
     ci95_low: 11.00
-    ci95_high: 13.20
+    ci95_high: 16.00
   - learner: esfq
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 10.70
-    ci95_low: 9.10
-    ci95_high: 12.20
+    ci95_low: 8.44
+    ci95_high: 12.35
   - learner: esfq
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 13.20
-    ci95_low: 12.00
+    ci95_low: 8.00
     ci95_high: 14.00
   - learner: esfq
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 11.00
-    ci95_low: 9.40
-    ci95_high: 12.30
+    ci95_low: 7.22
+    ci95_high: 12.38
   - learner: esfq
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 11.30
-    ci95_low: 9.90
-    ci95_high: 12.40
+    ci95_low: 9.26
+    ci95_high: 12.39
   - learner: esfq
     delay: 22
     seeds: 10
     mean_max_goal_reach_pct: 10.80
-    ci95_low: 10.10
-    ci95_high: 11.50
+    ci95_low: 10.00
+    ci95_high: 11.91
   - learner: esfq
     delay: 23
     seeds: 10
     mean_max_goal_reach_pct: 9.20
-    ci95_low: 8.30
-    ci95_high: 10.10
+    ci95_low: 8.17
+    ci95_high: 10.35
   - learner: esfq
     delay: 24
     seeds: 10
     mean_max_goal_reach_pct: 7.50
-    ci95_low: 6.40
-    ci95_high: 8.50
+    ci95_low: 5.39
+    ci95_high: 8.51
   - learner: esfq
     delay: 25
     seeds: 10
     mean_max_goal_reach_pct: 7.60
-    ci95_low: 6.80
-    ci95_high: 8.40
+    ci95_low: 6.64
+    ci95_high: 8.57
   - learner: esfq
     delay: 26
     seeds: 10
     mean_max_goal_reach_pct: 6.40
-    ci95_low: 5.70
-    ci95_high: 7.00
+    ci95_low: 5.45
+    ci95_high: 7.02
   - learner: esfq
     delay: 27
     seeds: 10
     mean_max_goal_reach_pct: 6.60
-    ci95_low: 5.90
-    ci95_high: 7.10
+    ci95_low: 5.07
+    ci95_high: 7.16
   - learner: esfq
     delay: 28
     seeds: 10
     mean_max_goal_reach_pct: 6.40
-    ci95_low: 6.00
-    ci95_high: 6.90
+    ci95_low: 6.05
+    ci95_high: 8.00
   - learner: esfq
     delay: 29
     seeds: 10
     mean_max_goal_reach_pct: 4.80
-    ci95_low: 4.20
-    ci95_high: 5.50
+    ci95_low: 4.08
+    ci95_high: 5.68
   - learner: esfq
     delay: 30
     seeds: 10
     mean_max_goal_reach_pct: 4.30
-    ci95_low: 3.50
-    ci95_high: 5.00
+    ci95_low: 3.31
+    ci95_high: 5.18
   - learner: esfq-action-feedback
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 14.40
-    ci95_low: 10.20
-    ci95_high: 19.20
+    ci95_low: 9.75
+    ci95_high: 22.58
   - learner: esfq-action-feedback
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 21.30
-    ci95_low: 15.80
-    ci95_high: 27.90
+    ci95_low: 15.66
+    ci95_high: 34.29
   - learner: esfq-action-feedback
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 11.90
-    ci95_low: 8.50
-    ci95_high: 14.80
+    ci95_low: 6.84
+    ci95_high: 15.04
   - learner: esfq-action-feedback
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 14.40
-    ci95_low: 9.70
-    ci95_high: 18.70
+    ci95_low: 7.97
+    ci95_high: 19.35
   - learner: esfq-action-feedback
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 11.40
-    ci95_low: 8.70
-    ci95_high: 14.30
+    ci95_low: 8.21
+    ci95_high: 15.48
   - learner: esfq-action-feedback
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 9.40
-    ci95_low: 6.20
-    ci95_high: 12.80
+    ci95_low: 5.37
+    ci95_high: 13.41
   - learner: esfq-action-feedback
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 10.20
-    ci95_low: 6.80
-    ci95_high: 13.70
+    ci95_low: 6.29
+    ci95_high: 14.51
   - learner: esfq-action-feedback
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 9.40
-    ci95_low: 7.10
-    ci95_high: 11.80
+    ci95_low: 6.81
+    ci95_high: 12.77
   - learner: esfq-action-feedback
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 11.70
-    ci95_low: 9.00
-    ci95_high: 14.70
+    ci95_low: 8.79
+    ci95_high: 18.32
   - learner: esfq-action-feedback
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 8.60
-    ci95_low: 5.90
-    ci95_high: 11.20
+    ci95_low: 4.70
+    ci95_high: 11.51
   - learner: esfq-action-feedback
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 8.80
-    ci95_low: 6.40
-    ci95_high: 11.40
+    ci95_low: 6.21
+    ci95_high: 12.54
   - learner: esfq-action-feedback
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 9.70
-    ci95_low: 8.50
-    ci95_high: 10.80
+    ci95_low: 8.09
+    ci95_high: 10.99
   - learner: esfq-action-feedback
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 8.60
-    ci95_low: 6.00
-    ci95_high: 11.40
+    ci95_low: 5.83
+    ci95_high: 13.71
   - learner: esfq-action-feedback
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 10.20
-    ci95_low: 7.20
-    ci95_high: 12.80
+    ci95_low: 5.20
+    ci95_high: 12.94
   - learner: esfq-action-feedback
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 11.10
-    ci95_low: 9.40
-    ci95_high: 12.60
+    ci95_low: 8.82
+    ci95_high: 12.76
   - learner: esfq-action-feedback
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 11.20
-    ci95_low: 10.10
-    ci95_high: 12.40
+    ci95_low: 9.95
+    ci95_high: 12.90
   - learner: esfq-action-feedback
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 11.80
-    ci95_low: 11.00
-    ci95_high: 12.70
+    ci95_low: 10.96
+    ci95_high: 13.24
   - learner: esfq-action-feedback
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 11.80
-    ci95_low: 11.00
-    ci95_high: 12.90
+    ci95_low: 11.02
+    ci95_high: 16.00
   - learner: esfq-action-feedback
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 11.80
-    ci95_low: 10.50
-    ci95_high: 13.00
+    ci95_low: 10.17
+    ci95_high: 13.25
   - learner: esfq-action-feedback
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 10.50
-    ci95_low: 9.30
-    ci95_high: 11.60
+    ci95_low: 8.86
+    ci95_high: 11.79
   - learner: esfq-action-feedback
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 12.30
-    ci95_low: 11.40
-    ci95_high: 13.30
+    ci95_low: 11.21
+    ci95_high: 13.66
   - learner: esfq-action-feedback
     delay: 22
     seeds: 10
     mean_max_goal_reach_pct: 10.90
-    ci95_low: 10.10
-    ci95_high: 11.80
+    ci95_low: 10.06
+    ci95_high: 12.30
   - learner: esfq-action-feedback
     delay: 23
     seeds: 10
     mean_max_goal_reach_pct: 9.10
-    ci95_low: 7.90
-    ci95_high: 10.30
+    ci95_low: 7.39
+    ci95_high: 10.46
   - learner: esfq-action-feedback
     delay: 24
     seeds: 10
     mean_max_goal_reach_pct: 7.50
-    ci95_low: 6.20
-    ci95_high: 8.90
+    ci95_low: 5.82
+    ci95_high: 9.41
   - learner: esfq-action-feedback
     delay: 25
     seeds: 10
     mean_max_goal_reach_pct: 6.70
-    ci95_low: 5.90
-    ci95_high: 7.40
+    ci95_low: 5.00
+    ci95_high: 7.39
   - learner: esfq-action-feedback
     delay: 26
     seeds: 10
     mean_max_goal_reach_pct: 6.90
-    ci95_low: 6.40
-    ci95_high: 7.40
+    ci95_low: 6.27
+    ci95_high: 7.56
   - learner: esfq-action-feedback
     delay: 27
     seeds: 10
     mean_max_goal_reach_pct: 6.70
-    ci95_low: 6.00
-    ci95_high: 7.50
+    ci95_low: 5.85
+    ci95_high: 7.64
   - learner: esfq-action-feedback
     delay: 28
     seeds: 10
     mean_max_goal_reach_pct: 6.60
-    ci95_low: 5.60
-    ci95_high: 7.60
+    ci95_low: 5.43
+    ci95_high: 7.69
   - learner: esfq-action-feedback
     delay: 29
     seeds: 10
     mean_max_goal_reach_pct: 4.10
-    ci95_low: 3.40
-    ci95_high: 4.80
+    ci95_low: 3.36
+    ci95_high: 5.46
   - learner: esfq-action-feedback
     delay: 30
     seeds: 10
     mean_max_goal_reach_pct: 4.10
-    ci95_low: 3.50
-    ci95_high: 4.60
+    ci95_low: 3.25
+    ci95_high: 4.59
   - learner: esfq-washout-1
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 11.90
-    ci95_low: 7.80
-    ci95_high: 16.70
+    ci95_low: 7.47
+    ci95_high: 19.59
   - learner: esfq-washout-1
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 9.60
-    ci95_low: 6.40
-    ci95_high: 12.50
+    ci95_low: 4.69
+    ci95_high: 12.78
   - learner: esfq-washout-1
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 13.50
-    ci95_low: 11.20
-    ci95_high: 16.10
+    ci95_low: 10.94
+    ci95_high: 17.79
   - learner: esfq-washout-1
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 11.60
-    ci95_low: 8.30
-    ci95_high: 14.10
+    ci95_low: 1.00
+    ci95_high: 14.32
   - learner: esfq-washout-1
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 11.90
-    ci95_low: 9.60
-    ci95_high: 13.90
+    ci95_low: 6.46
+    ci95_high: 13.99
   - learner: esfq-washout-1
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 9.00
-    ci95_low: 5.60
-    ci95_high: 12.10
+    ci95_low: 3.61
+    ci95_high: 12.45
   - learner: esfq-washout-1
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 8.60
-    ci95_low: 6.20
-    ci95_high: 10.30
+    ci95_low: 0.00
+    ci95_high: 10.42
   - learner: esfq-washout-1
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 6.70
-    ci95_low: 4.30
-    ci95_high: 8.90
+    ci95_low: 2.35
+    ci95_high: 9.01
   - learner: esfq-washout-1
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 8.90
-    ci95_low: 7.00
-    ci95_high: 10.60
+    ci95_low: 6.36
+    ci95_high: 10.96
   - learner: esfq-washout-1
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 7.90
-    ci95_low: 5.60
-    ci95_high: 10.00
+    ci95_low: 4.58
+    ci95_high: 10.22
   - learner: esfq-washout-1
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 9.50
-    ci95_low: 8.10
-    ci95_high: 10.50
+    ci95_low: 6.07
+    ci95_high: 10.49
   - learner: esfq-washout-1
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 8.30
-    ci95_low: 7.60
-    ci95_high: 8.90
+    ci95_low: 7.24
+    ci95_high: 9.03
   - learner: esfq-washout-1
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 9.90
-    ci95_low: 8.50
-    ci95_high: 11.30
+    ci95_low: 8.24
+    ci95_high: 11.71
   - learner: esfq-washout-1
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 9.10
-    ci95_low: 7.00
-    ci95_high: 11.00
+    ci95_low: 5.81
+    ci95_high: 11.16
   - learner: esfq-washout-1
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 11.00
-    ci95_low: 8.70
-    ci95_high: 12.90
+    ci95_low: 7.83
+    ci95_high: 13.05
   - learner: esfq-washout-1
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 10.20
-    ci95_low: 8.60
-    ci95_high: 11.60
+    ci95_low: 7.57
+    ci95_high: 11.68
   - learner: esfq-washout-1
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 11.30
-    ci95_low: 10.40
+    ci95_low: 9.89
     ci95_high: 12.00
   - learner: esfq-washout-1
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 11.50
-    ci95_low: 10.50
-    ci95_high: 12.50
+    ci95_low: 10.40
+    ci95_high: 12.60
   - learner: esfq-washout-1
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 12.10
-    ci95_low: 9.60
-    ci95_high: 14.00
+    ci95_low: 2.00
+    ci95_high: 13.90
   - learner: esfq-washout-1
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 11.40
-    ci95_low: 9.70
-    ci95_high: 12.80
+    ci95_low: 8.98
+    ci95_high: 12.91
   - learner: esfq-washout-1
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 11.70
-    ci95_low: 10.60
-    ci95_high: 12.70
+    ci95_low: 10.35
+    ci95_high: 12.85
   - learner: esfq-washout-1
     delay: 22
     seeds: 10
     mean_max_goal_reach_pct: 9.10
-    ci95_low: 7.70
-    ci95_high: 10.40
+    ci95_low: 7.31
+    ci95_high: 10.51
   - learner: esfq-washout-1
     delay: 23
     seeds: 10
     mean_max_goal_reach_pct: 9.60
-    ci95_low: 8.60
-    ci95_high: 10.40
+    ci95_low: 8.04
+    ci95_high: 10.39
   - learner: esfq-washout-1
     delay: 24
     seeds: 10
     mean_max_goal_reach_pct: 9.20
-    ci95_low: 8.00
-    ci95_high: 10.50
+    ci95_low: 7.74
+    ci95_high: 11.02
   - learner: esfq-washout-1
     delay: 25
     seeds: 10
     mean_max_goal_reach_pct: 7.80
-    ci95_low: 6.80
-    ci95_high: 8.80
+    ci95_low: 6.64
+    ci95_high: 9.01
   - learner: esfq-washout-1
     delay: 26
     seeds: 10
     mean_max_goal_reach_pct: 7.20
-    ci95_low: 6.70
+    ci95_low: 6.59
     ci95_high: 7.70
   - learner: esfq-washout-1
     delay: 27
     seeds: 10
     mean_max_goal_reach_pct: 6.80
-    ci95_low: 6.10
-    ci95_high: 7.40
+    ci95_low: 5.68
+    ci95_high: 7.52
   - learner: esfq-washout-1
     delay: 28
     seeds: 10
     mean_max_goal_reach_pct: 7.00
-    ci95_low: 6.50
-    ci95_high: 7.50
+    ci95_low: 6.33
+    ci95_high: 7.67
   - learner: esfq-washout-1
     delay: 29
     seeds: 10
     mean_max_goal_reach_pct: 4.70
-    ci95_low: 4.30
-    ci95_high: 5.10
+    ci95_low: 4.22
+    ci95_high: 5.26
   - learner: esfq-washout-1
     delay: 30
     seeds: 10
     mean_max_goal_reach_pct: 4.40
-    ci95_low: 3.30
-    ci95_high: 5.30
+    ci95_low: 2.23
+    ci95_high: 5.40
   - learner: nfq-augmented
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 47.60
-    ci95_low: 32.90
-    ci95_high: 64.70
+    ci95_low: 32.61
+    ci95_high: 89.23
   - learner: nfq-augmented
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 36.30
-    ci95_low: 23.60
-    ci95_high: 52.10
+    ci95_low: 23.17
+    ci95_high: 90.00
   - learner: nfq-augmented
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 31.70
-    ci95_low: 22.70
-    ci95_high: 41.20
+    ci95_low: 21.85
+    ci95_high: 46.16
   - learner: nfq-augmented
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 30.20
-    ci95_low: 18.50
-    ci95_high: 46.30
+    ci95_low: 18.33
+    ci95_high: 65.03
   - learner: nfq-augmented
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 22.00
-    ci95_low: 15.40
-    ci95_high: 29.60
+    ci95_low: 14.68
+    ci95_high: 35.12
   - learner: nfq-augmented
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 15.00
-    ci95_low: 12.70
-    ci95_high: 17.20
+    ci95_low: 11.62
+    ci95_high: 17.43
   - learner: nfq-augmented
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 15.10
-    ci95_low: 11.40
-    ci95_high: 19.30
+    ci95_low: 10.85
+    ci95_high: 21.58
   - learner: nfq-augmented
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 14.40
-    ci95_low: 11.50
-    ci95_high: 18.20
+    ci95_low: 11.33
+    ci95_high: 22.83
   - learner: nfq-augmented
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 19.70
-    ci95_low: 13.40
-    ci95_high: 28.50
+    ci95_low: 13.13
+    ci95_high: 52.45
   - learner: nfq-augmented
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 18.40
-    ci95_low: 12.80
-    ci95_high: 25.80
+    ci95_low: 12.54
+    ci95_high: 31.86
   - learner: nfq-augmented
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 16.50
-    ci95_low: 12.70
-    ci95_high: 21.70
+    ci95_low: 12.71
+    ci95_high: 29.04
   - learner: nfq-augmented
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 14.80
-    ci95_low: 11.30
-    ci95_high: 19.20
+    ci95_low: 11.21
+    ci95_high: 22.84
   - learner: nfq-augmented
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 13.70
-    ci95_low: 11.80
-    ci95_high: 16.00
+    ci95_low: 11.69
+    ci95_high: 17.19
   - learner: nfq-augmented
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 12.60
-    ci95_low: 10.80
-    ci95_high: 14.60
+    ci95_low: 10.63
+    ci95_high: 15.18
   - learner: nfq-augmented
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 12.30
-    ci95_low: 11.30
-    ci95_high: 13.40
+    ci95_low: 11.15
+    ci95_high: 13.83
   - learner: nfq-augmented
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 12.50
-    ci95_low: 11.00
-    ci95_high: 14.10
+    ci95_low: 10.86
+    ci95_high: 15.14
   - learner: nfq-augmented
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 12.60
-    ci95_low: 11.50
-    ci95_high: 13.60
+    ci95_low: 11.09
+    ci95_high: 13.69
   - learner: nfq-augmented
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 12.20
-    ci95_low: 11.80
-    ci95_high: 12.60
+    ci95_low: 11.71
+    ci95_high: 12.80
   - learner: nfq-augmented
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 13.00
-    ci95_low: 12.20
-    ci95_high: 13.60
+    ci95_low: 11.55
+    ci95_high: 13.64
   - learner: nfq-augmented
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 13.80
-    ci95_low: 12.60
-    ci95_high: 15.20
+    ci95_low: 12.49
+    ci95_high: 15.98
   - learner: nfq-augmented
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 14.00
-    ci95_low: 13.00
-    ci95_high: 15.20
+    ci95_low: 12.97
+    ci95_high: 17.69
   - learner: nfq-augmented
     delay: 22
     seeds: 10
     mean_max_goal_reach_pct: 14.70
-    ci95_low: 13.40
-    ci95_high: 15.90
+    ci95_low: 12.73
+    ci95_high: 15.87
   - learner: nfq-augmented
     delay: 23
     seeds: 10
     mean_max_goal_reach_pct: 12.40
-    ci95_low: 11.10
-    ci95_high: 13.70
+    ci95_low: 10.56
+    ci95_high: 13.86
   - learner: nfq-augmented
     delay: 24
     seeds: 10
     mean_max_goal_reach_pct: 10.70
-    ci95_low: 9.50
-    ci95_high: 12.00
+    ci95_low: 9.35
+    ci95_high: 12.49
   - learner: nfq-augmented
     delay: 25
     seeds: 10
     mean_max_goal_reach_pct: 10.20
-    ci95_low: 8.80
-    ci95_high: 12.20
+    ci95_low: 8.75
+    ci95_high: 14.62
   - learner: nfq-augmented
     delay: 26
     seeds: 10
     mean_max_goal_reach_pct: 8.00
-    ci95_low: 7.20
-    ci95_high: 8.90
+    ci95_low: 7.15
+    ci95_high: 9.23
   - learner: nfq-augmented
     delay: 27
     seeds: 10
     mean_max_goal_reach_pct: 8.90
-    ci95_low: 7.00
-    ci95_high: 12.00
+    ci95_low: 6.79
+    ci95_high: 19.69
   - learner: nfq-augmented
     delay: 28
     seeds: 10
     mean_max_goal_reach_pct: 7.90
-    ci95_low: 7.20
-    ci95_high: 8.60
+    ci95_low: 7.05
+    ci95_high: 8.81
   - learner: nfq-augmented
     delay: 29
     seeds: 10
     mean_max_goal_reach_pct: 6.60
-    ci95_low: 6.10
-    ci95_high: 7.20
+    ci95_low: 6.13
+    ci95_high: 8.13
   - learner: nfq-augmented
     delay: 30
     seeds: 10
     mean_max_goal_reach_pct: 5.70
-    ci95_low: 4.90
-    ci95_high: 6.60
+    ci95_low: 4.85
+    ci95_high: 7.07
   - learner: nfq-delay-line
     delay: 1
     seeds: 10
     mean_max_goal_reach_pct: 17.40
-    ci95_low: 14.30
-    ci95_high: 20.60
+    ci95_low: 13.65
+    ci95_high: 21.53
   - learner: nfq-delay-line
     delay: 2
     seeds: 10
     mean_max_goal_reach_pct: 7.30
-    ci95_low: 6.60
-    ci95_high: 8.10
+    ci95_low: 6.48
+    ci95_high: 8.41
   - learner: nfq-delay-line
     delay: 3
     seeds: 10
     mean_max_goal_reach_pct: 6.60
-    ci95_low: 5.90
-    ci95_high: 7.40
+    ci95_low: 5.80
+    ci95_high: 7.70
   - learner: nfq-delay-line
     delay: 4
     seeds: 10
     mean_max_goal_reach_pct: 6.10
-    ci95_low: 5.10
-    ci95_high: 7.30
+    ci95_low: 5.00
+    ci95_high: 7.96
   - learner: nfq-delay-line
     delay: 5
     seeds: 10
     mean_max_goal_reach_pct: 7.00
-    ci95_low: 6.00
-    ci95_high: 8.00
+    ci95_low: 5.88
+    ci95_high: 8.36
   - learner: nfq-delay-line
     delay: 6
     seeds: 10
     mean_max_goal_reach_pct: 5.70
-    ci95_low: 5.10
-    ci95_high: 6.40
+    ci95_low: 4.97
+    ci95_high: 6.92
   - learner: nfq-delay-line
     delay: 7
     seeds: 10
     mean_max_goal_reach_pct: 6.20
-    ci95_low: 5.60
-    ci95_high: 6.80
+    ci95_low: 5.48
+    ci95_high: 6.97
   - learner: nfq-delay-line
     delay: 8
     seeds: 10
     mean_max_goal_reach_pct: 6.50
-    ci95_low: 5.00
-    ci95_high: 8.20
+    ci95_low: 4.80
+    ci95_high: 8.82
   - learner: nfq-delay-line
     delay: 9
     seeds: 10
     mean_max_goal_reach_pct: 4.90
-    ci95_low: 4.10
-    ci95_high: 5.70
+    ci95_low: 4.02
+    ci95_high: 6.12
   - learner: nfq-delay-line
     delay: 10
     seeds: 10
     mean_max_goal_reach_pct: 4.90
-    ci95_low: 4.10
-    ci95_high: 5.70
+    ci95_low: 3.95
+    ci95_high: 5.94
   - learner: nfq-delay-line
     delay: 11
     seeds: 10
     mean_max_goal_reach_pct: 5.30
-    ci95_low: 4.30
-    ci95_high: 6.50
+    ci95_low: 4.13
+    ci95_high: 7.13
   - learner: nfq-delay-line
     delay: 12
     seeds: 10
     mean_max_goal_reach_pct: 4.30
-    ci95_low: 3.80
-    ci95_high: 4.90
+    ci95_low: 3.65
+    ci95_high: 4.99
   - learner: nfq-delay-line
     delay: 13
     seeds: 10
     mean_max_goal_reach_pct: 4.60
-    ci95_low: 4.00
-    ci95_high: 5.20
+    ci95_low: 3.95
+    ci95_high: 5.37
   - learner: nfq-delay-line
     delay: 14
     seeds: 10
     mean_max_goal_reach_pct: 5.90
-    ci95_low: 5.30
-    ci95_high: 6.50
+    ci95_low: 5.06
+    ci95_high: 6.53
   - learner: nfq-delay-line
     delay: 15
     seeds: 10
     mean_max_goal_reach_pct: 5.70
-    ci95_low: 5.30
-    ci95_high: 6.10
+    ci95_low: 5.27
+    ci95_high: 6.26
   - learner: nfq-delay-line
     delay: 16
     seeds: 10
     mean_max_goal_reach_pct: 6.70
-    ci95_low: 6.30
-    ci95_high: 7.10
+    ci95_low: 6.22
+    ci95_high: 7.26
   - learner: nfq-delay-line
     delay: 17
     seeds: 10
     mean_max_goal_reach_pct: 8.80
-    ci95_low: 7.90
-    ci95_high: 9.60
+    ci95_low: 7.65
+    ci95_high: 9.71
   - learner: nfq-delay-line
     delay: 18
     seeds: 10
     mean_max_goal_reach_pct: 9.20
-    ci95_low: 8.70
-    ci95_high: 9.70
+    ci95_low: 8.64
+    ci95_high: 10.07
   - learner: nfq-delay-line
     delay: 19
     seeds: 10
     mean_max_goal_reach_pct: 8.80
-    ci95_low: 8.20
-    ci95_high: 9.30
+    ci95_low: 7.93
+    ci95_high: 9.36
   - learner: nfq-delay-line
     delay: 20
     seeds: 10
     mean_max_goal_reach_pct: 10.00
-    ci95_low: 9.50
-    ci95_high: 10.50
+    ci95_low: 9.42
+    ci95_high: 10.58
   - learner: nfq-delay-line
     delay: 21
     seeds: 10
     mean_max_goal_reach_pct: 9.90
-    ci95_low: 9.30
-    ci95_high: 10.60
+    ci95_low: 9.24
+    ci95_high: 10.97
   - learner: nfq-delay-line
     delay: 22
     seeds: 10
     mean_max_goal_reach_pct: 13.30
-    ci95_low: 12.90
-    ci95_high: 13.70
+    ci95_low: 12.74
+    ci95_high: 13.73
   - learner: nfq-delay-line
     delay: 23
     seeds: 10
     mean_max_goal_reach_pct: 12.50
-    ci95_low: 11.80
-    ci95_high: 13.20
+    ci95_low: 11.60
+    ci95_high: 13.31
   - learner: nfq-delay-line
     delay: 24
     seeds: 10
     mean_max_goal_reach_pct: 10.80
-    ci95_low: 10.30
-    ci95_high: 11.20
+    ci95_low: 9.00
+    ci95_high: 11.22
   - learner: nfq-delay-line
     delay: 25
     seeds: 10
     mean_max_goal_reach_pct: 9.40
-    ci95_low: 8.80
-    ci95_high: 10.00
+    ci95_low: 8.67
+    ci95_high: 10.35
   - learner: nfq-delay-line
     delay: 26
     seeds: 10
     mean_max_goal_reach_pct: 8.90
-    ci95_low: 8.50
-    ci95_high: 9.30
+    ci95_low: 8.37
+    ci95_high: 9.46
   - learner: nfq-delay-line
     delay: 27
     seeds: 10
     mean_max_goal_reach_pct: 5.40
-    ci95_low: 5.10
-    ci95_high: 5.70
+    ci95_low: 5.08
+    ci95_high: 5.89
   - learner: nfq-delay-line
     delay: 28
     seeds: 10
     mean_max_goal_reach_pct: 7.60
-    ci95_low: 7.20
-    ci95_high: 8.00
+    ci95_low: 6.00
+    ci95_high: 7.95
   - learner: nfq-delay-line
     delay: 29
     seeds: 10
     mean_max_goal_reach_pct: 5.90
-    ci95_low: 5.50
-    ci95_high: 6.30
+    ci95_low: 5.37
+    ci95_high: 6.46
   - learner: nfq-delay-line
     delay: 30
     seeds: 10
     mean_max_goal_reach_pct: 5.40
-    ci95_low: 4.80
-    ci95_high: 6.00
+    ci95_low: 4.72
+    ci95_high: 6.31
 bootstrap_differences:
   - learner: esfq
     versus: nfq-delay-line
     delay: 1
     difference_pct: -17.30
-    ci95_low: -20.50
-    ci95_high: -14.30
+    ci95_low: -21.39
+    ci95_high: -13.53
   - learner: esfq
     versus: nfq-delay-line
     delay: 2
     difference_pct: -6.60
-    ci95_low: -7.40
-    ci95_high: -5.80
+    ci95_low: -7.74
+    ci95_high: -5.76
   - learner: esfq
     versus: nfq-delay-line
     delay: 3
     difference_pct: -6.10
-    ci95_low: -6.90
-    ci95_high: -5.30
+    ci95_low: -7.16
+    ci95_high: -5.24
   - learner: esfq
     versus: nfq-delay-line
     delay: 4
     difference_pct: -5.30
-    ci95_low: -6.50
-    ci95_high: -4.30
+    ci95_low: -7.14
+    ci95_high: -4.19
   - learner: esfq
     versus: nfq-delay-line
     delay: 5
     difference_pct: 4.70
-    ci95_low: 0.90
-    ci95_high: 8.50
+    ci95_low: 0.06
+    ci95_high: 9.25
   - learner: esfq
     versus: nfq-delay-line
     delay: 6
     difference_pct: 2.60
-    ci95_low: 0.10
-    ci95_high: 5.00
+    ci95_low: -0.71
+    ci95_high: 5.24
   - learner: esfq
     versus: nfq-delay-line
     delay: 7
     difference_pct: 3.10
-    ci95_low: 1.60
-    ci95_high: 4.30
+    ci95_low: 0.16
+    ci95_high: 4.35
   - learner: esfq
     versus: nfq-delay-line
     delay: 8
     difference_pct: 2.00
-    ci95_low: -0.20
-    ci95_high: 4.10
+    ci95_low: -0.77
+    ci95_high: 4.22
   - learner: esfq
     versus: nfq-delay-line
     delay: 9
     difference_pct: 6.00
-    ci95_low: 4.50
-    ci95_high: 7.60
+    ci95_low: 4.45
+    ci95_high: 8.21
   - learner: esfq
     versus: nfq-delay-line
     delay: 10
     difference_pct: 4.50
-    ci95_low: 1.00
-    ci95_high: 8.80
+    ci95_low: 0.81
+    ci95_high: 10.01
   - learner: esfq
     versus: nfq-delay-line
     delay: 11
     difference_pct: 3.40
-    ci95_low: 1.70
-    ci95_high: 5.00
+    ci95_low: 1.30
+    ci95_high: 5.07
   - learner: esfq
     versus: nfq-delay-line
     delay: 12
     difference_pct: 2.70
-    ci95_low: 0.90
-    ci95_high: 4.40
+    ci95_low: 0.45
+    ci95_high: 4.63
   - learner: esfq
     versus: nfq-delay-line
     delay: 13
     difference_pct: 3.20
-    ci95_low: 1.30
-    ci95_high: 5.10
+    ci95_low: 0.96
+    ci95_high: 5.59
   - learner: esfq
     versus: nfq-delay-line
     delay: 14
     difference_pct: 5.10
-    ci95_low: 3.20
-    ci95_high: 7.00
+    ci95_low: 2.84
+    ci95_high: 7.41
   - learner: esfq
     versus: nfq-delay-line
     delay: 15
     difference_pct: 4.00
-    ci95_low: 2.10
-    ci95_high: 5.70
+    ci95_low: 0.73
+    ci95_high: 5.81
   - learner: esfq
     versus: nfq-delay-line
     delay: 16
     difference_pct: 4.20
-    ci95_low: 2.60
-    ci95_high: 5.50
+    ci95_low: 1.60
+    ci95_high: 5.60
   - learner: esfq
     versus: nfq-delay-line
     delay: 17
     difference_pct: 3.20
     ci95_low: 1.90
-    ci95_high: 4.60
+    ci95_high: 5.58
   - learner: esfq
     versus: nfq-delay-line
     delay: 18
     difference_pct: 1.50
-    ci95_low: -0.20
-    ci95_high: 3.10
+    ci95_low: -0.81
+    ci95_high: 3.25
   - learner: esfq
     versus: nfq-delay-line
     delay: 19
     difference_pct: 4.40
-    ci95_low: 3.10
+    ci95_low: 2.12
     ci95_high: 5.40
   - learner: esfq
     versus: nfq-delay-line
     delay: 20
     difference_pct: 1.00
-    ci95_low: -0.60
-    ci95_high: 2.40
+    ci95_low: -2.07
+    ci95_high: 2.45
   - learner: esfq
     versus: nfq-delay-line
     delay: 21
     difference_pct: 1.40
-    ci95_low: -0.10
-    ci95_high: 2.70
+    ci95_low: -0.75
+    ci95_high: 2.68
   - learner: esfq
     versus: nfq-delay-line
     delay: 22
     difference_pct: -2.50
-    ci95_low: -3.30
-    ci95_high: -1.60
+    ci95_low: -3.40
+    ci95_high: -1.44
   - learner: esfq
     versus: nfq-delay-line
     delay: 23
     difference_pct: -3.30
-    ci95_low: -4.40
-    ci95_high: -2.20
+    ci95_low: -4.55
+    ci95_high: -2.01
   - learner: esfq
     versus: nfq-delay-line
     delay: 24
     difference_pct: -3.30
-    ci95_low: -4.50
-    ci95_high: -2.20
+    ci95_low: -4.98
+    ci95_high: -2.13
   - learner: esfq
     versus: nfq-delay-line
     delay: 25
     difference_pct: -1.80
-    ci95_low: -2.80
-    ci95_high: -0.80
+    ci95_low: -2.97
+    ci95_high: -0.66
   - learner: esfq
     versus: nfq-delay-line
     delay: 26
     difference_pct: -2.50
-    ci95_low: -3.30
-    ci95_high: -1.80
+    ci95_low: -3.47
+    ci95_high: -1.72
   - learner: esfq
     versus: nfq-delay-line
     delay: 27
     difference_pct: 1.20
-    ci95_low: 0.40
-    ci95_high: 1.80
+    ci95_low: 0.07
+    ci95_high: 1.86
   - learner: esfq
     versus: nfq-delay-line
     delay: 28
     difference_pct: -1.20
-    ci95_low: -1.70
-    ci95_high: -0.60
+    ci95_low: -1.73
+    ci95_high: -0.26
   - learner: esfq
     versus: nfq-delay-line
     delay: 29
     difference_pct: -1.10
-    ci95_low: -1.90
-    ci95_high: -0.30
+    ci95_low: -2.00
+    ci95_high: -0.12
   - learner: esfq
     versus: nfq-delay-line
     delay: 30
     difference_pct: -1.10
-    ci95_low: -2.10
-    ci95_high: -0.10
+    ci95_low: -2.30
+    ci95_high: -0.06
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 1
     difference_pct: -3.00
-    ci95_low: -8.30
-    ci95_high: 2.60
+    ci95_low: -8.68
+    ci95_high: 3.99
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 2
     difference_pct: 14.00
-    ci95_low: 8.50
-    ci95_high: 20.70
+    ci95_low: 8.42
+    ci95_high: 26.58
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 3
     difference_pct: 5.30
-    ci95_low: 1.90
-    ci95_high: 8.30
+    ci95_low: 0.41
+    ci95_high: 8.51
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 4
     difference_pct: 8.30
-    ci95_low: 3.50
-    ci95_high: 12.80
+    ci95_low: 1.90
+    ci95_high: 13.31
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 5
     difference_pct: 4.40
-    ci95_low: 1.50
-    ci95_high: 7.40
+    ci95_low: 1.07
+    ci95_high: 8.31
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 6
     difference_pct: 3.70
-    ci95_low: 0.40
-    ci95_high: 7.20
+    ci95_low: -0.35
+    ci95_high: 7.77
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 7
     difference_pct: 4.00
-    ci95_low: 0.60
-    ci95_high: 7.50
+    ci95_low: 0.10
+    ci95_high: 8.32
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 8
     difference_pct: 2.90
-    ci95_low: 0.10
-    ci95_high: 5.80
+    ci95_low: -0.31
+    ci95_high: 6.32
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 9
     difference_pct: 6.80
-    ci95_low: 4.00
-    ci95_high: 9.90
+    ci95_low: 3.79
+    ci95_high: 12.19
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 10
     difference_pct: 3.70
-    ci95_low: 0.80
-    ci95_high: 6.40
+    ci95_low: -0.21
+    ci95_high: 6.71
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 11
     difference_pct: 3.50
-    ci95_low: 0.80
-    ci95_high: 6.30
+    ci95_low: 0.65
+    ci95_high: 7.19
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 12
     difference_pct: 5.40
-    ci95_low: 4.10
-    ci95_high: 6.60
+    ci95_low: 3.82
+    ci95_high: 6.79
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 13
     difference_pct: 4.00
-    ci95_low: 1.40
-    ci95_high: 6.90
+    ci95_low: 1.17
+    ci95_high: 8.90
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 14
     difference_pct: 4.30
-    ci95_low: 1.30
-    ci95_high: 7.00
+    ci95_low: -0.61
+    ci95_high: 7.09
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 15
     difference_pct: 5.40
-    ci95_low: 3.70
-    ci95_high: 7.00
+    ci95_low: 3.13
+    ci95_high: 7.08
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 16
     difference_pct: 4.50
-    ci95_low: 3.30
-    ci95_high: 5.70
+    ci95_low: 3.17
+    ci95_high: 6.17
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 17
     difference_pct: 3.00
-    ci95_low: 1.90
-    ci95_high: 4.20
+    ci95_low: 1.79
+    ci95_high: 4.50
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 18
     difference_pct: 2.60
-    ci95_low: 1.60
-    ci95_high: 3.80
+    ci95_low: 1.63
+    ci95_high: 4.44
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 19
     difference_pct: 3.00
-    ci95_low: 1.60
-    ci95_high: 4.30
+    ci95_low: 1.30
+    ci95_high: 4.53
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 20
     difference_pct: 0.50
-    ci95_low: -0.80
-    ci95_high: 1.70
+    ci95_low: -1.16
+    ci95_high: 1.86
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 21
     difference_pct: 2.40
-    ci95_low: 1.20
-    ci95_high: 3.60
+    ci95_low: 1.06
+    ci95_high: 3.77
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 22
     difference_pct: -2.40
-    ci95_low: -3.30
-    ci95_high: -1.40
+    ci95_low: -3.33
+    ci95_high: -1.04
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 23
     difference_pct: -3.40
-    ci95_low: -4.80
-    ci95_high: -2.00
+    ci95_low: -5.11
+    ci95_high: -1.87
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 24
     difference_pct: -3.30
-    ci95_low: -4.80
-    ci95_high: -1.80
+    ci95_low: -5.01
+    ci95_high: -1.33
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 25
     difference_pct: -2.70
-    ci95_low: -3.70
-    ci95_high: -1.80
+    ci95_low: -4.04
+    ci95_high: -1.74
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 26
     difference_pct: -2.00
-    ci95_low: -2.70
-    ci95_high: -1.30
+    ci95_low: -2.74
+    ci95_high: -1.21
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 27
     difference_pct: 1.30
-    ci95_low: 0.50
-    ci95_high: 2.10
+    ci95_low: 0.38
+    ci95_high: 2.28
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 28
     difference_pct: -1.00
-    ci95_low: -2.10
-    ci95_high: 0.10
+    ci95_low: -2.28
+    ci95_high: 0.25
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 29
     difference_pct: -1.80
-    ci95_low: -2.60
-    ci95_high: -0.90
+    ci95_low: -2.69
+    ci95_high: -0.71
   - learner: esfq-action-feedback
     versus: nfq-delay-line
     delay: 30
     difference_pct: -1.30
-    ci95_low: -2.20
-    ci95_high: -0.50
+    ci95_low: -2.37
+    ci95_high: -0.45
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 1
     difference_pct: -5.50
-    ci95_low: -10.80
-    ci95_high: 0.10
+    ci95_low: -11.04
+    ci95_high: 1.77
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 2
     difference_pct: 2.30
-    ci95_low: -0.90
-    ci95_high: 5.20
+    ci95_low: -2.50
+    ci95_high: 5.52
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 3
     difference_pct: 6.90
-    ci95_low: 4.40
-    ci95_high: 9.70
+    ci95_low: 4.15
+    ci95_high: 10.86
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 4
     difference_pct: 5.50
-    ci95_low: 2.10
-    ci95_high: 8.30
+    ci95_low: -2.57
+    ci95_high: 8.36
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 5
     difference_pct: 4.90
-    ci95_low: 2.40
-    ci95_high: 7.20
+    ci95_low: 1.17
+    ci95_high: 7.22
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 6
     difference_pct: 3.30
-    ci95_low: -0.10
-    ci95_high: 6.50
+    ci95_low: -1.87
+    ci95_high: 6.76
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 7
     difference_pct: 2.40
-    ci95_low: 0.00
-    ci95_high: 4.30
+    ci95_low: -4.97
+    ci95_high: 4.31
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 8
     difference_pct: 0.20
-    ci95_low: -2.70
-    ci95_high: 2.90
+    ci95_low: -3.67
+    ci95_high: 3.02
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 9
     difference_pct: 4.00
-    ci95_low: 2.00
-    ci95_high: 5.90
+    ci95_low: 1.45
+    ci95_high: 6.14
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 10
     difference_pct: 3.00
-    ci95_low: 0.50
-    ci95_high: 5.30
+    ci95_low: -0.27
+    ci95_high: 5.49
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 11
     difference_pct: 4.20
-    ci95_low: 2.40
-    ci95_high: 5.70
+    ci95_low: 1.50
+    ci95_high: 5.72
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 12
     difference_pct: 4.00
-    ci95_low: 3.10
-    ci95_high: 4.80
+    ci95_low: 2.92
+    ci95_high: 4.93
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 13
     difference_pct: 5.30
-    ci95_low: 3.80
-    ci95_high: 6.80
+    ci95_low: 3.55
+    ci95_high: 7.20
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 14
     difference_pct: 3.20
-    ci95_low: 1.00
-    ci95_high: 5.20
+    ci95_low: 0.04
+    ci95_high: 5.34
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 15
     difference_pct: 5.30
-    ci95_low: 3.00
-    ci95_high: 7.20
+    ci95_low: 2.10
+    ci95_high: 7.40
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 16
     difference_pct: 3.50
-    ci95_low: 1.90
-    ci95_high: 5.00
+    ci95_low: 1.02
+    ci95_high: 5.01
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 17
     difference_pct: 2.50
-    ci95_low: 1.30
-    ci95_high: 3.60
+    ci95_low: 1.10
+    ci95_high: 3.70
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 18
     difference_pct: 2.30
-    ci95_low: 1.20
-    ci95_high: 3.50
+    ci95_low: 0.98
+    ci95_high: 3.54
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 19
     difference_pct: 3.30
-    ci95_low: 0.70
-    ci95_high: 5.20
+    ci95_low: -3.85
+    ci95_high: 5.22
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 20
     difference_pct: 1.40
-    ci95_low: -0.40
-    ci95_high: 2.90
+    ci95_low: -1.00
+    ci95_high: 2.99
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 21
     difference_pct: 1.80
-    ci95_low: 0.50
-    ci95_high: 3.00
+    ci95_low: 0.24
+    ci95_high: 3.09
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 22
     difference_pct: -4.20
-    ci95_low: -5.70
-    ci95_high: -2.80
+    ci95_low: -6.02
+    ci95_high: -2.73
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 23
     difference_pct: -2.90
-    ci95_low: -4.10
-    ci95_high: -1.80
+    ci95_low: -4.32
+    ci95_high: -1.79
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 24
     difference_pct: -1.60
-    ci95_low: -2.90
-    ci95_high: -0.20
+    ci95_low: -3.13
+    ci95_high: 0.20
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 25
     difference_pct: -1.60
-    ci95_low: -2.80
-    ci95_high: -0.40
+    ci95_low: -2.93
+    ci95_high: -0.26
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 26
     difference_pct: -1.70
-    ci95_low: -2.30
-    ci95_high: -1.10
+    ci95_low: -2.46
+    ci95_high: -1.02
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 27
     difference_pct: 1.40
-    ci95_low: 0.70
-    ci95_high: 2.10
+    ci95_low: 0.38
+    ci95_high: 2.17
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 28
     difference_pct: -0.60
-    ci95_low: -1.30
-    ci95_high: 0.10
+    ci95_low: -1.34
+    ci95_high: 0.27
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 29
     difference_pct: -1.20
-    ci95_low: -1.80
-    ci95_high: -0.60
+    ci95_low: -1.86
+    ci95_high: -0.52
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 30
     difference_pct: -1.00
-    ci95_low: -2.30
-    ci95_high: 0.10
+    ci95_low: -2.67
+    ci95_high: 0.20
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 1
     difference_pct: 30.20
-    ci95_low: 15.20
-    ci95_high: 47.80
+    ci95_low: 14.76
+    ci95_high: 66.65
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 2
     difference_pct: 29.00
-    ci95_low: 16.30
-    ci95_high: 44.80
+    ci95_low: 15.93
+    ci95_high: 84.00
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 3
     difference_pct: 25.10
-    ci95_low: 16.20
-    ci95_high: 34.60
+    ci95_low: 15.26
+    ci95_high: 39.41
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 4
     difference_pct: 24.10
-    ci95_low: 12.40
-    ci95_high: 40.30
+    ci95_low: 12.18
+    ci95_high: 58.12
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 5
     difference_pct: 15.00
-    ci95_low: 8.30
-    ci95_high: 22.60
+    ci95_low: 7.68
+    ci95_high: 27.29
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 6
     difference_pct: 9.30
-    ci95_low: 6.90
-    ci95_high: 11.60
+    ci95_low: 5.97
+    ci95_high: 11.81
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 7
     difference_pct: 8.90
-    ci95_low: 5.10
-    ci95_high: 13.20
+    ci95_low: 4.64
+    ci95_high: 15.22
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 8
     difference_pct: 7.90
-    ci95_low: 4.50
-    ci95_high: 12.00
+    ci95_low: 4.41
+    ci95_high: 13.93
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 9
     difference_pct: 14.80
-    ci95_low: 8.40
-    ci95_high: 23.60
+    ci95_low: 8.19
+    ci95_high: 43.68
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 10
     difference_pct: 13.50
-    ci95_low: 7.90
-    ci95_high: 20.90
+    ci95_low: 7.65
+    ci95_high: 26.73
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 11
     difference_pct: 11.20
-    ci95_low: 7.20
-    ci95_high: 16.50
+    ci95_low: 7.25
+    ci95_high: 21.79
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 12
     difference_pct: 10.50
-    ci95_low: 7.00
-    ci95_high: 14.90
+    ci95_low: 6.84
+    ci95_high: 18.47
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 13
     difference_pct: 9.10
-    ci95_low: 7.10
-    ci95_high: 11.40
+    ci95_low: 6.99
+    ci95_high: 12.48
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 14
     difference_pct: 6.70
-    ci95_low: 4.80
-    ci95_high: 8.80
+    ci95_low: 4.65
+    ci95_high: 9.35
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 15
     difference_pct: 6.60
-    ci95_low: 5.50
-    ci95_high: 7.80
+    ci95_low: 5.39
+    ci95_high: 8.20
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 16
     difference_pct: 5.80
-    ci95_low: 4.20
-    ci95_high: 7.40
+    ci95_low: 4.09
+    ci95_high: 8.32
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 17
     difference_pct: 3.80
-    ci95_low: 2.40
-    ci95_high: 5.10
+    ci95_low: 2.16
+    ci95_high: 5.24
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 18
     difference_pct: 3.00
-    ci95_low: 2.40
-    ci95_high: 3.60
+    ci95_low: 2.18
+    ci95_high: 3.67
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 19
     difference_pct: 4.20
-    ci95_low: 3.20
-    ci95_high: 5.00
+    ci95_low: 2.96
+    ci95_high: 5.10
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 20
     difference_pct: 3.80
-    ci95_low: 2.50
-    ci95_high: 5.30
+    ci95_low: 2.42
+    ci95_high: 5.86
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 21
     difference_pct: 4.10
-    ci95_low: 2.90
-    ci95_high: 5.50
+    ci95_low: 2.86
+    ci95_high: 6.18
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 22
     difference_pct: 1.40
-    ci95_low: 0.00
-    ci95_high: 2.60
+    ci95_low: -0.45
+    ci95_high: 2.66
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 23
     difference_pct: -0.10
-    ci95_low: -1.50
-    ci95_high: 1.40
+    ci95_low: -1.85
+    ci95_high: 1.53
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 24
     difference_pct: -0.10
-    ci95_low: -1.30
-    ci95_high: 1.20
+    ci95_low: -1.45
+    ci95_high: 1.78
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 25
     difference_pct: 0.80
     ci95_low: -0.80
-    ci95_high: 2.90
+    ci95_high: 4.29
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 26
     difference_pct: -0.90
-    ci95_low: -1.80
-    ci95_high: 0.10
+    ci95_low: -1.87
+    ci95_high: 0.35
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 27
     difference_pct: 3.50
-    ci95_low: 1.50
-    ci95_high: 6.60
+    ci95_low: 1.38
+    ci95_high: 12.85
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 28
     difference_pct: 0.30
-    ci95_low: -0.50
-    ci95_high: 1.10
+    ci95_low: -0.56
+    ci95_high: 1.34
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 29
     difference_pct: 0.70
-    ci95_low: 0.00
-    ci95_high: 1.50
+    ci95_low: 0.01
+    ci95_high: 1.73
   - learner: nfq-augmented
     versus: nfq-delay-line
     delay: 30
     difference_pct: 0.30
-    ci95_low: -0.70
-    ci95_high: 1.40
+    ci95_low: -0.82
+    ci95_high: 1.67
 max_goal_reach:
   - learner: esfq
     delay: 1
@@ -1781,897 +1962,1497 @@ max_goal_reach:
     max_over_seeds: 1.00
     mean_over_seeds: 0.10
     std_over_seeds: 0.32
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.10
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 2
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.70
     std_over_seeds: 0.48
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.70
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 3
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.50
     std_over_seeds: 0.53
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.50
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 4
     seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.80
     std_over_seeds: 0.42
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.80
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 5
     seeds: 10
     max_over_seeds: 21.00
     mean_over_seeds: 11.70
     std_over_seeds: 6.24
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 0.69
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 6
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 8.30
     std_over_seeds: 3.92
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.93
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 7
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 9.30
     std_over_seeds: 2.16
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 1.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 8
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 8.50
     std_over_seeds: 2.37
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 9
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 10.90
     std_over_seeds: 2.33
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 1.38
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 10
     seeds: 10
     max_over_seeds: 25.00
     mean_over_seeds: 9.40
     std_over_seeds: 6.48
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 0.82
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 11
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 8.70
     std_over_seeds: 2.00
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 1.09
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 12
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.00
     std_over_seeds: 2.75
+    mean_final_over_seeds: 0.60
+    mean_over_episodes_and_seeds: 0.81
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 13
     seeds: 10
     max_over_seeds: 12.00
     mean_over_seeds: 7.80
     std_over_seeds: 3.08
+    mean_final_over_seeds: 0.60
+    mean_over_episodes_and_seeds: 1.28
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 14
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.00
     std_over_seeds: 3.06
+    mean_final_over_seeds: 0.60
+    mean_over_episodes_and_seeds: 1.13
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 15
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 9.70
     std_over_seeds: 3.06
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 1.21
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 16
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 10.90
     std_over_seeds: 2.51
+    mean_final_over_seeds: 2.30
+    mean_over_episodes_and_seeds: 2.81
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 17
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 12.00
     std_over_seeds: 1.89
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 3.58
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 18
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 10.70
     std_over_seeds: 2.67
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 2.99
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 19
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 13.20
     std_over_seeds: 1.87
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 3.28
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 20
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 11.00
     std_over_seeds: 2.54
+    mean_final_over_seeds: 3.10
+    mean_over_episodes_and_seeds: 3.89
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 21
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 11.30
     std_over_seeds: 2.16
+    mean_final_over_seeds: 5.00
+    mean_over_episodes_and_seeds: 4.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 22
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 10.80
     std_over_seeds: 1.23
+    mean_final_over_seeds: 4.60
+    mean_over_episodes_and_seeds: 5.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 23
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 9.20
     std_over_seeds: 1.48
+    mean_final_over_seeds: 6.10
+    mean_over_episodes_and_seeds: 5.88
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 24
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.50
     std_over_seeds: 1.78
+    mean_final_over_seeds: 4.20
+    mean_over_episodes_and_seeds: 4.16
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 25
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.60
     std_over_seeds: 1.35
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 3.86
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 26
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.40
     std_over_seeds: 1.07
+    mean_final_over_seeds: 3.70
+    mean_over_episodes_and_seeds: 3.75
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 27
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.60
     std_over_seeds: 1.07
+    mean_final_over_seeds: 2.30
+    mean_over_episodes_and_seeds: 2.54
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 28
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.40
     std_over_seeds: 0.70
+    mean_final_over_seeds: 5.20
+    mean_over_episodes_and_seeds: 4.72
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 29
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 4.80
     std_over_seeds: 1.14
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 2.08
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 30
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.30
     std_over_seeds: 1.25
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.39
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 1
     seeds: 10
     max_over_seeds: 29.00
     mean_over_seeds: 14.40
     std_over_seeds: 7.60
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 2
     seeds: 10
     max_over_seeds: 46.00
     mean_over_seeds: 21.30
     std_over_seeds: 10.54
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.41
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 3
     seeds: 10
     max_over_seeds: 19.00
     mean_over_seeds: 11.90
     std_over_seeds: 5.38
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 0.98
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 4
     seeds: 10
     max_over_seeds: 25.00
     mean_over_seeds: 14.40
     std_over_seeds: 7.63
+    mean_final_over_seeds: 1.30
+    mean_over_episodes_and_seeds: 1.26
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 5
     seeds: 10
     max_over_seeds: 18.00
     mean_over_seeds: 11.40
     std_over_seeds: 4.74
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 1.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 6
     seeds: 10
     max_over_seeds: 20.00
     mean_over_seeds: 9.40
     std_over_seeds: 5.66
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 1.50
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 7
     seeds: 10
     max_over_seeds: 21.00
     mean_over_seeds: 10.20
     std_over_seeds: 5.71
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 1.78
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 8
     seeds: 10
     max_over_seeds: 17.00
     mean_over_seeds: 9.40
     std_over_seeds: 4.01
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.27
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 9
     seeds: 10
     max_over_seeds: 20.00
     mean_over_seeds: 11.70
     std_over_seeds: 4.90
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.74
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 10
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 8.60
     std_over_seeds: 4.55
+    mean_final_over_seeds: 1.40
+    mean_over_episodes_and_seeds: 1.29
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 11
     seeds: 10
     max_over_seeds: 17.00
     mean_over_seeds: 8.80
     std_over_seeds: 4.21
+    mean_final_over_seeds: 1.30
+    mean_over_episodes_and_seeds: 1.56
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 12
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 9.70
     std_over_seeds: 1.95
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 13
     seeds: 10
     max_over_seeds: 17.00
     mean_over_seeds: 8.60
     std_over_seeds: 4.67
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.45
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 14
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 10.20
     std_over_seeds: 4.89
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 1.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 15
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.10
     std_over_seeds: 2.77
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 16
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 11.20
     std_over_seeds: 1.93
+    mean_final_over_seeds: 3.70
+    mean_over_episodes_and_seeds: 3.25
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 17
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 11.80
     std_over_seeds: 1.40
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 3.25
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 18
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 11.80
     std_over_seeds: 1.62
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 3.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 19
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 11.80
     std_over_seeds: 2.15
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 3.94
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 20
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 10.50
     std_over_seeds: 2.01
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 3.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 21
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 12.30
     std_over_seeds: 1.64
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 4.35
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 22
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 10.90
     std_over_seeds: 1.45
+    mean_final_over_seeds: 4.60
+    mean_over_episodes_and_seeds: 4.97
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 23
     seeds: 10
     max_over_seeds: 12.00
     mean_over_seeds: 9.10
     std_over_seeds: 2.02
+    mean_final_over_seeds: 5.60
+    mean_over_episodes_and_seeds: 5.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 24
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 7.50
     std_over_seeds: 2.42
+    mean_final_over_seeds: 4.10
+    mean_over_episodes_and_seeds: 4.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 25
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.70
     std_over_seeds: 1.25
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 26
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.90
     std_over_seeds: 0.88
+    mean_final_over_seeds: 4.20
+    mean_over_episodes_and_seeds: 3.86
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 27
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.70
     std_over_seeds: 1.25
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.51
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 28
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.60
     std_over_seeds: 1.71
+    mean_final_over_seeds: 4.60
+    mean_over_episodes_and_seeds: 3.53
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 29
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.10
     std_over_seeds: 1.20
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 2.41
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-action-feedback
     delay: 30
     seeds: 10
     max_over_seeds: 5.00
     mean_over_seeds: 4.10
     std_over_seeds: 0.88
+    mean_final_over_seeds: 1.30
+    mean_over_episodes_and_seeds: 1.22
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 1
     seeds: 10
     max_over_seeds: 28.00
     mean_over_seeds: 11.90
     std_over_seeds: 7.55
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.10
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 2
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 9.60
     std_over_seeds: 5.25
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.15
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 3
     seeds: 10
     max_over_seeds: 21.00
     mean_over_seeds: 13.50
     std_over_seeds: 4.28
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.72
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 4
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 11.60
     std_over_seeds: 4.95
+    mean_final_over_seeds: 0.60
+    mean_over_episodes_and_seeds: 1.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 5
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 11.90
     std_over_seeds: 3.78
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.48
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 6
     seeds: 10
     max_over_seeds: 18.00
     mean_over_seeds: 9.00
     std_over_seeds: 5.56
+    mean_final_over_seeds: 1.70
+    mean_over_episodes_and_seeds: 1.41
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 7
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 8.60
     std_over_seeds: 3.63
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 1.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 8
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 6.70
     std_over_seeds: 4.00
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 0.79
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 9
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 8.90
     std_over_seeds: 3.07
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.14
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 10
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 7.90
     std_over_seeds: 3.81
+    mean_final_over_seeds: 0.60
+    mean_over_episodes_and_seeds: 0.70
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 11
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 9.50
     std_over_seeds: 2.07
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 1.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 12
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 8.30
     std_over_seeds: 1.16
+    mean_final_over_seeds: 1.70
+    mean_over_episodes_and_seeds: 1.63
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 13
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 9.90
     std_over_seeds: 2.38
+    mean_final_over_seeds: 3.10
+    mean_over_episodes_and_seeds: 1.88
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 14
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 9.10
     std_over_seeds: 3.38
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.64
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 15
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.00
     std_over_seeds: 3.56
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 16
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 10.20
     std_over_seeds: 2.57
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 3.26
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 17
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 11.30
     std_over_seeds: 1.34
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 3.46
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 18
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.50
     std_over_seeds: 1.72
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.81
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 19
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 12.10
     std_over_seeds: 3.84
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 3.55
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 20
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 11.40
     std_over_seeds: 2.72
+    mean_final_over_seeds: 4.20
+    mean_over_episodes_and_seeds: 4.60
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 21
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 11.70
     std_over_seeds: 1.77
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 4.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 22
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 9.10
     std_over_seeds: 2.33
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 4.25
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 23
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 9.60
     std_over_seeds: 1.51
+    mean_final_over_seeds: 6.10
+    mean_over_episodes_and_seeds: 5.44
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 24
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 9.20
     std_over_seeds: 2.20
+    mean_final_over_seeds: 4.30
+    mean_over_episodes_and_seeds: 3.83
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 25
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 7.80
     std_over_seeds: 1.69
+    mean_final_over_seeds: 3.70
+    mean_over_episodes_and_seeds: 3.86
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 26
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 7.20
     std_over_seeds: 0.79
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.63
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 27
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.80
     std_over_seeds: 1.14
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 2.29
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 28
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 7.00
     std_over_seeds: 0.94
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.61
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 29
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.70
     std_over_seeds: 0.67
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 2.26
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-washout-1
     delay: 30
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 4.40
     std_over_seeds: 1.71
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 1
     seeds: 10
     max_over_seeds: 100.00
     mean_over_seeds: 47.60
     std_over_seeds: 27.48
+    mean_final_over_seeds: 8.30
+    mean_over_episodes_and_seeds: 9.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 2
     seeds: 10
     max_over_seeds: 90.00
     mean_over_seeds: 36.30
     std_over_seeds: 25.07
+    mean_final_over_seeds: 6.10
+    mean_over_episodes_and_seeds: 7.73
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 3
     seeds: 10
     max_over_seeds: 59.00
     mean_over_seeds: 31.70
     std_over_seeds: 15.76
+    mean_final_over_seeds: 13.10
+    mean_over_episodes_and_seeds: 6.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 4
     seeds: 10
     max_over_seeds: 94.00
     mean_over_seeds: 30.20
     std_over_seeds: 24.53
+    mean_final_over_seeds: 3.10
+    mean_over_episodes_and_seeds: 4.84
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 5
     seeds: 10
     max_over_seeds: 46.00
     mean_over_seeds: 22.00
     std_over_seeds: 12.32
+    mean_final_over_seeds: 6.20
+    mean_over_episodes_and_seeds: 3.68
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 6
     seeds: 10
     max_over_seeds: 20.00
     mean_over_seeds: 15.00
     std_over_seeds: 3.89
+    mean_final_over_seeds: 4.80
+    mean_over_episodes_and_seeds: 3.30
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 7
     seeds: 10
     max_over_seeds: 28.00
     mean_over_seeds: 15.10
     std_over_seeds: 6.84
+    mean_final_over_seeds: 2.70
+    mean_over_episodes_and_seeds: 2.65
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 8
     seeds: 10
     max_over_seeds: 28.00
     mean_over_seeds: 14.40
     std_over_seeds: 5.74
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 2.28
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 9
     seeds: 10
     max_over_seeds: 53.00
     mean_over_seeds: 19.70
     std_over_seeds: 13.24
+    mean_final_over_seeds: 5.60
+    mean_over_episodes_and_seeds: 3.48
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 10
     seeds: 10
     max_over_seeds: 46.00
     mean_over_seeds: 18.40
     std_over_seeds: 11.21
+    mean_final_over_seeds: 5.00
+    mean_over_episodes_and_seeds: 3.35
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 11
     seeds: 10
     max_over_seeds: 37.00
     mean_over_seeds: 16.50
     std_over_seeds: 7.92
+    mean_final_over_seeds: 4.10
+    mean_over_episodes_and_seeds: 3.02
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 12
     seeds: 10
     max_over_seeds: 31.00
     mean_over_seeds: 14.80
     std_over_seeds: 6.86
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 3.24
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 13
     seeds: 10
     max_over_seeds: 22.00
     mean_over_seeds: 13.70
     std_over_seeds: 3.59
+    mean_final_over_seeds: 4.30
+    mean_over_episodes_and_seeds: 2.72
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 14
     seeds: 10
     max_over_seeds: 20.00
     mean_over_seeds: 12.60
     std_over_seeds: 3.34
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 3.57
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 15
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 12.30
     std_over_seeds: 1.83
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 3.66
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 16
     seeds: 10
     max_over_seeds: 17.00
     mean_over_seeds: 12.50
     std_over_seeds: 2.68
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 3.78
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 17
     seeds: 10
     max_over_seeds: 15.00
     mean_over_seeds: 12.60
     std_over_seeds: 1.78
+    mean_final_over_seeds: 5.00
+    mean_over_episodes_and_seeds: 4.13
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 18
     seeds: 10
     max_over_seeds: 13.00
     mean_over_seeds: 12.20
     std_over_seeds: 0.63
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 4.98
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 19
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 13.00
     std_over_seeds: 1.25
+    mean_final_over_seeds: 4.80
+    mean_over_episodes_and_seeds: 5.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 20
     seeds: 10
     max_over_seeds: 19.00
     mean_over_seeds: 13.80
     std_over_seeds: 2.30
+    mean_final_over_seeds: 4.90
+    mean_over_episodes_and_seeds: 5.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 21
     seeds: 10
     max_over_seeds: 18.00
     mean_over_seeds: 14.00
     std_over_seeds: 1.94
+    mean_final_over_seeds: 6.60
+    mean_over_episodes_and_seeds: 4.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 22
     seeds: 10
     max_over_seeds: 18.00
     mean_over_seeds: 14.70
     std_over_seeds: 2.11
+    mean_final_over_seeds: 6.00
+    mean_over_episodes_and_seeds: 5.98
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 23
     seeds: 10
     max_over_seeds: 16.00
     mean_over_seeds: 12.40
     std_over_seeds: 2.17
+    mean_final_over_seeds: 5.30
+    mean_over_episodes_and_seeds: 5.21
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 24
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 10.70
     std_over_seeds: 2.06
+    mean_final_over_seeds: 4.30
+    mean_over_episodes_and_seeds: 4.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 25
     seeds: 10
     max_over_seeds: 18.00
     mean_over_seeds: 10.20
     std_over_seeds: 2.97
+    mean_final_over_seeds: 5.40
+    mean_over_episodes_and_seeds: 3.76
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 26
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 8.00
     std_over_seeds: 1.41
+    mean_final_over_seeds: 4.30
+    mean_over_episodes_and_seeds: 3.26
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 27
     seeds: 10
     max_over_seeds: 22.00
     mean_over_seeds: 8.90
     std_over_seeds: 4.72
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 2.96
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 28
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.90
     std_over_seeds: 1.20
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 2.91
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 29
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.60
     std_over_seeds: 0.97
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 2.19
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-augmented
     delay: 30
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 5.70
     std_over_seeds: 1.49
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 1.31
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 1
     seeds: 10
     max_over_seeds: 25.00
     mean_over_seeds: 17.40
     std_over_seeds: 5.27
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 3.60
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 2
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.30
     std_over_seeds: 1.34
+    mean_final_over_seeds: 1.70
+    mean_over_episodes_and_seeds: 2.01
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 3
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 6.60
     std_over_seeds: 1.26
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 1.91
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 4
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 6.10
     std_over_seeds: 1.85
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 1.68
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 5
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 7.00
     std_over_seeds: 1.70
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 1.92
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 6
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 5.70
     std_over_seeds: 1.16
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.42
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 7
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.20
     std_over_seeds: 1.03
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 8
     seeds: 10
     max_over_seeds: 12.00
     mean_over_seeds: 6.50
     std_over_seeds: 2.76
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 1.43
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 9
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 4.90
     std_over_seeds: 1.37
+    mean_final_over_seeds: 1.50
+    mean_over_episodes_and_seeds: 1.32
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 10
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 4.90
     std_over_seeds: 1.37
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 11
     seeds: 10
     max_over_seeds: 9.00
     mean_over_seeds: 5.30
     std_over_seeds: 1.89
+    mean_final_over_seeds: 1.40
+    mean_over_episodes_and_seeds: 1.12
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 12
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.30
     std_over_seeds: 0.95
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 0.93
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 13
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 4.60
     std_over_seeds: 0.97
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.35
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 14
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.90
     std_over_seeds: 0.99
+    mean_final_over_seeds: 1.70
+    mean_over_episodes_and_seeds: 1.80
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 15
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.70
     std_over_seeds: 0.67
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 1.94
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 16
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 6.70
     std_over_seeds: 0.67
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.86
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 17
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 8.80
     std_over_seeds: 1.40
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 3.98
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 18
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 9.20
     std_over_seeds: 0.92
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 3.59
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 19
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 8.80
     std_over_seeds: 0.92
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 4.03
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 20
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 10.00
     std_over_seeds: 0.82
+    mean_final_over_seeds: 4.90
+    mean_over_episodes_and_seeds: 5.12
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 21
     seeds: 10
     max_over_seeds: 12.00
     mean_over_seeds: 9.90
     std_over_seeds: 1.10
+    mean_final_over_seeds: 3.70
+    mean_over_episodes_and_seeds: 4.67
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 22
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 13.30
     std_over_seeds: 0.67
+    mean_final_over_seeds: 7.80
+    mean_over_episodes_and_seeds: 6.27
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 23
     seeds: 10
     max_over_seeds: 14.00
     mean_over_seeds: 12.50
     std_over_seeds: 1.18
+    mean_final_over_seeds: 6.40
+    mean_over_episodes_and_seeds: 6.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 24
     seeds: 10
     max_over_seeds: 12.00
     mean_over_seeds: 10.80
     std_over_seeds: 0.79
+    mean_final_over_seeds: 5.00
+    mean_over_episodes_and_seeds: 5.04
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 25
     seeds: 10
     max_over_seeds: 11.00
     mean_over_seeds: 9.40
     std_over_seeds: 1.07
+    mean_final_over_seeds: 4.30
+    mean_over_episodes_and_seeds: 4.27
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 26
     seeds: 10
     max_over_seeds: 10.00
     mean_over_seeds: 8.90
     std_over_seeds: 0.74
+    mean_final_over_seeds: 2.40
+    mean_over_episodes_and_seeds: 3.85
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 27
     seeds: 10
     max_over_seeds: 6.00
     mean_over_seeds: 5.40
     std_over_seeds: 0.52
+    mean_final_over_seeds: 1.60
+    mean_over_episodes_and_seeds: 2.33
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 28
     seeds: 10
     max_over_seeds: 8.00
     mean_over_seeds: 7.60
     std_over_seeds: 0.70
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 3.29
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 29
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.90
     std_over_seeds: 0.74
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.07
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: nfq-delay-line
     delay: 30
     seeds: 10
     max_over_seeds: 7.00
     mean_over_seeds: 5.40
     std_over_seeds: 1.07
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.52
+    mean_held_out_best: null
+    mean_held_out_last: null

@@ -8,33 +8,57 @@ max_goal_reach:
     max_over_seeds: 7.00
     mean_over_seeds: 6.33
     std_over_seeds: 1.15
+    mean_final_over_seeds: 4.33
+    mean_over_episodes_and_seeds: 3.60
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 5
     seeds: 3
     max_over_seeds: 5.00
     mean_over_seeds: 4.00
     std_over_seeds: 1.00
+    mean_final_over_seeds: 3.00
+    mean_over_episodes_and_seeds: 2.74
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq
     delay: 10
     seeds: 3
     max_over_seeds: 1.00
     mean_over_seeds: 0.33
     std_over_seeds: 0.58
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-ridge
     delay: 1
     seeds: 3
     max_over_seeds: 11.00
     mean_over_seeds: 8.67
     std_over_seeds: 3.21
+    mean_final_over_seeds: 3.33
+    mean_over_episodes_and_seeds: 3.36
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-ridge
     delay: 5
     seeds: 3
     max_over_seeds: 5.00
     mean_over_seeds: 4.33
     std_over_seeds: 1.15
+    mean_final_over_seeds: 1.67
+    mean_over_episodes_and_seeds: 1.68
+    mean_held_out_best: null
+    mean_held_out_last: null
   - learner: esfq-ridge
     delay: 10
     seeds: 3
     max_over_seeds: 0.00
     mean_over_seeds: 0.00
     std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: null
+    mean_held_out_last: null

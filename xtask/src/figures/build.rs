@@ -42,7 +42,7 @@ pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
     let mut f = by_delay(
         &df,
         "max_over_seeds",
-        None,
+        Bars::None,
         job.title("best run's max goal reach", &seeds_label(&df)?),
         "max over seeds and episodes of goal reach [%]",
     )?;
@@ -83,16 +83,34 @@ pub(super) fn large_reservoir(job: &Job) -> Result<Drawn> {
 
 /// Fig 5.8 and the other per-delay comparisons: mean ± std over seeds per delay.
 pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
-    let df = read_table(job.table_dir, "max_goal_reach")?;
+    // Fig 5.8 and narrow-starts are judged on bootstrap intervals of the mean, and
+    // draw those; the others draw mean ± std.
+    let judged = matches!(job.name, "fig5.8" | "narrow-starts");
+    let (table, value, bars, what) = if judged {
+        (
+            "bootstrap_means",
+            "mean_max_goal_reach_pct",
+            Bars::Interval("ci95_low", "ci95_high"),
+            "max goal reach, mean over seeds and 95 % bootstrap-t interval",
+        )
+    } else {
+        (
+            "max_goal_reach",
+            "mean_over_seeds",
+            Bars::Spread("std_over_seeds"),
+            "max goal reach, mean ± std",
+        )
+    };
+    let df = read_table(job.table_dir, table)?;
     let mut f = by_delay(
         &df,
-        "mean_over_seeds",
-        Some("std_over_seeds"),
-        job.title("max goal reach, mean ± std", &seeds_label(&df)?),
+        value,
+        bars,
+        job.title(what, &seeds_label(&df)?),
         "max over episodes of goal reach [%]",
     )?;
-    let mut used = vec!["max_goal_reach"];
-    if matches!(job.name, "fig5.8" | "narrow-starts") {
+    let mut used = vec![table];
+    if judged {
         (f.bound, f.oracle) = bounds(job.table_dir)?;
         f.floor = floor(job.table_dir)?;
         used.extend(["upper_bound", "floors"]);
@@ -245,7 +263,19 @@ pub(super) fn fig5_9(job: &Job) -> Result<Drawn> {
     let delays: Vec<i64> = ints(&df, "delay")?.into_iter().flatten().collect();
     let d = curve_delay(&delays);
     let label = format!("learning curves at d = {}", d.map_or("?".into(), |d| d.to_string()));
-    let curves = curves(&df, d, job.title(&label, &seeds_label(&df)?))?;
+    let mut curves = curves(&df, d, job.title(&label, &seeds_label(&df)?))?;
+    // Where almost no start survives the delay the curves sit near 0: the axis ends
+    // just above the highest band and the ceiling, so that both can be read.
+    let (bound, _) = bounds(job.table_dir)?;
+    curves.ceiling = d.and_then(|d| bound.iter().find(|p| p.0 == d as f64).map(|p| p.1));
+    let top = curves
+        .series
+        .values()
+        .flatten()
+        .map(|p| p.1 + p.2)
+        .chain(curves.ceiling)
+        .fold(4.0f64, f64::max);
+    curves.y_max = ((top * 1.2 / 5.0).ceil() * 5.0).min(105.0);
     let (learner, delay, ep, size) = (
         strings(&df, "learner")?,
         ints(&df, "delay")?,
@@ -263,7 +293,7 @@ pub(super) fn fig5_9(job: &Job) -> Result<Drawn> {
     }
     Ok((
         render(&CurvesWithBatch { curves, batch }, job.stem)?,
-        vec!["learning_curves"],
+        vec!["learning_curves", "upper_bound"],
     ))
 }
 

@@ -135,7 +135,13 @@ where
         .x_desc(x_desc)
         .y_desc(y_desc)
         .x_label_formatter(&|x| format!("{x:.0}"))
-        .y_label_formatter(&|y| format!("{y:.0}"))
+        .y_label_formatter(&|y| {
+            if y_max < 20.0 {
+                format!("{y:.1}")
+            } else {
+                format!("{y:.0}")
+            }
+        })
         .light_line_style(WHITE.mix(0.0))
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
@@ -143,21 +149,24 @@ where
     Ok(chart)
 }
 
-/// One learner's (or delay's) points: a line, dots, and a ± bar where `e` is given,
+/// A point (x, y) with an optional bar from low to high.
+pub(super) type BarPoint = (f64, f64, Option<(f64, f64)>);
+
+/// One learner's (or delay's) points: a line, dots, and a bar from low to high where given,
 /// clipped to [0, 100] %.
 pub(super) fn line_with_error_bars<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
-    points: &[(f64, f64, Option<f64>)],
+    points: &[BarPoint],
     label: &str,
     c: RGBColor,
 ) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
-    for &(x, y, e) in points {
-        if let Some(e) = e {
+    for &(x, _, e) in points {
+        if let Some((lo, hi)) = e {
             chart.draw_series(std::iter::once(PathElement::new(
-                vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))],
+                vec![(x, lo.max(0.0)), (x, hi.min(100.0))],
                 c.stroke_width(2),
             )))?;
         }

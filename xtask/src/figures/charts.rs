@@ -7,8 +7,8 @@ use plotters::element::DashedPathElement;
 pub(super) struct ByDelay {
     pub(super) title: String,
     pub(super) y_desc: String,
-    /// learner → (delay, value, optional ± half-width)
-    pub(super) series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>>,
+    /// learner → (delay, value, optional (low, high) bar)
+    pub(super) series: BTreeMap<String, Vec<BarPoint>>,
     pub(super) x_max: f64,
     /// (delay, reachable %): the ceiling set by starts lost during the delay.
     pub(super) bound: Vec<(f64, f64)>,
@@ -85,9 +85,9 @@ impl Figure for ByDelay {
         }
         for points in self.series.values() {
             lines.push(points.iter().map(|p| (p.0, p.1)).collect());
-            for &(x, y, e) in points {
-                if let Some(e) = e {
-                    lines.push(vec![(x, (y - e).max(0.0)), (x, (y + e).min(100.0))]);
+            for &(x, _, e) in points {
+                if let Some((lo, hi)) = e {
+                    lines.push(vec![(x, lo.max(0.0)), (x, hi.min(100.0))]);
                 }
             }
         }
@@ -186,7 +186,8 @@ impl Figure for BySize {
             .axis_desc_style(("sans-serif", 17))
             .draw()?;
         for (i, (delay, pts)) in self.series.iter().enumerate() {
-            let points: Vec<(f64, f64, Option<f64>)> = pts.iter().map(|&(x, y, e)| (x, y, Some(e))).collect();
+            let points: Vec<BarPoint> =
+                pts.iter().map(|&(x, y, e)| (x, y, Some((y - e, y + e)))).collect();
             line_with_error_bars(&mut chart, &points, &format!("delay {delay}"), colour(i))?;
         }
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
@@ -204,6 +205,8 @@ pub(super) struct Curves {
     pub(super) y_max: f64,
     /// Draw the legend (panels after the first leave it out).
     pub(super) legend: bool,
+    /// The share of test starts not lost during the delay [%], drawn as a dashed line.
+    pub(super) ceiling: Option<f64>,
 }
 
 impl Figure for Curves {
@@ -230,6 +233,13 @@ impl Figure for Curves {
                 .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
                 .label(learner.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+        if let Some(c) = self.ceiling {
+            let style = BLACK.stroke_width(2);
+            chart
+                .draw_series(DashedLineSeries::new([(0.0, c), (self.episodes + 1.0, c)], 8, 6, style))?
+                .label(BOUND_LABEL)
+                .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 8, 6, style));
         }
         if self.legend {
             legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
@@ -261,6 +271,12 @@ impl Figure for SearchProgress {
         let root = root.titled(&self.title, ("sans-serif", 20))?;
         let areas = root.split_evenly((1, 2));
         let style = |i: usize, name: &str| colour(i).stroke_width(if name.starts_with("smac") { 3 } else { 1 });
+        // Ours is SMAC-style (random forest, expected improvement), not SMAC itself.
+        let shown = |name: &str| match name {
+            "smac" => "SMAC-style (model-based)".to_string(),
+            "random" => "random search".to_string(),
+            other => other.to_string(),
+        };
         let mut left = percent_chart(
             &areas[0],
             "best so far (raced on every seed), mean over delays",
@@ -271,7 +287,7 @@ impl Figure for SearchProgress {
         for (i, (name, pts)) in self.progress.iter().enumerate() {
             let st = style(i, name);
             left.draw_series(LineSeries::new(pts.iter().copied(), st))?
-                .label(name.as_str())
+                .label(shown(name))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], st));
         }
         legend(&mut left, SeriesLabelPosition::UpperRight)?;
@@ -286,7 +302,7 @@ impl Figure for SearchProgress {
             let st = style(i, name);
             right
                 .draw_series(LineSeries::new(pts.iter().copied(), st))?
-                .label(name.as_str())
+                .label(shown(name))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], st));
             right.draw_series(pts.iter().map(|&p| Circle::new(p, 3, st.filled())))?;
         }
@@ -318,7 +334,8 @@ impl Figure for CurvePanels {
     }
 }
 
-/// Episodes to 80 % per seed; seeds that never get there are drawn on a "never" row.
+/// Episodes to 80 % per seed; seeds that never get there are crosses on a labelled
+/// "never" row above the axis.
 pub(super) struct ToEighty {
     pub(super) title: String,
     /// learner → (delay, first episode or None)
@@ -358,21 +375,35 @@ impl Figure for ToEighty {
             .label_style(("sans-serif", 15))
             .axis_desc_style(("sans-serif", 17))
             .draw()?;
+        // Seeds that never reach 80 % sit on a row of their own above the axis' last
+        // tick, drawn as crosses and labelled, so that no one reads them as an episode.
         chart.draw_series(std::iter::once(PathElement::new(
             vec![(0.0, never), (self.x_max + 1.0, never)],
             BLACK.mix(0.3),
+        )))?;
+        chart.draw_series(std::iter::once(Text::new(
+            format!("× never within {within:.0} episodes"),
+            (0.3, never + 6.0),
+            ("sans-serif", 14),
         )))?;
         let n = self.series.len().max(1) as f64;
         let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
         for (i, ((learner, pts), c)) in self.series.iter().zip(colours).enumerate() {
             let dx = (i as f64 - (n - 1.0) / 2.0) * 0.18;
-            let shapes: Vec<(f64, f64)> = pts.iter().map(|(d, e)| (d + dx, e.unwrap_or(never))).collect();
+            let reached: Vec<(f64, f64)> = pts.iter().filter_map(|(d, e)| e.map(|e| (d + dx, e))).collect();
+            let missed: Vec<(f64, f64)> = pts
+                .iter()
+                .filter(|(_, e)| e.is_none())
+                .map(|(d, _)| (d + dx, never))
+                .collect();
             chart
-                .draw_series(shapes.iter().map(|p| Circle::new(*p, 4, c.filled())))?
+                .draw_series(reached.iter().map(|p| Circle::new(*p, 4, c.filled())))?
                 .label(learner.as_str())
                 .legend(move |(x, y)| Circle::new((x + 12, y), 4, c.filled()));
+            chart.draw_series(missed.iter().map(|p| Cross::new(*p, 4, c.stroke_width(2))))?;
         }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        // Below the "never" row, which runs along the top.
+        legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
         Ok(())
     }
 }

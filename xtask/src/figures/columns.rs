@@ -9,6 +9,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use polars::prelude::*;
 
+use super::canvas::BarPoint;
 use super::charts::{ByDelay, Curves};
 
 /// Read one aggregated table back from its Parquet file.
@@ -132,13 +133,31 @@ pub(super) fn seeds_label(df: &DataFrame) -> Result<String> {
     })
 }
 
-pub(super) fn by_delay(df: &DataFrame, value: &str, err: Option<&str>, title: String, y_desc: &str) -> Result<ByDelay> {
+/// The bars a per-delay chart draws at each point.
+pub(super) enum Bars<'a> {
+    None,
+    /// ± the named column (a standard deviation).
+    Spread(&'a str),
+    /// From one column to another (an interval).
+    Interval(&'a str, &'a str),
+}
+
+pub(super) fn by_delay(df: &DataFrame, value: &str, bars: Bars, title: String, y_desc: &str) -> Result<ByDelay> {
     let (learner, delay, v) = (strings(df, "learner")?, ints(df, "delay")?, floats(df, value)?);
-    let e = match err {
-        Some(c) => floats(df, c)?,
-        None => vec![None; learner.len()],
+    let e: Vec<Option<(f64, f64)>> = match bars {
+        Bars::None => vec![None; learner.len()],
+        Bars::Spread(c) => floats(df, c)?
+            .into_iter()
+            .zip(&v)
+            .map(|(e, v)| e.zip(*v).map(|(e, v)| (v - e, v + e)))
+            .collect(),
+        Bars::Interval(lo, hi) => floats(df, lo)?
+            .into_iter()
+            .zip(floats(df, hi)?)
+            .map(|(lo, hi)| lo.zip(hi))
+            .collect(),
     };
-    let mut series: BTreeMap<String, Vec<(f64, f64, Option<f64>)>> = BTreeMap::new();
+    let mut series: BTreeMap<String, Vec<BarPoint>> = BTreeMap::new();
     let mut x_max: f64 = 1.0;
     for i in 0..learner.len() {
         let d = delay[i].unwrap_or(0) as f64;
@@ -224,6 +243,7 @@ pub(super) fn curves(df: &DataFrame, delay: Option<i64>, title: String) -> Resul
         episodes,
         y_max: 105.0,
         legend: true,
+        ceiling: None,
     })
 }
 

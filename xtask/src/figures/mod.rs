@@ -132,6 +132,13 @@ mod tests {
         )
         .unwrap();
         write(dir, "max_goal_reach", &mut max).unwrap();
+        let mut means = df!(
+            "learner" => learners(), "delay" => [1i64, 27, 1, 27], "seeds" => [2i64, 2, 2, 2],
+            "mean_max_goal_reach_pct" => [80.0, 30.0, 60.0, 5.0],
+            "ci95_low" => [70.0, 20.0, 55.0, 4.0], "ci95_high" => [90.0, 40.0, 65.0, 6.0],
+        )
+        .unwrap();
+        write(dir, "bootstrap_means", &mut means).unwrap();
         let mut curves = df!(
             "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [27i64, 27, 27, 27],
             "episode" => [1i64, 2, 1, 2], "seeds" => [2u32, 2, 2, 2], "mean_goal_reach_pct" => [10.0, 30.0, 5.0, 8.0],

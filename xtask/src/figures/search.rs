@@ -3,8 +3,8 @@
 //!
 //! "Successful" is the thesis' criterion: a configuration that reached ≥ 80 % of the
 //! test starts (its maximum over episodes and seeds). Where fewer than
-//! [`MIN_SUCCESSES`] configurations did, the figures use the best quarter by mean
-//! goal reach instead, and their titles say so.
+//! [`MIN_SUCCESSES`] configurations did, the figures use the best quarter of each
+//! delay by mean goal reach instead, and their titles say so.
 
 use super::*;
 
@@ -55,19 +55,28 @@ impl Evaluations {
         let (selected, rule) = if count >= MIN_SUCCESSES {
             (reached, format!("{count} of {n} configurations reached ≥ 80 %"))
         } else {
-            let mean = &columns["mean_goal_reach_pct"];
-            let mut order: Vec<usize> = (0..n).collect();
-            order.sort_by(|&a, &b| mean[b].total_cmp(&mean[a]).then(a.cmp(&b)));
-            let k = n.div_ceil(4).max(1).min(n);
+            // Per delay: pooled over delays the best quarter would be almost all small
+            // delays, and the delay correlations over it an artefact of the choice. A
+            // delay where no configuration reached the goal at all has nothing to pick.
+            let (mean, delay) = (&columns["mean_goal_reach_pct"], &columns["delay"]);
+            let mut delays: Vec<f64> = delay.clone();
+            delays.sort_by(f64::total_cmp);
+            delays.dedup();
             let mut sel = vec![false; n];
-            for &i in &order[..k] {
-                sel[i] = true;
+            for d in &delays {
+                let mut order: Vec<usize> = (0..n).filter(|&i| delay[i] == *d).collect();
+                order.sort_by(|&a, &b| mean[b].total_cmp(&mean[a]).then(a.cmp(&b)));
+                let k = order.len().div_ceil(4);
+                for &i in order.iter().take(k).filter(|&&i| mean[i] > 0.0) {
+                    sel[i] = true;
+                }
             }
+            let k = sel.iter().filter(|&&s| s).count();
             let best = max.iter().copied().fold(0.0f64, f64::max);
             (
                 sel,
                 format!(
-                    "{count} of {n} configurations reached 80 % (best {best:.0} %): the best {k} by mean goal reach instead"
+                    "{count} of {n} configurations reached 80 % (best: {best:.0} %); shown instead: each delay's best quarter by mean goal reach ({k})"
                 ),
             )
         };
@@ -187,6 +196,31 @@ impl Figure for Correlations {
     {
         use plotters::style::text_anchor::{HPos, Pos, VPos};
         let root = titled(root, &self.title)?;
+        // A colour bar on the right says what the colours mean.
+        let (root, bar) = root.split_horizontally(root.dim_in_pixel().0.saturating_sub(110));
+        let mut scale = ChartBuilder::on(&bar)
+            .margin_top(30)
+            .margin_bottom(60)
+            .margin_right(40)
+            .y_label_area_size(40)
+            .build_cartesian_2d(0f64..1f64, -1f64..1f64)?;
+        scale
+            .configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_labels(5)
+            .y_desc("Pearson r")
+            .y_label_formatter(&|y| format!("{y:.1}"))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()?;
+        scale.draw_series((0..100).map(|k| {
+            let (lo, hi) = (-1.0 + k as f64 * 0.02, -1.0 + (k + 1) as f64 * 0.02);
+            Rectangle::new(
+                [(0.0, lo), (1.0, hi)],
+                matrices::diverging(0.5 * (lo + hi), 1.0).filled(),
+            )
+        }))?;
         let n = self.labels.len() as i32;
         let (lx, ly) = (self.labels.clone(), self.labels.clone());
         // Segmented axes put each label at the centre of its cell; row 0 on top.
@@ -194,7 +228,7 @@ impl Figure for Correlations {
             .margin(16)
             .x_label_area_size(40)
             .y_label_area_size(120)
-            .build_cartesian_2d((0..n).into_segmented(), (0..n).into_segmented())?;
+            .build_cartesian_2d((0..n - 1).into_segmented(), (0..n - 1).into_segmented())?;
         let name = |labels: &[String], i: i32| labels.get(i as usize).cloned().unwrap_or_default();
         chart
             .configure_mesh()
@@ -382,7 +416,8 @@ impl Figure for Trends {
         let y_max = ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0);
         for (area, (label, pts)) in root.split_evenly((2, 2)).iter().zip(&self.panels) {
             let mut chart = unit_panel(area, label, "mean goal reach [%]", y_max)?;
-            let points: Vec<(f64, f64, Option<f64>)> = pts.iter().map(|&(x, m, s, _)| (x, m, Some(s))).collect();
+            let points: Vec<BarPoint> =
+                pts.iter().map(|&(x, m, s, _)| (x, m, Some((m - s, m + s)))).collect();
             line_with_error_bars(&mut chart, &points, "mean ± std per tenth of the range", colour(0))?;
             legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         }

@@ -33,6 +33,16 @@ impl Results {
             what: format!("{target}/{profile}/{name}"),
         })
     }
+
+    /// As [`Results::table`], or None where that profile's results have no such table
+    /// (tables added since they were aggregated, e.g. `floors`).
+    pub fn table_if_any(&self, target: &str, profile: &str, name: &str) -> Result<Option<Tab>> {
+        let dir = self.dir.join(target).join(profile);
+        if !dir.join(format!("{name}.parquet")).exists() {
+            return Ok(None);
+        }
+        self.table(target, profile, name).map(Some)
+    }
 }
 
 impl Tab {
@@ -96,6 +106,12 @@ impl Tab {
         }
         out.sort_by_key(|p| p.0);
         Ok(out)
+    }
+
+    /// Whether the table has column `col` (columns added since it was aggregated
+    /// are absent from older results).
+    pub fn has(&self, col: &str) -> bool {
+        self.df.column(col).is_ok()
     }
 
     pub fn frame(&self) -> &DataFrame {

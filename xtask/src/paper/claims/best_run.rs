@@ -3,8 +3,8 @@
 
 use anyhow::Result;
 
-use super::super::{Profiles, Results};
-use super::{Claim, Verdict, all_some_none, ceiling_allows, delay_list, pct, range};
+use super::super::{Profiles, Results, Tab};
+use super::{Claim, Verdict, all_some_none, ceiling_allows, delay_list, oracle_allows, pct, range};
 
 /// ESFQ's best run above 90 % at every delay; judged on the best of its variants.
 pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
@@ -36,6 +36,33 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         })
         .collect();
     let best_esfq = variants.iter().map(|p| p.1).fold(0.0, f64::max);
+    // The best run is picked among 200 evaluations on the same 100 test starts; the
+    // verdict reads that run's policy on 1000 held-out starts instead, where the cells
+    // have them (results aggregated before they existed have only the test set).
+    let held: Option<f64> = if has_held_out(&max)? {
+        let mut h: f64 = 0.0;
+        for v in ESFQ_VARIANTS {
+            h = max
+                .by_delay(v, "max_held_out_best")?
+                .iter()
+                .map(|p| p.1)
+                .filter(|x| !x.is_nan())
+                .fold(h, f64::max);
+        }
+        Some(h)
+    } else {
+        None
+    };
+    let floor_max = match r.table_if_any("fig5.7", p.of("fig5.7"), "floors")? {
+        Some(floors) => Some(
+            (0..floors.frame().height())
+                .map(|row| floors.f("best_floor_pct", row).map(|f| f.unwrap_or(0.0)))
+                .collect::<Result<Vec<f64>>>()?
+                .into_iter()
+                .fold(0.0, f64::max),
+        ),
+        None => None,
+    };
     // How high a typical run gets, not only the luckiest: the upper end of the
     // bootstrap interval of the mean best test over seeds, over every ESFQ variant.
     // fig 5.8's tables aggregate the same cells as fig 5.7's, so the profile of the
@@ -56,20 +83,27 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} (searched reservoirs {}; best of all four ESFQ variants {}) over d = {}; the 95 % bootstrap interval of the variants' mean over seeds ends at or below {mean_high:.1} % at every delay; ceiling below 90 % from d = {}",
+            "ESFQ {} (searched reservoirs {}; best of all four ESFQ variants {}) over d = {}; {}; the 95 % bootstrap interval of the variants' mean over seeds ends at or below {mean_high:.1} % at every delay; {}; ceiling below 90 % from d = {}",
             range(&esfq),
             range(&searched),
             pct(best_esfq),
             delay_list(&delays),
+            held.map_or("no held-out figures in these results".to_string(), |h| format!(
+                "that best run's policy on 1000 held-out starts: at most {h:.1} %"
+            )),
+            floor_max.map_or("no floors in these results".to_string(), |f| format!(
+                "the best policy that learns nothing reaches up to {}",
+                pct(f)
+            )),
             below90.first().map_or("—".to_string(), |d| d.to_string())
         ),
-        verdict: if best_esfq > 90.0 {
+        verdict: if held.unwrap_or(best_esfq) > 90.0 {
             Verdict::Partly
         } else {
             Verdict::NotReproduced
         },
         why: format!(
-            "partly if the best run of any ESFQ variant exceeds 90 % at some delay, else not reproduced; \
+            "judged on the held-out starts (on the test set where the results have none): partly if the best run's policy of any ESFQ variant exceeds 90 % there at some delay, else not reproduced; \
              at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
              a model-based oracle reaches ≥ 90 % at d = {}",
             below90.first().map_or("—".to_string(), |d| d.to_string()),
@@ -84,11 +118,18 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
     let nfq = max.by_delay("nfq-delay-line", "max_over_seeds")?;
     let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();
-    // "Holds" can only be asked where the ceiling leaves 80 % of the starts to win.
-    let nfq_testable: Vec<(i64, f64)> = nfq_low
+    // "Holds" can only be asked where a model-based controller reaches 80 % of the
+    // starts; there it is judged on the best run's policy on the held-out starts.
+    let column = if has_held_out(&max)? {
+        "max_held_out_best"
+    } else {
+        "max_over_seeds"
+    };
+    let held = max.by_delay("nfq-delay-line", column)?;
+    let nfq_testable: Vec<(i64, f64)> = held
         .iter()
         .copied()
-        .filter(|p| ceiling_allows(&ceiling, p.0, 80.0))
+        .filter(|p| p.0 <= 10 && oracle_allows(&ceiling, p.0, 80.0))
         .collect();
     let nfq_high: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 > 10).collect();
     Ok(Claim {
@@ -98,12 +139,13 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "delay-line NFQ holds up to delay 10, then falls to about 40 %",
         thesis: "high up to d = 10, ≈ 40 % beyond",
         ours: format!(
-            "{} at d ≤ 10 ({} at the d = {} whose ceiling is ≥ 80 %), {} at d > 10",
+            "{} at d ≤ 10 ({}: {} at the d = {} where the oracle reaches ≥ 80 %), {} at d > 10",
             if nfq_low.is_empty() {
                 "—".into()
             } else {
                 range(&nfq_low)
             },
+            if column == "max_over_seeds" { "test set, no held-out figures in these results" } else { "held out" },
             if nfq_testable.is_empty() {
                 "—".into()
             } else {
@@ -123,7 +165,7 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             Verdict::NotReproduced
         },
-        why: "at the delays d ≤ 10 whose ceiling is ≥ 80 %: partly if NFQ's best run is ≥ 80 % at each (the fall beyond d = 10 is below the ceiling anyway), else not reproduced".into(),
+        why: "at the delays d ≤ 10 where the beam oracle reaches ≥ 80 %: partly if NFQ's best run's policy reaches ≥ 80 % of the held-out starts (of the test starts where the results have none) at each (the fall beyond d = 10 is below the ceiling anyway), else not reproduced".into(),
     })
 }
 
@@ -167,4 +209,18 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
         verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
         why: "confirmed if the best run of an ESFQ variant is > 90 % at every delay, partly if at some".into(),
     })
+}
+
+/// Whether a `max_goal_reach` table holds held-out figures: the column exists and is
+/// not all null (cells run without a held-out set leave it empty).
+fn has_held_out(max: &Tab) -> Result<bool> {
+    if !max.has("max_held_out_best") {
+        return Ok(false);
+    }
+    for row in 0..max.frame().height() {
+        if max.f("max_held_out_best", row)?.is_some() {
+            return Ok(true);
+        }
+    }
+    Ok(false)
 }

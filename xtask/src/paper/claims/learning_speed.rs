@@ -3,14 +3,15 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict, ceiling_allows, pct};
+use super::{Claim, Verdict, oracle_allows, pct};
 
 /// ESFQ reaches 80 % in about 100 episodes; counted where the ceiling allows 80 %.
 pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
     let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
-    // Only where the ceiling leaves 80 % of the starts to win can a run reach 80 %.
-    let (eh, ea) = reached(&to80, "esfq", &|d| ceiling_allows(&bound, d, 80.0))?;
+    // Only where a model-based controller reaches 80 % of the starts is 80 % shown
+    // possible.
+    let (eh, ea) = reached(&to80, "esfq", &|d| oracle_allows(&bound, d, 80.0))?;
     let (_, all_esfq) = reached(&to80, "esfq", &|_| true)?;
     Ok(Claim {
         id: "fig5.10-esfq",
@@ -19,7 +20,7 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ needs about 100 episodes on average to reach 80 %",
         thesis: "≈ 100 episodes",
         ours: format!(
-            "{eh:.0} of the {ea:.0} ESFQ runs at delays whose ceiling is ≥ 80 % reach 80 % within 120 episodes ({all_esfq:.0} runs in all)"
+            "{eh:.0} of the {ea:.0} ESFQ runs at delays where the beam oracle reaches ≥ 80 % reach 80 % within 120 episodes ({all_esfq:.0} runs in all)"
         ),
         verdict: if ea == 0.0 {
             Verdict::NotTestable
@@ -28,7 +29,7 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             Verdict::Partly
         },
-        why: "over the delays whose ceiling is ≥ 80 %: not reproduced if no ESFQ run reaches 80 % within 120 episodes, else partly".into(),
+        why: "over the delays where the beam oracle reaches ≥ 80 %: not reproduced if no ESFQ run reaches 80 % within 120 episodes, else partly".into(),
     })
 }
 
@@ -39,10 +40,11 @@ pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let (nh, na) = reached(&to80, "nfq-delay-line", &|d| d > 15)?;
     // Above d = 15 the ceiling may already forbid 80 % to every controller; then the
     // claim says nothing about NFQ.
-    let mut ceiling_above15: f64 = 0.0;
+    let (mut ceiling_above15, mut oracle_above15): (f64, f64) = (0.0, 0.0);
     for row in 0..bound.frame().height() {
         if bound.f("delay", row)?.unwrap_or(0.0) > 15.0 {
             ceiling_above15 = ceiling_above15.max(bound.f("reachable_pct", row)?.unwrap_or(0.0));
+            oracle_above15 = oracle_above15.max(bound.f("oracle_beam_pct", row)?.unwrap_or(0.0));
         }
     }
     Ok(Claim {
@@ -52,17 +54,18 @@ pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "delay-line NFQ never reaches 80 % for most delays above 15",
         thesis: "never, for most d > 15",
         ours: format!(
-            "{nh:.0} of {na:.0} NFQ runs at d > 15 reach 80 %; ceiling there ≤ {}",
-            pct(ceiling_above15)
+            "{nh:.0} of {na:.0} NFQ runs at d > 15 reach 80 %; ceiling there ≤ {}, beam oracle ≤ {}",
+            pct(ceiling_above15),
+            pct(oracle_above15)
         ),
-        verdict: if na == 0.0 || ceiling_above15 < 80.0 {
+        verdict: if na == 0.0 || ceiling_above15 < 80.0 || oracle_above15 < 80.0 {
             Verdict::NotTestable
         } else if nh == 0.0 {
             Verdict::Confirmed
         } else {
             Verdict::Partly
         },
-        why: "not testable where the ceiling at d > 15 is below 80 % (no controller could); else confirmed if no NFQ run reaches 80 %".into(),
+        why: "not testable where the ceiling or the beam oracle at d > 15 is below 80 % (no controller could, or none is shown to); else confirmed if no NFQ run reaches 80 %".into(),
     })
 }
 

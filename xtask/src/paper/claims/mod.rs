@@ -161,6 +161,44 @@ fn ceiling_allows(bound: &Tab, d: i64, pct: f64) -> bool {
         .is_ok_and(|c| c.is_some_and(|c| c >= pct))
 }
 
+/// Whether a learner whose 95 % interval starts at `low` has shown that it learned
+/// something at a delay whose best floor (a policy that learns nothing) is `floor`:
+/// only an interval wholly above the floor has.
+pub(super) fn learns(low: f64, floor: f64) -> bool {
+    low > floor
+}
+
+/// The verdict of a comparative claim ("A fails where B works") whose reference B
+/// does or does not work here: without a working reference it says nothing.
+pub(super) fn comparative(reference_works: bool, verdict: Verdict) -> Verdict {
+    if reference_works { verdict } else { Verdict::NotTestable }
+}
+
+/// Whether at delay `d` a model-based controller (the beam oracle of an
+/// `upper_bound` table) reaches `pct` % of the test starts: a threshold above what it
+/// reaches asks more of a learner than is shown possible. Where there is no oracle
+/// (the mountain car), the ceiling decides.
+fn oracle_allows(bound: &Tab, d: i64, pct: f64) -> bool {
+    match bound.at_delay("oracle_beam_pct", d) {
+        Ok(Some(o)) => o >= pct,
+        _ => ceiling_allows(bound, d, pct),
+    }
+}
+
+/// The best floor at delay `d` of a `floors` table, on the held-out starts when
+/// `held_out` (and the table has them), else on the test set.
+fn floor_at(floors: &Tab, d: i64, held_out: bool) -> Result<Option<f64>> {
+    let held = if held_out {
+        floors.at_delay("best_floor_held_out_pct", d)?
+    } else {
+        None
+    };
+    Ok(match held {
+        Some(f) => Some(f),
+        None => floors.at_delay("best_floor_pct", d)?,
+    })
+}
+
 /// The verdict of a claim made of `of` parts of which `held` hold: all, some, none.
 fn all_some_none(held: usize, of: usize) -> Verdict {
     if of > 0 && held == of {
@@ -169,5 +207,26 @@ fn all_some_none(held: usize, of: usize) -> Verdict {
         Verdict::Partly
     } else {
         Verdict::NotReproduced
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_learner_at_the_floor_never_learns() {
+        // ESFQ's final tests sit at a constant push's 7 %: at the floor is not above it.
+        assert!(!learns(7.0, 7.0));
+        assert!(!learns(3.0, 7.0));
+        assert!(learns(7.1, 7.0));
+    }
+
+    #[test]
+    fn a_comparative_claim_with_a_failing_reference_is_not_testable() {
+        for v in [Verdict::Confirmed, Verdict::Partly, Verdict::NotReproduced] {
+            assert_eq!(comparative(false, v), Verdict::NotTestable);
+            assert_eq!(comparative(true, v), v);
+        }
     }
 }

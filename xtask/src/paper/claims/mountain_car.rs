@@ -11,12 +11,17 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
     let mc = r.table("fig5.11", p.of("fig5.11"), "per_seed")?;
     let mut best_mc: f64 = 0.0;
     let mut first80: Vec<f64> = Vec::new();
+    let mut per_seed: Vec<f64> = Vec::new();
     for row in 0..mc.frame().height() {
-        best_mc = best_mc.max(mc.f("max_goal_reach_pct", row)?.unwrap_or(0.0));
+        let m = mc.f("max_goal_reach_pct", row)?.unwrap_or(0.0);
+        best_mc = best_mc.max(m);
+        per_seed.push(m);
         if let Some(e) = mc.f("first_episode_80", row)? {
             first80.push(e);
         }
     }
+    // One lucky seed is not the learner: the rule reads the median seed.
+    let median = median(&mut per_seed);
     Ok(Claim {
         id: "fig5.11",
         profile: p.of("fig5.11").to_string(),
@@ -24,7 +29,8 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ridge ESFQ on the mountain car, delay 2, reaches 100 % after 17 episodes",
         thesis: "100 % after 17 episodes",
         ours: format!(
-            "best seed {}; {} of {} seeds reach 80 %{}",
+            "median seed {}, best seed {}; {} of {} seeds reach 80 %{}",
+            pct(median),
             pct(best_mc),
             first80.len(),
             mc.frame().height(),
@@ -34,14 +40,14 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
                 .reduce(f64::min)
                 .map_or(String::new(), |e| format!(", the earliest in episode {e:.0}"))
         ),
-        verdict: if best_mc >= 100.0 {
+        verdict: if median >= 100.0 {
             Verdict::Confirmed
-        } else if best_mc >= 80.0 {
+        } else if median >= 80.0 {
             Verdict::Partly
         } else {
             Verdict::NotReproduced
         },
-        why: "confirmed at 100 %, partly at ≥ 80 %".into(),
+        why: "on the median seed's best test: confirmed at 100 %, partly at ≥ 80 %".into(),
     })
 }
 
@@ -81,4 +87,14 @@ pub(super) fn fig5_11_trace(r: &Results, p: &Profiles) -> Result<Claim> {
         },
         why: "a run counts if it ends in the goal (not past the left end, not at the cycle limit): confirmed if most seeds' traced runs do, partly if some".into(),
     })
+}
+
+/// The median of `v` (the mean of the middle two for an even count); 0 for none.
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
 }

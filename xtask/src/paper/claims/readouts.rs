@@ -4,7 +4,7 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results};
-use super::{Claim, Verdict, pct};
+use super::{Claim, Verdict, comparative, pct};
 
 /// A ridge readout fails on the pendulum (best ridge run below 20 %).
 pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
@@ -31,12 +31,15 @@ pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
                 ""
             }
         ),
-        verdict: if rb < 20.0 {
-            Verdict::Confirmed
-        } else {
-            Verdict::NotReproduced
-        },
-        why: "fails = best ridge run below 20 %".into(),
+        verdict: comparative(
+            mb >= 20.0,
+            if rb < 20.0 {
+                Verdict::Confirmed
+            } else {
+                Verdict::NotReproduced
+            },
+        ),
+        why: "the claim is that ridge fails where the MLP works: not testable if the MLP's best run is below 20 % too; else confirmed if ridge's best run is below 20 %".into(),
     })
 }
 
@@ -61,6 +64,12 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
         .filter(|p| p.0 == smallest)
         .map(|p| p.1)
         .fold(0.0, f64::max);
+    // The premise: ESFQ with its MLP readout works on the cart-pole (fig 5.7's runs)
+    // where the linear readout needs rescuing.
+    let mlp = r
+        .table("fig5.7", p.of("large-reservoir"), "max_goal_reach")?
+        .by_delay("esfq", "max_over_seeds")?;
+    let mlp_best = mlp.iter().map(|p| p.1).fold(0.0, f64::max);
     Ok(Claim {
         id: "large-reservoir",
         profile: p.of("large-reservoir").to_string(),
@@ -68,15 +77,19 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "a very large reservoir with a linear readout does not rescue ESFQ",
         thesis: "inferred from the title \"Very Large Reservoir\" and the §5.5 opening",
         ours: format!(
-            "N = {largest:.0}: best {} (N = {smallest:.0}: {})",
+            "N = {largest:.0}: best {} (N = {smallest:.0}: {}); ESFQ with the MLP readout (fig 5.7): best {}",
             pct(at_largest),
-            pct(at_smallest)
+            pct(at_smallest),
+            pct(mlp_best)
         ),
-        verdict: if at_largest < 20.0 {
-            Verdict::Confirmed
-        } else {
-            Verdict::NotReproduced
-        },
-        why: "rescue = best run ≥ 20 %".into(),
+        verdict: comparative(
+            mlp_best >= 20.0,
+            if at_largest < 20.0 {
+                Verdict::Confirmed
+            } else {
+                Verdict::NotReproduced
+            },
+        ),
+        why: "rescue = best run ≥ 20 %; the claim presumes the MLP readout works where the linear one fails: not testable if ESFQ's MLP best run is below 20 % too".into(),
     })
 }

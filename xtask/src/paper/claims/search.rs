@@ -40,7 +40,7 @@ pub(super) fn fig5_4(r: &Results, p: &Profiles) -> Result<Claim> {
         ours: format!(
             "{}: {agree} of {of} signs as stated ({listed})",
             if fallback {
-                format!("no successful set ({hit} ≥ 80 %); over the best quarter instead")
+                format!("no successful set ({hit} ≥ 80 %); over the best quarter of each delay instead")
             } else {
                 format!("over the {hit} successful configurations")
             }
@@ -85,7 +85,11 @@ pub(super) fn fig5_6(r: &Results, p: &Profiles) -> Result<Claim> {
         thesis: "1514 of 1561 (97 %)",
         ours: format!(
             "{ls} of {ns} {} ({}), vs {la} of {na} of all ({})",
-            if fallback { "of the best quarter" } else { "successful" },
+            if fallback {
+                "of the best quarters per delay"
+            } else {
+                "successful"
+            },
             pct(100.0 * ls as f64 / ns.max(1) as f64),
             pct(100.0 * la as f64 / na.max(1) as f64)
         ),
@@ -132,7 +136,7 @@ pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles) -> Result<Claim> {
         thesis: "mostly inside those ranges",
         ours: format!(
             "{}, against all configurations: {}",
-            if fallback { "over the best quarter (no successful set)" } else { "over the successful set" },
+            if fallback { "over the best quarter of each delay (no successful set)" } else { "over the successful set" },
             ranges
                 .iter()
                 .map(|(name, lo, hi, sel, all)| format!("{name} in [{lo}, {hi}] {} vs {}", pct(*sel), pct(*all)))
