@@ -150,10 +150,36 @@ enum Command {
 
 /// The workspace root.
 pub fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives in the workspace")
-        .to_path_buf()
+    static ROOT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    ROOT.get_or_init(find_repo).clone()
+}
+
+/// The checkout this run works in, found at run time, never from the path the binary
+/// was compiled in (one target directory shared by two checkouts, as with a global
+/// `CARGO_TARGET_DIR` or git worktrees, hands either checkout the other's binary):
+/// `ESFQ_REPO` if set (the Slurm scripts set it); else the workspace above
+/// `CARGO_MANIFEST_DIR`, which cargo sets for the process `cargo xtask` runs, to the
+/// checkout the command was typed in; else the nearest ancestor of the current
+/// directory that holds `xtask/Cargo.toml`; else the current directory.
+fn find_repo() -> PathBuf {
+    if let Some(r) = std::env::var_os("ESFQ_REPO") {
+        return PathBuf::from(r);
+    }
+    if let Some(m) = std::env::var_os("CARGO_MANIFEST_DIR") {
+        let m = PathBuf::from(m);
+        if let Some(root) = m.parent().filter(|r| is_checkout(r)) {
+            return root.to_path_buf();
+        }
+    }
+    let here = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+    here.ancestors()
+        .find(|d| is_checkout(d))
+        .map_or(here.clone(), Path::to_path_buf)
+}
+
+/// Whether `dir` looks like a checkout of this repository.
+fn is_checkout(dir: &Path) -> bool {
+    dir.join("xtask").join("Cargo.toml").is_file() && dir.join("Cargo.toml").is_file()
 }
 
 /// A plan: the missing cells of a target and profile.
@@ -253,7 +279,23 @@ fn cells_of(experiments: &[&Experiment], profile: &str) -> Result<Vec<Cell>> {
 /// Targets that can be made, and the reasons for those that cannot (only `all` may skip).
 fn buildable<'a>(name: &str, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<(Target, Vec<&'a Experiment>)>> {
     let mut out = Vec::new();
-    for t in targets::resolve(name)? {
+    // A declared learning experiment that is no thesis target runs under its own name.
+    let resolved = match targets::resolve(name) {
+        Ok(t) => t,
+        Err(e) => match all.get(name) {
+            Some(exp) if matches!(exp.body, experiment::Body::Learning(_)) => {
+                vec![targets::generic(name, &exp.description)]
+            }
+            _ => {
+                return Err(e.context(format!(
+                    "nor is `{name}` a learning experiment in {} ({})",
+                    "experiments/",
+                    all.keys().cloned().collect::<Vec<_>>().join(", ")
+                )));
+            }
+        },
+    };
+    for t in resolved {
         match experiments_of(&t, all) {
             Ok(e) => out.push((t, e)),
             Err(why) if name == "all" => eprintln!("skipping {}: {why}", t.name),
@@ -320,7 +362,7 @@ fn reproduce(
             &dir.join("summary.yaml"),
             summary::summarise(target, profile, &dir)?.as_bytes(),
         )?;
-        if figures::has_figure(target.name) {
+        if figures::has_figure(target.name) || targets::is_generic(target) {
             let files = figures::draw(target, profile, &dir, figures_dir)
                 .with_context(|| format!("drawing {}", target.name))?;
             eprintln!("{} ({profile}): drew {}", target.name, files[0].display());
@@ -367,6 +409,30 @@ fn list(exp_dir: &Path) -> Result<()> {
         );
     }
     println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
+    // Declared learning experiments no thesis target reads run under their own name.
+    let used: BTreeSet<&str> = targets::TARGETS
+        .iter()
+        .flat_map(|t| t.experiments.iter().copied())
+        .collect();
+    for e in all.values() {
+        if used.contains(e.name.as_str()) || !matches!(e.body, experiment::Body::Learning(_)) {
+            continue;
+        }
+        let counts: Vec<String> = PROFILES
+            .iter()
+            .map(|p| {
+                if e.missing_searched(p).is_some() {
+                    Ok("-".to_string())
+                } else {
+                    e.cells(p).map(|c| c.len().to_string())
+                }
+            })
+            .collect::<Result<_>>()?;
+        println!(
+            "{:<16} {:>7} {:>7} {:>7}  {} (declared experiment: generic tables and figures)",
+            e.name, counts[0], counts[1], counts[2], e.description
+        );
+    }
     println!(
         "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds;\n -: needs a search's results adopted first, see `cargo xtask adopt`)\n\nexperiments:"
     );

@@ -65,6 +65,7 @@ pub fn scripts(job: &Job, exe: &Path) -> Result<(String, String)> {
          #SBATCH --time={time}\n\
          {partition}#SBATCH --output={logs}/{name}-%A_%a.out\n\
          set -euo pipefail\n\
+         export ESFQ_REPO={repo}\n\
          exec {common} run-cell --plan {plan} --index \"$SLURM_ARRAY_TASK_ID\"\n",
         n = job.cells,
         t = job.target,
@@ -74,6 +75,7 @@ pub fn scripts(job: &Job, exe: &Path) -> Result<(String, String)> {
         time = job.time,
         logs = logs.display(),
         plan = q(&plan),
+        repo = q(&crate::repo()),
     );
     let merge = format!(
         "#!/bin/bash\n\
@@ -83,11 +85,13 @@ pub fn scripts(job: &Job, exe: &Path) -> Result<(String, String)> {
          #SBATCH --time={time}\n\
          {partition}#SBATCH --output={logs}/{name}-merge-%j.out\n\
          set -euo pipefail\n\
+         export ESFQ_REPO={repo}\n\
          exec {common} reproduce {t} --profile {p} --jobs 1\n",
         t = job.target,
         p = job.profile,
         time = job.time,
         logs = logs.display(),
+        repo = q(&crate::repo()),
     );
     Ok((array, merge))
 }

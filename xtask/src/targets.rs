@@ -184,6 +184,28 @@ pub const TARGETS: &[Target] = &[
     },
 ];
 
+/// The tables of a declared experiment run as a target of its own name.
+pub const GENERIC_TABLES: &[Table] = &[Episodes, PerSeed, MaxGoalReach, LearningCurves, Bootstrap];
+
+/// A declared learning experiment that is no thesis target, as a target of its own
+/// name (`cargo xtask reproduce my-study`): the generic tables, a summary, and the
+/// generic figures (goal reach against delay, learning curves). The strings live as
+/// long as the run.
+pub fn generic(name: &str, description: &str) -> Target {
+    let name: &'static str = Box::leak(name.to_string().into_boxed_str());
+    Target {
+        name,
+        description: Box::leak(description.to_string().into_boxed_str()),
+        experiments: Box::leak(vec![name].into_boxed_slice()),
+        tables: GENERIC_TABLES,
+    }
+}
+
+/// Whether `target` is a declared experiment run under its own name.
+pub fn is_generic(target: &Target) -> bool {
+    target.tables == GENERIC_TABLES && target.experiments == [target.name]
+}
+
 /// The target names, for error messages.
 pub fn names() -> String {
     let mut n: Vec<&str> = TARGETS.iter().map(|t| t.name).collect();

@@ -399,3 +399,154 @@ fn verify_recomputes_cached_cells_bitwise() {
     let out = xtask(&dir, &["verify", &f.display().to_string()]).output().unwrap();
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stdout).contains("DIFFERENT"));
 }
+
+/// The binary finds its checkout at run time: run from (or by cargo for) another
+/// checkout, it reads that checkout's experiments, not the ones of the checkout it was
+/// built in (a target directory shared by two checkouts hands either the other's
+/// binary).
+#[test]
+fn the_binary_works_in_the_checkout_it_is_run_from() {
+    let other = fresh("second-checkout");
+    std::fs::create_dir_all(other.join("xtask")).unwrap();
+    std::fs::write(other.join("Cargo.toml"), "[workspace]\n").unwrap();
+    std::fs::write(other.join("xtask").join("Cargo.toml"), "").unwrap();
+    let exp = other.join("experiments");
+    std::fs::create_dir_all(exp.join("searched")).unwrap();
+    for e in std::fs::read_dir(experiments()).unwrap().flatten() {
+        let p = e.path();
+        if p.is_file() {
+            std::fs::copy(&p, exp.join(e.file_name())).unwrap();
+        }
+    }
+    for e in std::fs::read_dir(experiments().join("searched")).unwrap().flatten() {
+        std::fs::copy(e.path(), exp.join("searched").join(e.file_name())).unwrap();
+    }
+    std::fs::copy(exp.join("nfq-sanity.toml"), exp.join("second-checkout-study.toml")).unwrap();
+    let list = |c: &mut Command| {
+        let out = c.arg("list").output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    // From a directory inside the other checkout, without cargo's variable.
+    let inside = other.join("experiments");
+    let mut c = Command::new(env!("CARGO_BIN_EXE_xtask"));
+    c.current_dir(&inside)
+        .env_remove("CARGO_MANIFEST_DIR")
+        .env_remove("ESFQ_REPO");
+    assert!(list(&mut c).contains("second-checkout-study"));
+    // As `cargo xtask` would run it there: cargo's variable names the other checkout.
+    let mut c = Command::new(env!("CARGO_BIN_EXE_xtask"));
+    c.current_dir(std::env::temp_dir())
+        .env("CARGO_MANIFEST_DIR", other.join("xtask"))
+        .env_remove("ESFQ_REPO");
+    assert!(list(&mut c).contains("second-checkout-study"));
+    // And this checkout's binary, run for this checkout, does not see it.
+    let mut c = Command::new(env!("CARGO_BIN_EXE_xtask"));
+    c.env_remove("ESFQ_REPO");
+    assert!(!list(&mut c).contains("second-checkout-study"));
+    std::fs::remove_dir_all(&other).ok();
+}
+
+/// A newly declared experiment is a target of its own name: listed with its cell
+/// counts, and reproduced end to end into the generic tables, summary and figures.
+#[test]
+fn a_new_experiment_reproduces_under_its_own_name() {
+    let dir = fresh("new-experiment");
+    let exp = dir.join("experiments");
+    std::fs::create_dir_all(exp.join("searched")).unwrap();
+    for e in std::fs::read_dir(experiments()).unwrap().flatten() {
+        if e.path().is_file() {
+            std::fs::copy(e.path(), exp.join(e.file_name())).unwrap();
+        }
+    }
+    for e in std::fs::read_dir(experiments().join("searched")).unwrap().flatten() {
+        std::fs::copy(e.path(), exp.join("searched").join(e.file_name())).unwrap();
+    }
+    std::fs::write(
+        exp.join("my-study.toml"),
+        r#"description = "A study a researcher adds"
+[base]
+episodes = 3
+cycles = 40
+[base.plant]
+kind = "cartpole"
+[[learner]]
+name = "nfq-delay-line"
+memory = { kind = "delay_line" }
+readout = { kind = "mlp", epochs = 10 }
+[[learner]]
+name = "esfq-washout-1"
+memory = { kind = "reservoir", washout = 1 }
+readout = { kind = "mlp", epochs = 10 }
+[profile.quick]
+delays = [0, 2]
+seeds = 2
+set = { test = { size = 10 } }
+[profile.default]
+delays = [0, 2]
+seeds = 3
+[profile.full]
+delays = [0, 1, 2]
+seeds = 10
+"#,
+    )
+    .unwrap();
+    let results = dir.join("results");
+    let with = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+            .arg("--experiments")
+            .arg(&exp)
+            .arg("--results")
+            .arg(&results)
+            .arg("--figures")
+            .arg(dir.join("figures"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let list = with(&["list"]);
+    let row = list
+        .lines()
+        .find(|l| l.starts_with("my-study "))
+        .expect("listed as a target");
+    let counts: Vec<&str> = row.split_whitespace().skip(1).take(3).collect();
+    assert_eq!(counts, ["8", "12", "60"], "{row}");
+    with(&["reproduce", "my-study", "--profile", "quick"]);
+    let tables = results.join("my-study").join("quick");
+    for t in [
+        "episodes",
+        "per_seed",
+        "max_goal_reach",
+        "learning_curves",
+        "bootstrap_means",
+    ] {
+        assert!(tables.join(format!("{t}.parquet")).is_file(), "{t}");
+    }
+    let summary = std::fs::read_to_string(tables.join("summary.yaml")).unwrap();
+    assert!(
+        summary.contains("target: my-study") && summary.contains("esfq-washout-1"),
+        "{summary}"
+    );
+    for f in ["my-study-quick.png", "my-study-quick.svg", "my-study-curves-quick.png"] {
+        assert!(dir.join("figures").join(f).is_file(), "{f}");
+    }
+    // An unknown name still names what exists.
+    let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .arg("--experiments")
+        .arg(&exp)
+        .args(["reproduce", "no-such-study", "--profile", "quick"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("my-study") && err.contains("fig5.7"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

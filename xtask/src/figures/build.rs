@@ -214,13 +214,39 @@ pub(super) fn curve_panels(job: &Job) -> Result<Drawn> {
     let what = match job.name {
         "precision" => "learning curves, f32 kernel vs f64 reference, mean ± std",
         "exploration" => "augmented NFQ, greedy vs ε = 0.1, mean ± std",
-        _ => "no delay: NFQ and ESFQ variants, mean ± std",
+        "nfq-sanity" => "no delay: NFQ and ESFQ variants, mean ± std",
+        _ => "learning curves, mean ± std",
     };
     let f = CurvePanels {
         title: job.title(what, &seeds),
         panels,
     };
     Ok((render(&f, job.stem)?, vec!["learning_curves"]))
+}
+
+/// A declared experiment run under its own name: goal reach against delay (mean over
+/// seeds with its bootstrap interval), and beside it `<name>-curves-<profile>` with
+/// the learning curves, one panel per delay.
+pub(super) fn generic(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "bootstrap_means")?;
+    let f = by_delay(
+        &df,
+        "mean_max_goal_reach_pct",
+        Bars::Interval("ci95_low", "ci95_high"),
+        job.title(
+            "max goal reach, mean over seeds and 95 % bootstrap-t interval",
+            &seeds_label(&df)?,
+        ),
+        "max over episodes of goal reach [%]",
+    )?;
+    let mut files = render(&f, job.stem)?;
+    let curves_stem = job.out_dir.join(format!("{}-curves-{}", job.name, job.profile));
+    let curves_job = Job {
+        stem: &curves_stem,
+        ..*job
+    };
+    files.extend(curve_panels(&curves_job)?.0);
+    Ok((files, vec!["bootstrap_means", "learning_curves"]))
 }
 
 /// Fig 5.1 and 5.2: the best seed's recorded final test run.

@@ -186,8 +186,7 @@ impl Figure for BySize {
             .axis_desc_style(("sans-serif", 17))
             .draw()?;
         for (i, (delay, pts)) in self.series.iter().enumerate() {
-            let points: Vec<BarPoint> =
-                pts.iter().map(|&(x, y, e)| (x, y, Some((y - e, y + e)))).collect();
+            let points: Vec<BarPoint> = pts.iter().map(|&(x, y, e)| (x, y, Some((y - e, y + e)))).collect();
             line_with_error_bars(&mut chart, &points, &format!("delay {delay}"), colour(i))?;
         }
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;

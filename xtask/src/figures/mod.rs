@@ -101,6 +101,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "fig5.10" => build::fig5_10(&job)?,
         "fig5.3" => build::fig5_3(&job)?,
         "tab5.1" => build::tab5_1(&job)?,
+        _ if crate::targets::is_generic(target) => build::generic(&job)?,
         other => return Err(anyhow!("no drawing function for {other} yet")),
     };
     let mut all = files;

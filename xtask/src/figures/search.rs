@@ -416,8 +416,7 @@ impl Figure for Trends {
         let y_max = ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0);
         for (area, (label, pts)) in root.split_evenly((2, 2)).iter().zip(&self.panels) {
             let mut chart = unit_panel(area, label, "mean goal reach [%]", y_max)?;
-            let points: Vec<BarPoint> =
-                pts.iter().map(|&(x, m, s, _)| (x, m, Some((m - s, m + s)))).collect();
+            let points: Vec<BarPoint> = pts.iter().map(|&(x, m, s, _)| (x, m, Some((m - s, m + s)))).collect();
             line_with_error_bars(&mut chart, &points, "mean ± std per tenth of the range", colour(0))?;
             legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         }

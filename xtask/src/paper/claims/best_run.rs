@@ -4,21 +4,21 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict, all_some_none, ceiling_allows, delay_list, oracle_allows, pct, range};
+use super::{Claim, Verdict, all_some_none, ceiling_allows, delay_list, delayed, oracle_allows, pct, range};
 
 /// ESFQ's best run above 90 % at every delay; judged on the best of its variants.
 pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
-    let esfq = max.by_delay("esfq", "max_over_seeds")?;
+    let esfq = delayed(max.by_delay("esfq", "max_over_seeds")?);
     // The thesis ran ESFQ with the reservoir SMAC found per delay; ours runs the spec's
     // defaults, the search's incumbents and two variants, and the claim is judged on
     // the best of them.
     const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
-    let searched = max.by_delay("esfq-searched", "max_over_seeds")?;
+    let searched = delayed(max.by_delay("esfq-searched", "max_over_seeds")?);
     let mut variants: Vec<(i64, f64)> = Vec::new();
     for v in ESFQ_VARIANTS {
-        variants.extend(max.by_delay(v, "max_over_seeds")?);
+        variants.extend(delayed(max.by_delay(v, "max_over_seeds")?));
     }
     let delays: Vec<i64> = esfq.iter().map(|p| p.0).collect();
     let below90: Vec<i64> = delays
@@ -42,8 +42,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let held: Option<f64> = if has_held_out(&max)? {
         let mut h: f64 = 0.0;
         for v in ESFQ_VARIANTS {
-            h = max
-                .by_delay(v, "max_held_out_best")?
+            h = delayed(max.by_delay(v, "max_held_out_best")?)
                 .iter()
                 .map(|p| p.1)
                 .filter(|x| !x.is_nan())
@@ -70,8 +69,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let means = r.table("fig5.8", p.of("fig5.7"), "bootstrap_means")?;
     let mut mean_high: f64 = 0.0;
     for v in ESFQ_VARIANTS {
-        mean_high = means
-            .by_delay(v, "ci95_high")?
+        mean_high = delayed(means.by_delay(v, "ci95_high")?)
             .iter()
             .map(|p| p.1)
             .fold(mean_high, f64::max);
@@ -116,7 +114,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
 pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
-    let nfq = max.by_delay("nfq-delay-line", "max_over_seeds")?;
+    let nfq = delayed(max.by_delay("nfq-delay-line", "max_over_seeds")?);
     let nfq_low: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 <= 10).collect();
     // "Holds" can only be asked where a model-based controller reaches 80 % of the
     // starts; there it is judged on the best run's policy on the held-out starts.
@@ -125,7 +123,7 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
     } else {
         "max_over_seeds"
     };
-    let held = max.by_delay("nfq-delay-line", column)?;
+    let held = delayed(max.by_delay("nfq-delay-line", column)?);
     let nfq_testable: Vec<(i64, f64)> = held
         .iter()
         .copied()

@@ -11,8 +11,8 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
     // Only where a model-based controller reaches 80 % of the starts is 80 % shown
     // possible.
-    let (eh, ea) = reached(&to80, "esfq", &|d| oracle_allows(&bound, d, 80.0))?;
-    let (_, all_esfq) = reached(&to80, "esfq", &|_| true)?;
+    let (eh, ea) = reached(&to80, "esfq", &|d| d >= 1 && oracle_allows(&bound, d, 80.0))?;
+    let (_, all_esfq) = reached(&to80, "esfq", &|d| d >= 1)?;
     Ok(Claim {
         id: "fig5.10-esfq",
         profile: p.of("fig5.10").to_string(),

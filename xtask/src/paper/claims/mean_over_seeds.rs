@@ -22,7 +22,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         let mut better_at: Vec<i64> = Vec::new();
         for row in diffs.rows(&[("learner", learner)])? {
             let d = diffs.f("delay", row)?.unwrap_or(-1.0) as i64;
-            if !informative.contains(&d) {
+            if d < 1 || !informative.contains(&d) {
                 continue;
             }
             let (lo, hi) = (

@@ -161,6 +161,12 @@ fn ceiling_allows(bound: &Tab, d: i64, pct: f64) -> bool {
         .is_ok_and(|c| c.is_some_and(|c| c >= pct))
 }
 
+/// The points at the thesis' delays 1–30: fig 5.7's full profile also runs d = 0,
+/// which none of the delay claims is about.
+fn delayed(v: Vec<(i64, f64)>) -> Vec<(i64, f64)> {
+    v.into_iter().filter(|p| p.0 >= 1).collect()
+}
+
 /// Whether a learner whose 95 % interval starts at `low` has shown that it learned
 /// something at a delay whose best floor (a policy that learns nothing) is `floor`:
 /// only an interval wholly above the floor has.

@@ -69,7 +69,7 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
     let mlp = r
         .table("fig5.7", p.of("large-reservoir"), "max_goal_reach")?
         .by_delay("esfq", "max_over_seeds")?;
-    let mlp_best = mlp.iter().map(|p| p.1).fold(0.0, f64::max);
+    let mlp_best = mlp.iter().filter(|p| p.0 >= 1).map(|p| p.1).fold(0.0, f64::max);
     Ok(Claim {
         id: "large-reservoir",
         profile: p.of("large-reservoir").to_string(),
