@@ -164,8 +164,9 @@ pub fn with_held_out(per_seed: DataFrame, held_out: DataFrame) -> Result<DataFra
 
 /// Per (learner, delay): max, mean and std (ddof 1) over seeds of the max goal reach
 /// (fig 5.7 and 5.8), and beside it what is not picked on the test set: the mean over
-/// seeds of the final goal reach, of the mean over episodes, and of the best episode's
-/// policy on the held-out starts (null without them).
+/// seeds of the final goal reach and of the mean over episodes, and the max and mean
+/// over seeds of the best episode's policy on the held-out starts and the mean of the
+/// final policy's there (null without them).
 pub fn max_goal_reach(per_seed: &DataFrame) -> Result<DataFrame> {
     let keys = ["experiment", "learner", "delay"];
     let m = col("max_goal_reach_pct");

@@ -9,7 +9,9 @@
 //! percentile interval is too short (simulated coverage of a nominal 95 % interval:
 //! 70–91 %, lowest for values piled at a floor with rare high ones, which is what a
 //! learner's best test per seed looks like), and so is BCa (81–93 %); the studentised
-//! interval holds 90–97 % (unit test `intervals_hold_their_coverage_with_ten_seeds`).
+//! interval reaches 94–97 % on exponential and uniform samples and 90 % on the
+//! floor-heavy ones, where 11 % of the samples lie wholly at the floor and no interval
+//! built from them can cover (unit test `intervals_hold_their_coverage_with_ten_seeds`).
 //!
 //! For learners that run on another learner's seeds (`seeds_of`), the paired
 //! differences per seed index are resampled as whole pairs instead ([`paired`]).
@@ -465,8 +467,11 @@ mod tests {
         ] {
             let [percentile, bca, studentised] = coverage(draw, truth);
             eprintln!("{name}: percentile {percentile:.3}, BCa {bca:.3}, studentised {studentised:.3}");
-            // 1000 samples: a coverage of 95 % is measured within about ±1.4 points.
-            assert!(studentised >= 0.895, "{name}: studentised covers {studentised}");
+            // 1000 samples: a coverage of 95 % is measured within about ±1.4 points. On
+            // the floor-heavy data 0.8^10 = 10.7 % of the samples are all 0, a point
+            // interval that cannot cover: at most about 89 % is possible there.
+            let bar = if name == "floor" { 0.87 } else { 0.92 };
+            assert!(studentised >= bar, "{name}: studentised covers {studentised}");
             assert!(studentised >= percentile && studentised >= bca, "{name}");
         }
         // The percentile interval, used before, under-covers the floor-heavy case badly.

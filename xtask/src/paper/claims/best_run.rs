@@ -55,6 +55,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let floor_max = match r.table_if_any("fig5.7", p.of("fig5.7"), "floors")? {
         Some(floors) => Some(
             (0..floors.frame().height())
+                .filter(|&row| floors.f("delay", row).is_ok_and(|d| d.is_some_and(|d| d >= 1.0)))
                 .map(|row| floors.f("best_floor_pct", row).map(|f| f.unwrap_or(0.0)))
                 .collect::<Result<Vec<f64>>>()?
                 .into_iter()
@@ -87,7 +88,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
             pct(best_esfq),
             delay_list(&delays),
             held.map_or("no held-out figures in these results".to_string(), |h| format!(
-                "that best run's policy on 1000 held-out starts: at most {h:.1} %"
+                "the seeds' best-episode policies on the held-out starts: at most {h:.1} %"
             )),
             floor_max.map_or("no floors in these results".to_string(), |f| format!(
                 "the best policy that learns nothing reaches up to {}",
@@ -101,7 +102,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
             Verdict::NotReproduced
         },
         why: format!(
-            "judged on the held-out starts (on the test set where the results have none): partly if the best run's policy of any ESFQ variant exceeds 90 % there at some delay, else not reproduced; \
+            "judged on the held-out starts (on the test set where the results have none): partly if some seed's best-episode policy of any ESFQ variant exceeds 90 % there at some delay, else not reproduced; \
              at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
              a model-based oracle reaches ≥ 90 % at d = {}",
             below90.first().map_or("—".to_string(), |d| d.to_string()),
@@ -110,7 +111,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     })
 }
 
-/// Delay-line NFQ high up to d = 10, about 40 % beyond; judged where the ceiling allows 80 %.
+/// Delay-line NFQ high up to d = 10, about 40 % beyond; judged where the oracle reaches 80 %.
 pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
@@ -205,7 +206,7 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
             pct(oracle_max)
         ),
         verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
-        why: "confirmed if the best run of an ESFQ variant is > 90 % at every delay, partly if at some".into(),
+        why: "confirmed if the best run of an ESFQ variant is > 90 % at every delay, partly if at some (the test set's best of 200; these starts have no held-out set yet)".into(),
     })
 }
 

@@ -5,7 +5,7 @@ use anyhow::Result;
 use super::super::{Profiles, Results, Tab};
 use super::{Claim, Verdict, oracle_allows, pct};
 
-/// ESFQ reaches 80 % in about 100 episodes; counted where the ceiling allows 80 %.
+/// ESFQ reaches 80 % in about 100 episodes; counted where the oracle reaches 80 %.
 pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
     let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
@@ -33,11 +33,12 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     })
 }
 
-/// Delay-line NFQ never reaches 80 % for most d > 15; not testable under the ceiling.
+/// Delay-line NFQ never reaches 80 % for most d > 15; counted where the oracle reaches
+/// 80 %, not testable at no such delay.
 pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
     let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
-    let (nh, na) = reached(&to80, "nfq-delay-line", &|d| d > 15)?;
+    let (nh, na) = reached(&to80, "nfq-delay-line", &|d| d > 15 && oracle_allows(&bound, d, 80.0))?;
     // Above d = 15 the ceiling may already forbid 80 % to every controller; then the
     // claim says nothing about NFQ.
     let (mut ceiling_above15, mut oracle_above15): (f64, f64) = (0.0, 0.0);
@@ -54,7 +55,7 @@ pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "delay-line NFQ never reaches 80 % for most delays above 15",
         thesis: "never, for most d > 15",
         ours: format!(
-            "{nh:.0} of {na:.0} NFQ runs at d > 15 reach 80 %; ceiling there ≤ {}, beam oracle ≤ {}",
+            "{nh:.0} of {na:.0} NFQ runs at the d > 15 where the beam oracle reaches 80 % reach 80 %; ceiling there ≤ {}, beam oracle ≤ {}",
             pct(ceiling_above15),
             pct(oracle_above15)
         ),
@@ -65,7 +66,7 @@ pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             Verdict::Partly
         },
-        why: "not testable where the ceiling or the beam oracle at d > 15 is below 80 % (no controller could, or none is shown to); else confirmed if no NFQ run reaches 80 %".into(),
+        why: "over the d > 15 where the beam oracle reaches 80 %: not testable at none (no controller is shown to), else confirmed if no NFQ run there reaches 80 %".into(),
     })
 }
 

@@ -13,8 +13,9 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
     // interval of a difference off 0 is noise.
     let diffs = r.table("fig5.8", p.of("fig5.8"), "bootstrap_differences")?;
     let means = r.table("fig5.8", p.of("fig5.8"), "bootstrap_means")?;
-    let floors = r.table_if_any("fig5.7", p.of("fig5.8"), "floors")?;
-    let informative = informative_delays(&means, floors.as_ref())?;
+    let floors = r.table_if_any("fig5.8", p.of("fig5.8"), "floors")?;
+    let max = r.table("fig5.8", p.of("fig5.8"), "max_goal_reach")?;
+    let informative = informative_delays(&means, &max, floors.as_ref())?;
     // Per ESFQ learner: at those delays, how often the interval of its difference to
     // NFQ lies above 0, below 0, or around it.
     let tally = |learner: &str| -> Result<(usize, usize, usize, Vec<i64>)> {
@@ -77,7 +78,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
         ours: format!(
-            "ESFQ − NFQ, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner is above the {} (d = {}): {}; {}",
+            "ESFQ − NFQ, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}): {}; {}",
             n_seeds.map_or("?".into(), |s| format!("{s:.0}")),
             informative.len(),
             if floors.is_some() { "floor" } else { "0 % line (no floors in these results)" },
@@ -85,23 +86,36 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             describe("defaults", &plain),
             describe("searched reservoirs", &tuned),
         ),
-        verdict: verdict58,
-        why: "from the intervals of the difference at the delays where some learner's interval of the mean lies above the best floor (held-out figures where the cells have them), for the defaults and the searched reservoirs, the better of the two: confirmed if above 0 at all, partly if above 0 at more than below".into(),
+        verdict: if informative.is_empty() {
+            Verdict::NotTestable
+        } else {
+            verdict58
+        },
+        why: "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference, for the defaults and the searched reservoirs, the better of the two: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay".into(),
     })
 }
 
-/// The delays at which some learner of `means` (a `bootstrap_means` table) learns:
-/// its interval of the mean lies above the best floor, both on the held-out starts
-/// where the cells have them.
-/// Without a floors table (results aggregated before it existed) the floor is 0.
-fn informative_delays(means: &Tab, floors: Option<&Tab>) -> Result<Vec<i64>> {
+/// The delays at which some learner learns: where the cells have held-out figures,
+/// the interval of its held-out mean (`means`, a `bootstrap_means` table) lies above
+/// the best held-out floor; without them, its mean over seeds and episodes (`max`, a
+/// `max_goal_reach` table; not inflated by picking the best of 200 tests) lies above
+/// the best floor. Without a floors table (results aggregated before it existed) the
+/// floor is 0.
+fn informative_delays(means: &Tab, max: &Tab, floors: Option<&Tab>) -> Result<Vec<i64>> {
     let mut out: Vec<i64> = Vec::new();
     for row in 0..means.frame().height() {
         let d = means.f("delay", row)?.unwrap_or(-1.0) as i64;
         let held = means.f("held_out_ci95_low", row).ok().flatten();
         let low = match held {
             Some(h) => h,
-            None => means.f("ci95_low", row)?.unwrap_or(0.0),
+            None => {
+                let learner = means.text("learner", row)?;
+                let at = max.rows(&[("learner", &learner), ("delay", &d.to_string())])?;
+                match at.first() {
+                    Some(&i) => max.f("mean_over_episodes_and_seeds", i)?.unwrap_or(0.0),
+                    None => 0.0,
+                }
+            }
         };
         let floor = match floors {
             Some(f) => floor_at(f, d, held.is_some())?,

@@ -64,12 +64,12 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
         .filter(|p| p.0 == smallest)
         .map(|p| p.1)
         .fold(0.0, f64::max);
-    // The premise: ESFQ with its MLP readout works on the cart-pole (fig 5.7's runs)
-    // where the linear readout needs rescuing.
+    // The premise: ESFQ with its MLP readout works on the cart-pole where the linear
+    // readout needs rescuing: the 20-unit MLP ESFQ of §5.5.2 (120 episodes, as here).
     let mlp = r
-        .table("fig5.7", p.of("large-reservoir"), "max_goal_reach")?
+        .table("ridge-pendulum", p.of("large-reservoir"), "max_goal_reach")?
         .by_delay("esfq", "max_over_seeds")?;
-    let mlp_best = mlp.iter().filter(|p| p.0 >= 1).map(|p| p.1).fold(0.0, f64::max);
+    let mlp_best = mlp.iter().map(|p| p.1).fold(0.0, f64::max);
     Ok(Claim {
         id: "large-reservoir",
         profile: p.of("large-reservoir").to_string(),
@@ -77,7 +77,7 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "a very large reservoir with a linear readout does not rescue ESFQ",
         thesis: "inferred from the title \"Very Large Reservoir\" and the §5.5 opening",
         ours: format!(
-            "N = {largest:.0}: best {} (N = {smallest:.0}: {}); ESFQ with the MLP readout (fig 5.7): best {}",
+            "N = {largest:.0}: best {} (N = {smallest:.0}: {}); ESFQ with the MLP readout (§5.5.2's runs): best {}",
             pct(at_largest),
             pct(at_smallest),
             pct(mlp_best)
