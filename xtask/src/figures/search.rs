@@ -330,7 +330,8 @@ impl Figure for Histograms {
             .unwrap_or(1)
             .max(1) as f64;
         for (area, (label, all, sel)) in root.split_evenly((2, 2)).iter().zip(&self.panels) {
-            let mut chart = unit_panel(area, label, "configurations", top * 1.1)?;
+            // Head room above the tallest bar, so that the legend covers none.
+            let mut chart = unit_panel(area, label, "configurations", top * 1.45)?;
             let bars = |counts: &Vec<u32>, c: RGBColor, inset: f64| {
                 counts
                     .iter()
