@@ -7,7 +7,8 @@
 //!   of the one named), with its verdict and the profile it was read from;
 //! - `{{verdict ID PROFILE [TARGET=PROFILE …]}}`: one claim's verdict and rule, for the
 //!   section that discusses it;
-//! - `{{assert TARGET/PROFILE/TABLE COLUMN OP BOUND KEY=VALUE …}}`: expands to nothing,
+//! - `{{assert TARGET/PROFILE/TABLE COLUMN OP BOUND KEY=VALUE …}}` (OP one of `<`, `<=`,
+//!   `>`, `>=`, `==`, `!=`): expands to nothing,
 //!   but fails the generation when a matching row breaks `COLUMN OP BOUND`; it guards a
 //!   sentence that states a result in words ("no run reaches 80 %");
 //! - `{{value TARGET/PROFILE/TABLE COLUMN DECIMALS KEY=VALUE …}}`: one number, the

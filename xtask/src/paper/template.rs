@@ -23,7 +23,8 @@ fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, fil
             ">" => x > bound,
             ">=" => x >= bound,
             "==" => x == bound,
-            _ => bail!("comparison `{op}` (allowed: <, <=, >, >=, ==)"),
+            "!=" => x != bound,
+            _ => bail!("comparison `{op}` (allowed: <, <=, >, >=, ==, !=)"),
         })
     };
     for row in rows {
