@@ -49,6 +49,7 @@ pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
     (f.bound, f.oracle) = bounds(job.table_dir)?;
     f.floor = floor(job.table_dir)?;
     f.thesis = Some((90.0, THESIS_90));
+    f.zoom = Some(10.0);
     Ok((render(&f, job.stem)?, vec!["max_goal_reach", "upper_bound", "floors"]))
 }
 
@@ -114,6 +115,9 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
         (f.bound, f.oracle) = bounds(job.table_dir)?;
         f.floor = floor(job.table_dir)?;
         used.extend(["upper_bound", "floors"]);
+        if job.name == "fig5.8" {
+            f.zoom = Some(10.0);
+        }
     }
     Ok((render(&f, job.stem)?, used))
 }

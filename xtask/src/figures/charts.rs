@@ -20,6 +20,9 @@ pub(super) struct ByDelay {
     pub(super) floor: Vec<(f64, f64)>,
     /// A level the thesis states for every delay, drawn as a line with its label.
     pub(super) thesis: Option<(f64, &'static str)>,
+    /// Delays up to this are drawn again on the right with a y axis fitted to the
+    /// learners, where curves that overlap near the floor on a 0–100 axis separate.
+    pub(super) zoom: Option<f64>,
 }
 
 /// Legend labels of the reference lines, shared by the series and the legend's sizing.
@@ -32,13 +35,25 @@ impl Figure for ByDelay {
     where
         DB::ErrorType: 'static,
     {
+        let (main, side) = match self.zoom {
+            Some(_) => {
+                let area = root.titled(&self.title, ("sans-serif", 20))?;
+                let (left, right) = area.split_horizontally(area.dim_in_pixel().0 * 64 / 100);
+                (left, Some(right))
+            }
+            None => (root.clone(), None),
+        };
+        let title = if self.zoom.is_some() { "" } else { self.title.as_str() };
         let mut chart = percent_chart(
-            root,
-            &self.title,
+            &main,
+            title,
             (self.x_max, 105.0),
             "action delay d [cycles]",
             self.y_desc.as_str(),
         )?;
+        if let (Some(side), Some(zx)) = (side.as_ref(), self.zoom) {
+            self.draw_zoom(side, zx)?;
+        }
         if !self.floor.is_empty() {
             let fill = RGBColor(150, 150, 150).mix(0.3);
             chart
@@ -113,6 +128,48 @@ impl Figure for ByDelay {
             &labels,
         );
         legend(&mut chart, position)?;
+        Ok(())
+    }
+}
+
+impl ByDelay {
+    /// The zoomed panel: delays up to `zx`, y up to just above the learners' points
+    /// (bars reaching higher are cut at the top).
+    fn draw_zoom<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, zx: f64) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let inside = |x: f64| x <= zx + 1e-9;
+        let top = self
+            .series
+            .values()
+            .flatten()
+            .filter(|p| inside(p.0))
+            .map(|p| p.1)
+            .chain(self.floor.iter().filter(|p| inside(p.0)).map(|p| p.1))
+            .fold(4.0f64, f64::max);
+        let y_max = ((top * 1.15 / 5.0).ceil() * 5.0).min(105.0);
+        let mut z = percent_chart(
+            area,
+            &format!("zoom: d ≤ {zx:.0}, goal reach ≤ {y_max:.0} %"),
+            (zx, y_max),
+            "action delay d [cycles]",
+            "",
+        )?;
+        if !self.floor.is_empty() {
+            let fill = RGBColor(150, 150, 150).mix(0.3);
+            let pts: Vec<(f64, f64)> = self.floor.iter().copied().filter(|p| inside(p.0)).collect();
+            z.draw_series(AreaSeries::new(pts, 0.0, fill.filled()))?;
+        }
+        let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
+        for ((learner, points), c) in self.series.iter().zip(colours) {
+            let pts: Vec<BarPoint> = points
+                .iter()
+                .filter(|p| inside(p.0))
+                .map(|&(x, y, bar)| (x, y, bar.map(|(lo, hi)| (lo, hi.min(y_max)))))
+                .collect();
+            line_with_error_bars(&mut z, &pts, learner, c)?;
+        }
         Ok(())
     }
 }

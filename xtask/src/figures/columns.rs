@@ -176,6 +176,7 @@ pub(super) fn by_delay(df: &DataFrame, value: &str, bars: Bars, title: String, y
         oracle: Vec::new(),
         floor: Vec::new(),
         thesis: None,
+        zoom: None,
     })
 }
 
