@@ -11,6 +11,20 @@ fn experiments() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments")
 }
 
+/// A copy of the repository's experiments (with `searched/`) in `dir/experiments`.
+fn copy_experiments(dir: &Path) -> PathBuf {
+    let exp = dir.join("experiments");
+    for sub in ["", "searched"] {
+        std::fs::create_dir_all(exp.join(sub)).unwrap();
+        for e in std::fs::read_dir(experiments().join(sub)).unwrap().flatten() {
+            if e.path().is_file() {
+                std::fs::copy(e.path(), exp.join(sub).join(e.file_name())).unwrap();
+            }
+        }
+    }
+    exp
+}
+
 fn fresh(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("xtask-pipeline-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -410,17 +424,7 @@ fn the_binary_works_in_the_checkout_it_is_run_from() {
     std::fs::create_dir_all(other.join("xtask")).unwrap();
     std::fs::write(other.join("Cargo.toml"), "[workspace]\n").unwrap();
     std::fs::write(other.join("xtask").join("Cargo.toml"), "").unwrap();
-    let exp = other.join("experiments");
-    std::fs::create_dir_all(exp.join("searched")).unwrap();
-    for e in std::fs::read_dir(experiments()).unwrap().flatten() {
-        let p = e.path();
-        if p.is_file() {
-            std::fs::copy(&p, exp.join(e.file_name())).unwrap();
-        }
-    }
-    for e in std::fs::read_dir(experiments().join("searched")).unwrap().flatten() {
-        std::fs::copy(e.path(), exp.join("searched").join(e.file_name())).unwrap();
-    }
+    let exp = copy_experiments(&other);
     std::fs::copy(exp.join("nfq-sanity.toml"), exp.join("second-checkout-study.toml")).unwrap();
     let list = |c: &mut Command| {
         let out = c.arg("list").output().unwrap();
@@ -452,16 +456,7 @@ fn the_binary_works_in_the_checkout_it_is_run_from() {
 #[test]
 fn a_new_experiment_reproduces_under_its_own_name() {
     let dir = fresh("new-experiment");
-    let exp = dir.join("experiments");
-    std::fs::create_dir_all(exp.join("searched")).unwrap();
-    for e in std::fs::read_dir(experiments()).unwrap().flatten() {
-        if e.path().is_file() {
-            std::fs::copy(e.path(), exp.join(e.file_name())).unwrap();
-        }
-    }
-    for e in std::fs::read_dir(experiments().join("searched")).unwrap().flatten() {
-        std::fs::copy(e.path(), exp.join("searched").join(e.file_name())).unwrap();
-    }
+    let exp = copy_experiments(&dir);
     std::fs::write(
         exp.join("my-study.toml"),
         r#"description = "A study a researcher adds"
