@@ -9,6 +9,7 @@
 //! ```
 
 use esfq::config::TestConfig;
+use esfq::episode::Episode;
 use esfq::evaluation::{TestSet, lost_before_first_action};
 use esfq::plant::{CartPole, Plant};
 
@@ -26,7 +27,7 @@ fn main() {
         };
         let tests = TestSet::draw(&plant, test.size, test.seed);
         for delay in 0..=30 {
-            let lost = lost_before_first_action(&plant, &tests, delay, 0.0);
+            let lost = lost_before_first_action(&plant, &tests, &Episode::literal(plant.default_cycles(), delay, 0.0));
             println!("{name},{delay},{lost:.0}");
         }
     }

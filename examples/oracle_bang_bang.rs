@@ -8,6 +8,7 @@
 //! ```
 
 use esfq::config::TestConfig;
+use esfq::episode::Episode;
 use esfq::evaluation::{TestSet, lost_before_first_action};
 use esfq::oracle::{bang_bang_lqr, beam_search, goal_reach};
 use esfq::plant::Plant;
@@ -21,12 +22,10 @@ fn main() {
     let tests = TestSet::draw(&plant, test.size, test.seed);
     println!("delay,bang_bang_lqr_pct,beam_search_pct,ceiling_pct");
     for delay in 0..=30 {
-        let bang = goal_reach(&plant, &tests, delay, 0.0, 200, bang_bang_lqr).expect("cart-pole");
-        let beam = goal_reach(&plant, &tests, delay, 0.0, 200, |c, s, d, n, t| {
-            beam_search(c, s, d, n, t, width)
-        })
-        .expect("cart-pole");
-        let ceiling = 100.0 - lost_before_first_action(&plant, &tests, delay, 0.0);
+        let episode = Episode::literal(200, delay, 0.0);
+        let bang = goal_reach(&plant, &tests, &episode, bang_bang_lqr).expect("cart-pole");
+        let beam = goal_reach(&plant, &tests, &episode, |c, s, e| beam_search(c, s, e, width)).expect("cart-pole");
+        let ceiling = 100.0 - lost_before_first_action(&plant, &tests, &episode);
         println!("{delay},{bang:.0},{beam:.0},{ceiling:.0}");
     }
 }

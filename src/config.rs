@@ -21,9 +21,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::episode::Episode;
 use crate::error::{Error, Result};
 use crate::memory::MemoryConfig;
-use crate::plant::{Costs, Plant};
+use crate::plant::{Costs, GoalReading, Plant, QueueStart};
 use crate::readout::ReadoutConfig;
 
 /// The fixed test set and how often it is run.
@@ -69,6 +70,33 @@ impl Default for HeldOutConfig {
     }
 }
 
+/// Hint-to-goal (Riedmiller 2005; CLSquare's `hint2goal`): artificial patterns whose
+/// state lies in the goal, with target 0 for every action, added to the pattern set of
+/// every Q iteration, so that the Q-function is anchored at the goal before the
+/// learner has reached it. The count and the velocities are our choices (the NFQ
+/// papers do not give them): the states are drawn once per run from their own random
+/// stream, positions uniform over the goal and velocities uniform over a share of the
+/// range the input scaling maps to [−1, 1]. What a hint's features are for each memory
+/// is [`crate::memory::Memory::hint_features`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct HintToGoal {
+    /// Hint states, each one pattern per action, ≥ 1. Default 100.
+    pub states: usize,
+    /// Velocities uniform in ±`velocity_fraction` / input scale, in (0, 1]. Default
+    /// 1/3: ±1 rad/s and ±1 m/s on the cart-pole, ±1 m/s on the mountain car.
+    pub velocity_fraction: f64,
+}
+
+impl Default for HintToGoal {
+    fn default() -> Self {
+        HintToGoal {
+            states: 100,
+            velocity_fraction: 1.0 / 3.0,
+        }
+    }
+}
+
 /// One learning run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -81,6 +109,17 @@ pub struct RunConfig {
     /// The force that fills the delay queue at every episode start [N]. Default 0.
     #[serde(default)]
     pub null_action: f64,
+    /// What the delay queue holds at an episode start: `null_action` (default; left out
+    /// of the serialised config), `wait` or `first_choice` ([`QueueStart`]).
+    #[serde(default, skip_serializing_if = "QueueStart::is_null_action")]
+    pub delay_queue: QueueStart,
+    /// Whether entering the goal ends an episode: `terminal` (default; left out of the
+    /// serialised config) or `non_terminal` ([`GoalReading`]).
+    #[serde(default, skip_serializing_if = "GoalReading::is_terminal")]
+    pub goal: GoalReading,
+    /// Hint-to-goal patterns. Default: none (left out of the serialised config).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hint_to_goal: Option<HintToGoal>,
     /// The run's seed: draws the reservoir, the MLP's initial weights, the training
     /// starts and the exploration. Default 0.
     #[serde(default)]
@@ -132,6 +171,9 @@ impl RunConfig {
             plant,
             delay: 0,
             null_action: 0.0,
+            delay_queue: QueueStart::NullAction,
+            goal: GoalReading::Terminal,
+            hint_to_goal: None,
             seed: 0,
             episodes: default_episodes(),
             cycles: None,
@@ -163,6 +205,17 @@ impl RunConfig {
         self.cycles.unwrap_or_else(|| self.plant.default_cycles())
     }
 
+    /// The rules of this run's episodes (training and test).
+    pub fn episode(&self) -> Episode {
+        Episode {
+            cycles: self.cycles(),
+            delay: self.delay,
+            null_action: self.null_action,
+            queue: self.delay_queue,
+            goal: self.goal,
+        }
+    }
+
     /// The learner's conventional name (`esfq`, `nfq-delay-line`, …).
     pub fn learner_name(&self) -> String {
         self.memory.learner_name(matches!(self.readout, ReadoutConfig::Mlp(_)))
@@ -191,6 +244,18 @@ impl RunConfig {
         }
         if !(0.0..=1.0).contains(&self.epsilon) {
             return Err(Error::invalid("epsilon", self.epsilon, "[0, 1]"));
+        }
+        if let Some(h) = &self.hint_to_goal {
+            if h.states == 0 {
+                return Err(Error::invalid("hint_to_goal.states", 0, "an integer ≥ 1"));
+            }
+            if !(h.velocity_fraction > 0.0 && h.velocity_fraction <= 1.0) {
+                return Err(Error::invalid(
+                    "hint_to_goal.velocity_fraction",
+                    h.velocity_fraction,
+                    "(0, 1]",
+                ));
+            }
         }
         if self.test.size == 0 {
             return Err(Error::invalid("test.size", 0, "an integer ≥ 1"));
@@ -329,6 +394,34 @@ mod tests {
         c.test.held_out = Some(HeldOutConfig { size: 10, seed: 2015 });
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("test.held_out.seed") && e.contains("2015"), "{e}");
+    }
+
+    #[test]
+    fn the_readings_are_left_out_at_their_defaults_and_parse_by_name() {
+        let c = RunConfig::new(Plant::by_name("cartpole").unwrap());
+        let text = c.to_toml();
+        for key in ["delay_queue =", "goal = \"", "hint_to_goal"] {
+            assert!(!text.contains(key), "{key} in {text}");
+        }
+        let r = RunConfig::from_toml(
+            "delay_queue = \"wait\"\ngoal = \"non_terminal\"\n[hint_to_goal]\nstates = 7\n[plant]\nkind = \"cartpole\"\n",
+        )
+        .unwrap();
+        assert_eq!((r.delay_queue, r.goal), (QueueStart::Wait, GoalReading::NonTerminal));
+        assert_eq!(r.hint_to_goal.as_ref().map(|h| h.states), Some(7));
+        assert_eq!(r.episode().decisions(), 200, "no delay, nothing to wait for");
+        assert_eq!(RunConfig::from_toml(&r.to_toml()).unwrap(), r);
+        let e = RunConfig::from_toml("delay_queue = \"later\"\n[plant]\nkind = \"cartpole\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("later") && e.contains("first_choice"), "{e}");
+        let e = RunConfig::from_toml("[hint_to_goal]\nvelocity_fraction = 2.0\n[plant]\nkind = \"cartpole\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("hint_to_goal.velocity_fraction") && e.contains("(0, 1]"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -8,8 +8,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::episode::Episode;
 use crate::memory::Memory;
-use crate::plant::{Costs, Delayed, Dynamics, Plant, Region};
+use crate::plant::{Costs, Delayed, Dynamics, GoalReading, Plant, QueueStart, Region};
 use crate::readout::QReadout;
 use crate::rng::{Stream, stream};
 
@@ -60,7 +61,9 @@ pub(crate) fn scale_into(state: &[f64], scale: &[f64], out: &mut [f64]) {
 /// Outcome of the greedy policy over the whole test set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TestResult {
-    /// Share of test episodes that ended in the goal [%].
+    /// Share of test episodes that succeeded [%]: that ended in the goal, or, when the
+    /// goal does not end an episode ([`GoalReading::NonTerminal`]), that were inside
+    /// the goal at their last cycle.
     pub goal_reach_pct: f64,
     /// Share that ended outside the working region [%].
     pub failure_pct: f64,
@@ -68,16 +71,23 @@ pub struct TestResult {
     pub mean_cost: f64,
     /// Mean number of cycles per test episode.
     pub mean_length: f64,
+    /// Under a non-terminal goal only: the share of test episodes that were inside the
+    /// goal after some cycle [%].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entered_goal_pct: Option<f64>,
+    /// Under a non-terminal goal only: the share of all test cycles (test starts ×
+    /// decisions) after which the plant was inside the goal [%]; an episode that fails
+    /// spends its remaining cycles outside.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_time_pct: Option<f64>,
 }
 
-/// Everything the greedy policy needs to act: plant, delay, memory, readout.
+/// Everything the greedy policy needs to act: plant, episode rules, memory, readout.
 pub struct Policy<'a> {
     /// The plant.
     pub plant: &'a Plant,
-    /// Action delay in cycles.
-    pub delay: usize,
-    /// Force in the delay queue at the start [N].
-    pub null_action: f64,
+    /// Length, delay, queue start and goal reading of a test episode.
+    pub episode: Episode,
     /// The learner's memory.
     pub memory: &'a Memory,
     /// The learner's readout.
@@ -97,27 +107,45 @@ pub struct Trace {
     pub features: Vec<Vec<f64>>,
     /// Force chosen at each cycle [N].
     pub chosen_force: Vec<f64>,
-    /// Force that acted on the plant at each cycle, after the delay [N].
-    pub applied_force: Vec<f64>,
+    /// Force that acted on the plant at each cycle, after the delay [N]; none while
+    /// the plant waited for its queue ([`QueueStart::Wait`]).
+    pub applied_force: Vec<Option<f64>>,
     /// Region after the last cycle.
     pub end: Region,
 }
 
-/// Share [%] of the test starts that leave the working region during the first
-/// `delay` cycles, which run under the queued `null_action` whatever the controller
-/// chooses: no controller can bring these to the goal, so 100 minus this bounds
-/// every learner's goal reach from above (spec §8).
-pub fn lost_before_first_action(plant: &Plant, tests: &TestSet, delay: usize, null_action: f64) -> f64 {
+/// Share [%] of the test starts that leave the working region before the agent's
+/// choices can act freely, whatever they are: no controller brings these to the goal,
+/// so 100 minus this bounds every learner's goal reach from above (spec §8). Under
+/// [`QueueStart::NullAction`], the starts that fail during the d cycles of null action;
+/// under [`QueueStart::Wait`], none (the first choice acts on the start state); under
+/// [`QueueStart::FirstChoice`], those from which every force, held for the d + 1
+/// cycles before the second choice acts, fails.
+pub fn lost_before_first_action(plant: &Plant, tests: &TestSet, episode: &Episode) -> f64 {
     if tests.starts.is_empty() {
         return 0.0;
     }
+    // Fails before the goal ends the episode (when it does).
+    let fails_holding = |start: &[f64], force: f64, cycles: usize| {
+        let mut s = start.to_vec();
+        for _ in 0..cycles {
+            plant.step(&mut s, force);
+            match plant.region(&s) {
+                Region::Failure => return true,
+                Region::Goal if episode.goal.ends(Region::Goal) => return false,
+                _ => {}
+            }
+        }
+        false
+    };
+    let d = episode.delay;
     let lost = tests
         .starts
         .iter()
-        .filter(|s| {
-            let mut env = crate::plant::Delayed::new(plant.clone(), delay, null_action);
-            env.reset(s);
-            (0..delay).any(|_| env.step(null_action).region == crate::plant::Region::Failure)
+        .filter(|s| match episode.queue {
+            QueueStart::NullAction => fails_holding(s, episode.null_action, d),
+            QueueStart::Wait => false,
+            QueueStart::FirstChoice => plant.actions().iter().all(|&a| fails_holding(s, a, d + 1)),
         })
         .count();
     100.0 * lost as f64 / tests.starts.len() as f64
@@ -126,12 +154,12 @@ pub fn lost_before_first_action(plant: &Plant, tests: &TestSet, delay: usize, nu
 /// Run the greedy policy from every start of `tests` for `cycles` cycles, all
 /// episodes in lockstep (one readout evaluation per cycle for the episodes still
 /// running).
-pub fn evaluate(policy: &mut Policy, tests: &TestSet, cycles: usize, costs: &Costs) -> TestResult {
-    rollout(policy, &tests.starts, cycles, costs, None)
+pub fn evaluate(policy: &mut Policy, tests: &TestSet, costs: &Costs) -> TestResult {
+    rollout(policy, &tests.starts, costs, None)
 }
 
 /// The greedy run from test start `index`, recorded.
-pub fn trace(policy: &mut Policy, tests: &TestSet, index: usize, cycles: usize, costs: &Costs) -> Trace {
+pub fn trace(policy: &mut Policy, tests: &TestSet, index: usize, costs: &Costs) -> Trace {
     let mut trace = Trace {
         start_index: index,
         state_names: policy.plant.state_names().iter().map(|s| s.to_string()).collect(),
@@ -144,7 +172,6 @@ pub fn trace(policy: &mut Policy, tests: &TestSet, index: usize, cycles: usize, 
     rollout(
         policy,
         std::slice::from_ref(&tests.starts[index]),
-        cycles,
         costs,
         Some(&mut trace),
     );
@@ -153,13 +180,7 @@ pub fn trace(policy: &mut Policy, tests: &TestSet, index: usize, cycles: usize, 
 
 /// The lockstep greedy rollout behind [`evaluate`] and [`trace`]; a trace records
 /// the first episode of the batch.
-fn rollout(
-    policy: &mut Policy,
-    starts: &[Vec<f64>],
-    cycles: usize,
-    costs: &Costs,
-    mut trace: Option<&mut Trace>,
-) -> TestResult {
+fn rollout(policy: &mut Policy, starts: &[Vec<f64>], costs: &Costs, mut trace: Option<&mut Trace>) -> TestResult {
     let plant = policy.plant;
     let (n, b) = (plant.state_dim(), starts.len());
     let actions = plant.actions();
@@ -171,7 +192,7 @@ fn rollout(
     let mut envs: Vec<Delayed<Plant>> = starts
         .iter()
         .map(|s| {
-            let mut e = Delayed::new(plant.clone(), policy.delay, policy.null_action);
+            let mut e = policy.episode.env(plant.clone());
             e.reset(s);
             e
         })
@@ -192,11 +213,13 @@ fn rollout(
     let mut done: Vec<Option<Region>> = vec![None; b];
     let mut cost = vec![0.0; b];
     let mut length = vec![0usize; b];
+    let mut inside = vec![0usize; b];
+    let goal = policy.episode.goal;
     // Row r of the tracker, `scaled` and `chosen` is episode `active[r]`: an episode
     // that has ended leaves the batch, so the readout and the memory only run on the
     // episodes still going (most test episodes end long before the last one).
     let mut active: Vec<usize> = (0..b).collect();
-    for _ in 0..cycles {
+    for _ in 0..policy.episode.decisions() {
         let rows = active.len();
         policy.readout.q_values(tracker.features(), &mut q[..rows * na]);
         let mut first = None;
@@ -207,7 +230,8 @@ fn rollout(
             chosen[r] = actions[a] / max_force;
             cost[i] += costs.of(tr.region);
             length[i] += 1;
-            if tr.region.is_terminal() {
+            inside[i] += usize::from(tr.region == Region::Goal);
+            if goal.ends(tr.region) {
                 done[i] = Some(tr.region);
                 ended = true;
             }
@@ -237,12 +261,30 @@ fn rollout(
             active.retain(|&i| done[i].is_none());
         }
     }
-    let pct = |r: Region| 100.0 * done.iter().filter(|d| **d == Some(r)).count() as f64 / b as f64;
+    let share = |n: usize| 100.0 * n as f64 / b as f64;
+    let count = |r: Region| done.iter().filter(|d| **d == Some(r)).count();
+    let (reach, entered, time) = match goal {
+        GoalReading::Terminal => (share(count(Region::Goal)), None, None),
+        GoalReading::NonTerminal => {
+            // Still running at the horizon and inside the goal at its last cycle.
+            let at_end = (0..b)
+                .filter(|&i| done[i].is_none() && plant.region(envs[i].state()) == Region::Goal)
+                .count();
+            let total = (b * policy.episode.decisions()).max(1);
+            (
+                share(at_end),
+                Some(share(inside.iter().filter(|&&k| k > 0).count())),
+                Some(100.0 * inside.iter().sum::<usize>() as f64 / total as f64),
+            )
+        }
+    };
     TestResult {
-        goal_reach_pct: pct(Region::Goal),
-        failure_pct: pct(Region::Failure),
+        goal_reach_pct: reach,
+        failure_pct: share(count(Region::Failure)),
         mean_cost: cost.iter().sum::<f64>() / b as f64,
         mean_length: length.iter().sum::<usize>() as f64 / b as f64,
+        entered_goal_pct: entered,
+        goal_time_pct: time,
     }
 }
 
@@ -255,15 +297,33 @@ mod tests {
         let plant = Plant::by_name("cartpole").unwrap();
         let tests = TestSet::draw(&plant, 100, 2015);
         let lost: Vec<f64> = (0..=30)
-            .map(|d| lost_before_first_action(&plant, &tests, d, 0.0))
+            .map(|d| lost_before_first_action(&plant, &tests, &Episode::literal(200, d, 0.0)))
             .collect();
         assert_eq!(lost[0], 0.0);
         assert!(lost.windows(2).all(|w| w[0] <= w[1]), "{lost:?}");
         // Measured: 4 % at d = 5, 57 % at d = 10, every start by d = 28.
         assert_eq!((lost[5], lost[10], lost[30]), (4.0, 57.0, 100.0));
+        // Under the other readings of the queue's start.
+        let under = |queue, d| {
+            let e = Episode {
+                queue,
+                ..Episode::literal(200, d, 0.0)
+            };
+            lost_before_first_action(&plant, &tests, &e)
+        };
+        assert!(
+            (0..=30).all(|d| under(QueueStart::Wait, d) == 0.0),
+            "waiting loses nothing"
+        );
+        let first: Vec<f64> = (0..=30).map(|d| under(QueueStart::FirstChoice, d)).collect();
+        assert!(first.windows(2).all(|w| w[0] <= w[1]), "{first:?}");
+        // Measured: a force held for d + 1 cycles throws the pole far more often than
+        // the null force does; 7 % never fail, as a constant push carries them through
+        // the goal (the constant-force floor).
+        assert_eq!((first[0], first[5], first[10], first[30]), (0.0, 1.0, 93.0, 93.0));
         let car = Plant::by_name("mountain-car").unwrap();
         let t = TestSet::draw(&car, 100, 2015);
-        assert_eq!(lost_before_first_action(&car, &t, 30, 0.0), 0.0);
+        assert_eq!(lost_before_first_action(&car, &t, &Episode::literal(300, 30, 0.0)), 0.0);
     }
 
     #[test]
@@ -295,7 +355,7 @@ mod tests {
         }
         assert_eq!(
             &t.applied_force[..2],
-            &[0.0, 0.0],
+            &[Some(0.0), Some(0.0)],
             "the delay queue starts with the null action"
         );
         assert_eq!(plant.region(t.states.last().unwrap()), t.end);

@@ -7,8 +7,9 @@
 
 use rand::Rng;
 
+use crate::episode::Episode;
 use crate::evaluation::TestSet;
-use crate::plant::{Delayed, Dynamics, Plant, Region};
+use crate::plant::{Dynamics, Plant};
 use crate::rng::{Stream, stream};
 
 /// A policy that ignores what it observes.
@@ -44,16 +45,9 @@ pub fn standard(plant: &Plant, null_action: f64) -> Vec<(&'static str, FixedPoli
 /// The seed of the random floor's streams (fixed, so that every table agrees).
 pub const RANDOM_FLOOR_SEED: u64 = 0x000f_100f;
 
-/// Share [%] of `tests` that `policy` brings into the goal within `cycles` cycles,
-/// behind `delay` cycles of delay whose queue starts with `null_action`.
-pub fn goal_reach(
-    plant: &Plant,
-    tests: &TestSet,
-    delay: usize,
-    null_action: f64,
-    cycles: usize,
-    policy: FixedPolicy,
-) -> f64 {
+/// Share [%] of `tests` on which `policy` succeeds under `episode`'s rules (enters
+/// the goal, or ends inside it when the goal is not terminal; [`Episode::success`]).
+pub fn goal_reach(plant: &Plant, tests: &TestSet, episode: &Episode, policy: FixedPolicy) -> f64 {
     if tests.starts.is_empty() {
         return 0.0;
     }
@@ -67,21 +61,12 @@ pub fn goal_reach(
                 FixedPolicy::Random { seed } => Some(stream(seed.wrapping_add(*i as u64), Stream::Exploration)),
                 FixedPolicy::Constant(_) => None,
             };
-            let mut env = Delayed::new(plant.clone(), delay, null_action);
-            env.reset(start);
-            for _ in 0..cycles {
-                let force = match (policy, rng.as_mut()) {
-                    (FixedPolicy::Constant(f), _) => f,
-                    (FixedPolicy::Random { .. }, Some(r)) => actions[r.random_range(0..actions.len())],
-                    (FixedPolicy::Random { .. }, None) => unreachable!("a random policy has a stream"),
-                };
-                match env.step(force).region {
-                    Region::Goal => return true,
-                    Region::Failure => return false,
-                    Region::Working => {}
-                }
-            }
-            false
+            let ending = episode.run(plant.clone(), start, |_, _| match (policy, rng.as_mut()) {
+                (FixedPolicy::Constant(f), _) => f,
+                (FixedPolicy::Random { .. }, Some(r)) => actions[r.random_range(0..actions.len())],
+                (FixedPolicy::Random { .. }, None) => unreachable!("a random policy has a stream"),
+            });
+            episode.success(&ending)
         })
         .count();
     100.0 * hit as f64 / tests.starts.len() as f64
@@ -97,10 +82,11 @@ mod tests {
         let plant = Plant::by_name("cartpole").unwrap();
         let tests = TestSet::draw(&plant, 100, 2015);
         for d in [0, 3, 10] {
-            let ceiling = 100.0 - lost_before_first_action(&plant, &tests, d, 0.0);
+            let e = Episode::literal(200, d, 0.0);
+            let ceiling = 100.0 - lost_before_first_action(&plant, &tests, &e);
             for (name, p) in standard(&plant, 0.0) {
-                let a = goal_reach(&plant, &tests, d, 0.0, 200, p);
-                assert_eq!(a, goal_reach(&plant, &tests, d, 0.0, 200, p), "{name}");
+                let a = goal_reach(&plant, &tests, &e, p);
+                assert_eq!(a, goal_reach(&plant, &tests, &e, p), "{name}");
                 assert!(
                     (0.0..=ceiling).contains(&a),
                     "{name} at d = {d}: {a} > ceiling {ceiling}"
@@ -115,8 +101,9 @@ mod tests {
         // starts pass the goal box on the way (setup.md's 7 % on the thesis' starts).
         let plant = Plant::by_name("cartpole").unwrap();
         let tests = TestSet::draw(&plant, 100, 2015);
-        let lo = goal_reach(&plant, &tests, 0, 0.0, 200, FixedPolicy::Constant(-10.0));
-        let hi = goal_reach(&plant, &tests, 0, 0.0, 200, FixedPolicy::Constant(10.0));
+        let e = Episode::literal(200, 0, 0.0);
+        let lo = goal_reach(&plant, &tests, &e, FixedPolicy::Constant(-10.0));
+        let hi = goal_reach(&plant, &tests, &e, FixedPolicy::Constant(10.0));
         assert!(lo + hi > 0.0 && lo < 50.0 && hi < 50.0, "{lo} {hi}");
     }
 
@@ -124,7 +111,14 @@ mod tests {
     fn the_random_floor_changes_with_its_seed_and_not_otherwise() {
         let plant = Plant::by_name("mountain-car").unwrap();
         let tests = TestSet::draw(&plant, 200, 7);
-        let at = |seed| goal_reach(&plant, &tests, 2, 0.0, 300, FixedPolicy::Random { seed });
+        let at = |seed| {
+            goal_reach(
+                &plant,
+                &tests,
+                &Episode::literal(300, 2, 0.0),
+                FixedPolicy::Random { seed },
+            )
+        };
         assert_eq!(at(1), at(1));
         assert!((0..5).any(|s| at(s) != at(s + 1)), "five seeds, one floor");
     }

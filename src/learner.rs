@@ -18,7 +18,7 @@ use crate::config::RunConfig;
 use crate::error::Result;
 use crate::evaluation::{Policy, TestResult, TestSet, Trace, evaluate, greedy, scale_into, trace};
 use crate::memory::Memory;
-use crate::plant::{Delayed, Dynamics, MAX_STATE_DIM, Plant, Region};
+use crate::plant::{Dynamics, MAX_STATE_DIM, Plant, Region};
 use crate::readout::{FitReport, QReadout};
 use crate::rng::{Stream, stream};
 
@@ -26,7 +26,7 @@ use crate::rng::{Stream, stream};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Outcome {
-    /// Entered the goal.
+    /// Entered the goal (under a non-terminal goal: was inside it at the last cycle).
     Goal,
     /// Left the working region.
     Failure,
@@ -64,7 +64,7 @@ pub struct EpisodeRecord {
     /// Patterns this episode added (its length minus the washout, at least 0): an
     /// episode that fails before the washout is over teaches nothing.
     pub patterns_added: usize,
-    /// Patterns in the batch after this episode.
+    /// Patterns in the batch after this episode (not counting hint-to-goal patterns).
     pub batch_size: usize,
     /// Readout fit quality of this Q iteration (MLP only; 0 for ridge).
     pub fit: FitReport,
@@ -154,6 +154,31 @@ impl RunRecord {
     }
 }
 
+/// The draws of a run's hint-to-goal patterns, from their own stream of the run's
+/// seed: the goal states (as drawn, and scaled for the learner) and `k` scaled forces
+/// per state, each uniform over the plant's forces.
+fn hint_draws(
+    plant: &Plant,
+    h: &crate::config::HintToGoal,
+    seed: u64,
+    k: usize,
+    max_force: f64,
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let (n, na) = (plant.state_dim(), plant.actions().len());
+    let mut rng = stream(seed, Stream::HintToGoal);
+    let mut raw = vec![0.0; h.states * n];
+    let mut scaled = vec![0.0; h.states * n];
+    let mut actions = Vec::with_capacity(h.states * k);
+    for (s, z) in raw.chunks_exact_mut(n).zip(scaled.chunks_exact_mut(n)) {
+        plant.sample_goal(&mut rng, h.velocity_fraction, s);
+        scale_into(s, plant.input_scale(), z);
+        for _ in 0..k {
+            actions.push(plant.actions()[rng.random_range(0..na)] / max_force);
+        }
+    }
+    (raw, scaled, actions)
+}
+
 /// Receives progress from a run, without touching it (argmin-style observers).
 pub trait Observer {
     /// Called after every episode.
@@ -179,6 +204,8 @@ pub struct Learner {
     starts_rng: Pcg64,
     explore_rng: Pcg64,
     max_force: f64,
+    /// The first `hints` patterns are hint-to-goal patterns (none without the option).
+    hints: usize,
 }
 
 struct Interaction {
@@ -204,10 +231,11 @@ impl Learner {
             config.delay,
             config.null_action / max_force,
             config.seed,
-        )?;
+        )?
+        .with_queue_start(config.delay_queue);
         let q_bound = config.costs.q_bound(config.gamma);
         let readout = QReadout::new(&config.readout, memory.feature_dim(), actions, q_bound, config.seed);
-        Ok(Learner {
+        let mut learner = Learner {
             test_set: TestSet::draw(&plant, config.test.size, config.test.seed),
             config: config.clone(),
             plant,
@@ -220,7 +248,35 @@ impl Learner {
             starts_rng: stream(config.seed, Stream::TrainingStarts),
             explore_rng: stream(config.seed, Stream::Exploration),
             max_force,
-        })
+            hints: 0,
+        };
+        if let Some(h) = &config.hint_to_goal {
+            learner.add_hints(h);
+        }
+        Ok(learner)
+    }
+
+    /// Put the hint-to-goal patterns at the head of the batch, where every Q iteration
+    /// fits them: `h.states` goal states, each with a pattern for every action, a
+    /// terminal one of cost 0, so that its target is 0 whatever the Q-function says.
+    fn add_hints(&mut self, h: &crate::config::HintToGoal) {
+        let na = self.plant.actions().len();
+        let (_, states, actions) = hint_draws(
+            &self.plant,
+            h,
+            self.config.seed,
+            self.memory.hint_actions(),
+            self.max_force,
+        );
+        self.rows = self.memory.hint_features(&states, &actions, self.config.cycles());
+        for i in 0..h.states {
+            for a in 0..na {
+                self.patterns.push((i, a));
+                self.costs.push(0.0);
+                self.terminal.push(true);
+            }
+        }
+        self.hints = self.patterns.len();
     }
 
     /// Run the whole protocol: `episodes` × (interaction, Q iteration, test).
@@ -267,7 +323,7 @@ impl Learner {
     /// The greedy policy with the readout's current weights on `starts`.
     pub fn evaluate_on(&mut self, starts: &TestSet) -> TestResult {
         let (mut policy, _, config) = self.policy();
-        evaluate(&mut policy, starts, config.cycles(), &config.costs)
+        evaluate(&mut policy, starts, &config.costs)
     }
 
     /// Replace the readout's weights (as a [`HeldOutRecord`] stores them), e.g. to
@@ -292,7 +348,7 @@ impl Learner {
             train_outcome: it.outcome,
             train_cost: it.cost,
             patterns_added: it.patterns,
-            batch_size: self.patterns.len(),
+            batch_size: self.patterns.len() - self.hints,
             fit,
             test,
             timing: Timing {
@@ -304,9 +360,9 @@ impl Learner {
         })
     }
 
-    /// Number of patterns in the batch.
+    /// Number of patterns in the batch (not counting hint-to-goal patterns).
     pub fn batch_size(&self) -> usize {
-        self.patterns.len()
+        self.patterns.len() - self.hints
     }
 
     /// One training episode with the current Q-function (greedy, or ε-greedy),
@@ -317,7 +373,8 @@ impl Learner {
         let actions = plant.actions().to_vec();
         let mut start = [0.0; MAX_STATE_DIM];
         plant.sample_working_start(&mut self.starts_rng, &mut start[..n]);
-        let mut env = Delayed::new(plant.clone(), self.config.delay, self.config.null_action);
+        let rules = self.config.episode();
+        let mut env = rules.env(plant.clone());
         env.reset(&start[..n]);
         let mut scaled = [0.0; MAX_STATE_DIM];
         scale_into(env.state(), plant.input_scale(), &mut scaled[..n]);
@@ -329,7 +386,8 @@ impl Learner {
         let mut cost = 0.0;
         let mut outcome = Outcome::Timeout;
         let mut length = 0;
-        for t in 0..self.config.cycles() {
+        let mut last = Region::Working;
+        for t in 0..rules.decisions() {
             self.readout.q_values(tracker.features(), &mut q);
             let mut a = greedy(&q);
             if self.config.epsilon > 0.0 && self.explore_rng.random::<f64>() < self.config.epsilon {
@@ -343,17 +401,21 @@ impl Learner {
             self.memory
                 .observe(&mut tracker, &scaled[..n], &[actions[a] / self.max_force]);
             self.rows.extend_from_slice(tracker.features());
+            let ends = rules.goal.ends(tr.region);
             if t >= washout {
                 self.patterns.push((row0 + t, a));
                 self.costs.push(c);
-                self.terminal.push(tr.region.is_terminal());
+                self.terminal.push(ends);
             }
-            match tr.region {
-                Region::Goal => outcome = Outcome::Goal,
-                Region::Failure => outcome = Outcome::Failure,
-                Region::Working => continue,
+            last = tr.region;
+            if ends {
+                break;
             }
-            break;
+        }
+        match last {
+            Region::Goal => outcome = Outcome::Goal,
+            Region::Failure => outcome = Outcome::Failure,
+            Region::Working => {}
         }
         Interaction {
             length,
@@ -369,6 +431,14 @@ impl Learner {
         if self.patterns.is_empty() {
             return Ok((FitReport::default(), 0.0));
         }
+        let targets = self.targets();
+        let start = Instant::now();
+        let report = self.readout.fit(&self.rows, &self.patterns, &targets)?;
+        Ok((report, start.elapsed().as_secs_f64()))
+    }
+
+    /// Every pattern's target under the current Q-function.
+    fn targets(&mut self) -> Vec<f64> {
         let f = self.memory.feature_dim();
         let na = self.plant.actions().len();
         let total_rows = self.rows.len() / f;
@@ -384,15 +454,11 @@ impl Learner {
             }
         }
         let gamma = self.config.gamma;
-        let targets: Vec<f64> = self
-            .patterns
+        self.patterns
             .iter()
             .zip(self.costs.iter().zip(&self.terminal))
             .map(|(&(row, _), (&c, &term))| if term { c } else { c + gamma * min_q[row + 1] })
-            .collect();
-        let start = Instant::now();
-        let report = self.readout.fit(&self.rows, &self.patterns, &targets)?;
-        Ok((report, start.elapsed().as_secs_f64()))
+            .collect()
     }
 
     /// How much the current Q-function separates the actions on the batch's states:
@@ -403,7 +469,7 @@ impl Learner {
         let (f, na) = (self.memory.feature_dim(), self.plant.actions().len());
         let (mut gap, mut size, mut n) = (0.0, 0.0, 0usize);
         let mut q = vec![0.0; na];
-        for &(row, _) in &self.patterns {
+        for &(row, _) in &self.patterns[self.hints..] {
             self.readout.q_values(&self.rows[row * f..(row + 1) * f], &mut q);
             let (lo, hi) = q
                 .iter()
@@ -419,21 +485,20 @@ impl Learner {
     /// The greedy run of the current policy from test start `index`, recorded.
     pub fn trace(&mut self, index: usize) -> Trace {
         let (mut policy, tests, config) = self.policy();
-        trace(&mut policy, tests, index, config.cycles(), &config.costs)
+        trace(&mut policy, tests, index, &config.costs)
     }
 
     /// The greedy policy on the fixed test set.
     fn test(&mut self) -> TestResult {
         let (mut policy, tests, config) = self.policy();
-        evaluate(&mut policy, tests, config.cycles(), &config.costs)
+        evaluate(&mut policy, tests, &config.costs)
     }
 
     /// The current greedy policy, with the test set and config it is tested under.
     fn policy(&mut self) -> (Policy<'_>, &TestSet, &RunConfig) {
         let policy = Policy {
             plant: &self.plant,
-            delay: self.config.delay,
-            null_action: self.config.null_action,
+            episode: self.config.episode(),
             memory: &self.memory,
             readout: &mut self.readout,
         };
@@ -524,13 +589,13 @@ mod tests {
                     learner.episode(e).unwrap();
                 }
                 let (mut policy, tests, config) = learner.policy();
-                let together = evaluate(&mut policy, tests, config.cycles(), &config.costs);
+                let together = evaluate(&mut policy, tests, &config.costs);
                 let (mut goal, mut failure, mut cost, mut length) = (0.0, 0.0, 0.0, 0.0);
                 for start in &tests.starts {
                     let alone = TestSet {
                         starts: vec![start.clone()],
                     };
-                    let r = evaluate(&mut policy, &alone, config.cycles(), &config.costs);
+                    let r = evaluate(&mut policy, &alone, &config.costs);
                     goal += r.goal_reach_pct / 100.0;
                     failure += r.failure_pct / 100.0;
                     cost += r.mean_cost;
@@ -581,55 +646,243 @@ mod tests {
     /// Every stored pattern (z_t, a_t, c_t, z_{t+1}) of a delayed episode must be what
     /// the delayed plant did: replaying the stored actions through a fresh delayed plant
     /// from the stored first state gives the stored next states, costs and terminal
-    /// flags, and the action in flight recorded in z_{t+1} is a_t. Run at d = 1 and 3
-    /// with the augmented state, whose features expose both the state and the pending
-    /// actions, and at d = 2 with the delay line.
+    /// flags, and the actions in flight recorded in z_{t+1} are the queue's. Run at
+    /// d = 1 and 3 with the augmented state, whose features expose both the state and
+    /// the pending actions, and at d = 2 with the delay line, under each reading of the
+    /// queue's start.
     #[test]
     fn delayed_episodes_are_stored_as_the_plant_ran_them() {
-        for (delay, memory) in [(1, "augmented_state"), (3, "augmented_state"), (2, "delay_line")] {
-            let config = RunConfig::from_toml(&format!(
-                "delay = {delay}\nepisodes = 3\nepsilon = 0.5\n[plant]\nkind = \"cartpole\"\n\
-                 [memory]\nkind = \"{memory}\"\n[readout]\nkind = \"mlp\"\nepochs = 5\n"
-            ))
-            .unwrap();
-            let mut learner = Learner::new(&config).unwrap();
-            for episode in 1..=3 {
-                learner.episode(episode).unwrap();
+        use crate::plant::QueueStart;
+        for queue in [QueueStart::NullAction, QueueStart::Wait, QueueStart::FirstChoice] {
+            for (delay, memory) in [(1, "augmented_state"), (3, "augmented_state"), (2, "delay_line")] {
+                let mut config = RunConfig::from_toml(&format!(
+                    "delay = {delay}\nepisodes = 3\nepsilon = 0.5\n[plant]\nkind = \"cartpole\"\n\
+                     [memory]\nkind = \"{memory}\"\n[readout]\nkind = \"mlp\"\nepochs = 5\n"
+                ))
+                .unwrap();
+                config.delay_queue = queue;
+                let what = format!("{queue:?}, d = {delay}, {memory}");
+                let mut learner = Learner::new(&config).unwrap();
+                for episode in 1..=3 {
+                    learner.episode(episode).unwrap();
+                }
+                let (n, f) = (learner.plant.state_dim(), learner.memory.feature_dim());
+                let scale = learner.plant.input_scale().to_vec();
+                let actions = learner.plant.actions().to_vec();
+                let row = |i: usize| &learner.rows[i * f..(i + 1) * f];
+                // A pattern whose row does not follow the previous one's starts an episode
+                // (the washout is 0, and each episode also stores its final next state).
+                let mut env = config.episode().env(learner.plant.clone());
+                let mut episodes = 0;
+                let mut waited = 0;
+                for (k, &(r, a)) in learner.patterns.iter().enumerate() {
+                    if k == 0 || learner.patterns[k - 1].0 + 1 != r {
+                        let s0: Vec<f64> = row(r)[..n].iter().zip(&scale).map(|(x, s)| x / s).collect();
+                        env.reset(&s0);
+                        episodes += 1;
+                    }
+                    let before = env.state().to_vec();
+                    let tr = env.step(actions[a]);
+                    if tr.applied_force.is_none() {
+                        waited += 1;
+                        assert_eq!(env.state(), &before[..], "{what}: the plant stood still");
+                    }
+                    let next = row(r + 1);
+                    for (j, (&x, &s)) in env.state().iter().zip(&scale).enumerate() {
+                        assert!(
+                            (next[j] - x * s).abs() <= 1e-12 * (1.0 + x.abs()),
+                            "{what}, pattern {k}: z_(t+1) is not the state the plant reached"
+                        );
+                    }
+                    if memory == "augmented_state" {
+                        let mut in_flight: Vec<f64> = env
+                            .delay()
+                            .pending()
+                            .collect::<Vec<_>>()
+                            .iter()
+                            .rev()
+                            .map(|p| p / learner.max_force)
+                            .collect();
+                        // A waiting queue not yet full: the empty slots hold the null action.
+                        in_flight.resize(delay, config.null_action);
+                        assert_eq!(
+                            &next[n..],
+                            &in_flight[..],
+                            "{what}: z_(t+1) holds the actions in flight"
+                        );
+                    }
+                    assert_eq!(learner.costs[k], config.costs.of(tr.region), "pattern {k}");
+                    assert_eq!(learner.terminal[k], tr.region.is_terminal(), "pattern {k}");
+                }
+                assert_eq!(episodes, 3, "{what}: three episodes");
+                let expect_wait = if queue == QueueStart::Wait { 3 * delay } else { 0 };
+                assert_eq!(waited, expect_wait, "{what}: d waiting cycles per episode");
             }
-            let (n, f) = (learner.plant.state_dim(), learner.memory.feature_dim());
-            let scale = learner.plant.input_scale().to_vec();
-            let actions = learner.plant.actions().to_vec();
-            let row = |i: usize| &learner.rows[i * f..(i + 1) * f];
-            // A pattern whose row does not follow the previous one's starts an episode
-            // (the washout is 0, and each episode also stores its final next state).
-            let mut env = Delayed::new(learner.plant.clone(), delay, config.null_action);
-            let mut pending = std::collections::VecDeque::new();
-            let mut episodes = 0;
-            for (k, &(r, a)) in learner.patterns.iter().enumerate() {
-                if k == 0 || learner.patterns[k - 1].0 + 1 != r {
-                    let s0: Vec<f64> = row(r)[..n].iter().zip(&scale).map(|(x, s)| x / s).collect();
-                    env.reset(&s0);
-                    pending = std::iter::repeat_n(config.null_action, delay).collect();
-                    episodes += 1;
-                }
-                let tr = env.step(actions[a]);
-                pending.push_back(actions[a]);
-                assert_eq!(tr.applied_force, pending.pop_front().unwrap());
-                let next = row(r + 1);
-                for (j, (&x, &s)) in env.state().iter().zip(&scale).enumerate() {
-                    assert!(
-                        (next[j] - x * s).abs() <= 1e-12 * (1.0 + x.abs()),
-                        "d = {delay}, pattern {k}: z_(t+1) is not the state the plant reached"
-                    );
-                }
-                if memory == "augmented_state" {
-                    let in_flight: Vec<f64> = pending.iter().rev().map(|p| p / learner.max_force).collect();
-                    assert_eq!(&next[n..], &in_flight[..], "d = {delay}: z_(t+1) holds a_t, a_(t-1), …");
-                }
-                assert_eq!(learner.costs[k], config.costs.of(tr.region), "pattern {k}");
-                assert_eq!(learner.terminal[k], tr.region.is_terminal(), "pattern {k}");
-            }
-            assert_eq!(episodes, 3, "d = {delay}: three episodes");
         }
+    }
+
+    fn config(text: &str) -> RunConfig {
+        let mut c = RunConfig::from_toml(&format!("{text}\n[plant]\nkind = \"cartpole\"\n")).unwrap();
+        c.test.size = 20;
+        if let crate::readout::ReadoutConfig::Mlp(m) = &mut c.readout {
+            m.epochs = 5;
+        }
+        c
+    }
+
+    /// Hint-to-goal patterns for every memory: as many as asked (one per action for
+    /// each state), at the head of the batch, terminal with cost 0 so that their
+    /// target is 0, their states inside the goal, and the features what the memory
+    /// holds for that state held still.
+    #[test]
+    fn hint_patterns_lie_in_the_goal_with_target_zero_for_every_action_and_memory() {
+        let memories = [
+            "kind = \"reservoir\"\nwashout = 1",
+            "kind = \"reservoir\"\nwashout = 1\naction_feedback = true",
+            "kind = \"delay_line\"",
+            "kind = \"delay_line\"\nlength = 0",
+            "kind = \"augmented_state\"",
+        ];
+        for memory in memories {
+            let mut c = config(&format!(
+                "delay = 3\nepisodes = 2\n[memory]\n{memory}\n[hint_to_goal]\nstates = 12\n"
+            ));
+            let mut learner = Learner::new(&c).unwrap();
+            let (n, f, na) = (learner.plant.state_dim(), learner.memory.feature_dim(), 2);
+            assert_eq!((learner.hints, learner.patterns.len()), (24, 24), "{memory}");
+            assert_eq!(learner.rows.len(), 12 * f, "{memory}: one feature row per hint state");
+            for (k, &(row, a)) in learner.patterns.iter().enumerate() {
+                assert_eq!((row, a), (k / na, k % na), "{memory}: every action of every state");
+                assert!(learner.terminal[k] && learner.costs[k] == 0.0, "{memory}");
+            }
+            let k = learner.memory.hint_actions();
+            let h = c.hint_to_goal.clone().unwrap();
+            let (raw, scaled, actions) = hint_draws(&learner.plant, &h, c.seed, k, learner.max_force);
+            for i in 0..12 {
+                let (s, u) = (&raw[i * n..(i + 1) * n], &scaled[i * n..(i + 1) * n]);
+                let z = &learner.rows[i * f..(i + 1) * f];
+                assert_eq!(learner.plant.region(s), Region::Goal, "{memory}: {s:?}");
+                assert!(s[1].abs() <= 1.0 && s[3].abs() <= 1.0, "{memory}: ±1 (rad|m)/s");
+                let a = &actions[i * k..(i + 1) * k];
+                match learner.memory.reservoir() {
+                    None if memory.contains("delay_line") => {
+                        assert!(z.chunks(n).all(|c| c == u), "{memory}: the state repeated")
+                    }
+                    None => {
+                        assert_eq!(
+                            (&z[..n], &z[n..]),
+                            (u, a),
+                            "{memory}: the state and the forces in flight"
+                        );
+                        assert!(a.len() == 3 && a.iter().all(|x| x.abs() == 1.0), "{memory}");
+                    }
+                    Some(r) => {
+                        // The reservoir run from an episode's start on the input held for
+                        // the episode's 200 cycles (with feedback, the first input carries
+                        // the null action), and then settled: one more step barely moves it.
+                        let held: Vec<f64> = u.iter().chain(a).copied().collect();
+                        let first: Vec<f64> = u.iter().copied().chain(a.iter().map(|_| 0.0)).collect();
+                        let inputs: Vec<f64> = first
+                            .iter()
+                            .chain(held.iter().cycle().take(199 * held.len()))
+                            .copied()
+                            .collect();
+                        let run = r.run(&inputs);
+                        let last = &run[run.len() - f..];
+                        assert!(z.iter().zip(last).all(|(x, y)| (x - y).abs() < 1e-12), "{memory}");
+                        let again = r.run(&inputs.iter().chain(&held).copied().collect::<Vec<_>>());
+                        let moved = again[again.len() - f..]
+                            .iter()
+                            .zip(z)
+                            .map(|(x, y)| (x - y).abs())
+                            .fold(0.0, f64::max);
+                        assert!(moved < 1e-9, "{memory}: settled, moved {moved:e}");
+                    }
+                }
+            }
+            // The targets of the hint patterns stay 0 after learning has begun.
+            for e in 1..=2 {
+                learner.episode(e).unwrap();
+            }
+            let targets = learner.targets();
+            assert!(targets[..24].iter().all(|&t| t == 0.0), "{memory}");
+            assert!(
+                targets[24..].iter().any(|&t| t != 0.0),
+                "{memory}: real patterns follow"
+            );
+            assert_eq!(learner.batch_size(), learner.patterns.len() - 24);
+            // Without the option, no hint pattern and the same serialised config as before.
+            c.hint_to_goal = None;
+            assert_eq!(Learner::new(&c).unwrap().patterns.len(), 0);
+        }
+    }
+
+    /// Under a non-terminal goal a cycle inside the goal costs the goal cost and ends
+    /// nothing; only a failure is terminal. The test metric is the share of starts
+    /// inside the goal at the last cycle, beside the share that entered it and the
+    /// share of cycles spent inside, each checked start by start against its trace.
+    #[test]
+    fn a_non_terminal_goal_costs_nothing_ends_nothing_and_is_judged_at_the_end() {
+        let mut c = config(
+            "episodes = 4\nepsilon = 0.3\ngoal = \"non_terminal\"\n[memory]\nkind = \"delay_line\"\nlength = 0\n",
+        );
+        // A goal wide enough that training and tests pass through it.
+        if let Plant::CartPole(p) = &mut c.plant {
+            p.goal_theta = 0.2;
+            p.goal_x = 1.0;
+        }
+        let mut learner = Learner::new(&c).unwrap();
+        for e in 1..=4 {
+            learner.episode(e).unwrap();
+        }
+        let (n, f) = (learner.plant.state_dim(), learner.memory.feature_dim());
+        let scale = learner.plant.input_scale().to_vec();
+        let mut inside = 0;
+        for (k, &(r, _)) in learner.patterns.iter().enumerate() {
+            let next: Vec<f64> = learner.rows[(r + 1) * f..(r + 1) * f + n]
+                .iter()
+                .zip(&scale)
+                .map(|(x, s)| x / s)
+                .collect();
+            match learner.plant.region(&next) {
+                Region::Goal => {
+                    inside += 1;
+                    assert!(!learner.terminal[k] && learner.costs[k] == c.costs.goal, "pattern {k}");
+                }
+                Region::Failure => assert!(learner.terminal[k] && learner.costs[k] == c.costs.failure),
+                Region::Working => assert!(!learner.terminal[k] && learner.costs[k] == c.costs.step),
+            }
+        }
+        assert!(inside > 0, "training passed through the goal");
+        let decisions = c.episode().decisions() as f64;
+        let (mut at_end, mut entered) = (0, 0);
+        for i in 0..c.test.size {
+            let t = learner.trace(i);
+            let alone = TestSet {
+                starts: vec![learner.test_set.starts[i].clone()],
+            };
+            let r = learner.evaluate_on(&alone);
+            let in_goal = t.states[1..]
+                .iter()
+                .filter(|s| learner.plant.region(s) == Region::Goal)
+                .count();
+            let end = t.end == Region::Goal;
+            assert_eq!(r.goal_reach_pct, if end { 100.0 } else { 0.0 }, "start {i}");
+            assert_eq!(r.entered_goal_pct, Some(if in_goal > 0 { 100.0 } else { 0.0 }));
+            assert_eq!(r.goal_time_pct, Some(100.0 * in_goal as f64 / decisions), "start {i}");
+            assert!(t.end == Region::Failure || t.chosen_force.len() == decisions as usize);
+            at_end += usize::from(end);
+            entered += usize::from(in_goal > 0);
+        }
+        let all = learner.test();
+        let size = c.test.size as f64;
+        assert_eq!(all.goal_reach_pct, 100.0 * at_end as f64 / size);
+        assert_eq!(all.entered_goal_pct, Some(100.0 * entered as f64 / size));
+        assert!(entered > 0, "some test runs enter the goal");
+        // Under the thesis' reading the new fields stay out of the record.
+        c.goal = crate::plant::GoalReading::Terminal;
+        let r = Learner::new(&c).unwrap().test();
+        assert_eq!((r.entered_goal_pct, r.goal_time_pct), (None, None));
+        assert!(!serde_json::to_string(&r).unwrap().contains("goal_time"));
     }
 }

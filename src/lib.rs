@@ -4,6 +4,7 @@
 //! Systems* (Zohouri, MSc thesis, Freiburg 2015). The modules follow the thesis:
 //!
 //! - [`plant`]: the CLSquare cart-pole and mountain car, costs, and the action delay;
+//! - [`episode`]: the rules of an episode (length, delay queue, goal reading);
 //! - [`esn`]: the echo state network that gives the Q-function a memory;
 //! - [`readout`]: ridge regression and the MLP trained with Rprop;
 //! - [`memory`]: what a learner sees of the past (reservoir, delay line, augmented state);
@@ -15,6 +16,7 @@
 //! The library does no file I/O; the `esfq` binary and `xtask` do.
 
 pub mod config;
+pub mod episode;
 pub mod error;
 pub mod esn;
 pub mod evaluation;

@@ -188,7 +188,7 @@ fn simulate(plant: &str, start: &str, actions: &str, delay: usize, null_action: 
     for (t, &force) in forces.iter().enumerate() {
         let tr = env.step(force);
         let fields = [
-            format!("{:e}", tr.applied_force),
+            tr.applied_force.map(|f| format!("{f:e}")).unwrap_or_default(),
             format!("{:e}", costs.of(tr.region)),
             tr.region.as_str().into(),
         ];

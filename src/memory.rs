@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::esn::{Reservoir, ReservoirParams};
+use crate::plant::QueueStart;
 
 /// Which memory, with its parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -82,6 +83,9 @@ pub struct Memory {
     state_dim: usize,
     washout: usize,
     null_action: f64,
+    /// The delay queue starts filled with the first choice, so the augmented state's
+    /// actions in flight are all that choice after the first cycle.
+    first_choice_fills: bool,
 }
 
 /// The features of a batch of episodes, row-major `batch × feature_dim`.
@@ -92,6 +96,8 @@ pub struct Tracker {
     /// The reservoir's inputs s ⊕ a, when the action is fed back.
     inputs: Vec<f64>,
     batch: usize,
+    /// Cycles observed since the start (the same for every row).
+    cycles: usize,
 }
 
 impl Tracker {
@@ -144,7 +150,59 @@ impl Memory {
             state_dim,
             washout,
             null_action,
+            first_choice_fills: false,
         })
+    }
+
+    /// Follow the delay queue's start reading: under [`QueueStart::FirstChoice`] the
+    /// augmented state records the first choice in every slot of the actions in
+    /// flight, as the queue holds it; the other memories do not see the queue.
+    pub fn with_queue_start(mut self, queue: QueueStart) -> Self {
+        self.first_choice_fills = queue == QueueStart::FirstChoice;
+        self
+    }
+
+    /// Scaled actions a hint-to-goal pattern needs beside its plant state: the
+    /// augmented state's actions in flight, or the held action of a reservoir with
+    /// action feedback; none for the others.
+    pub fn hint_actions(&self) -> usize {
+        match &self.kind {
+            Kind::Reservoir(r) => r.input_dim() - self.state_dim,
+            Kind::DelayLine(_) => 0,
+            Kind::Augmented(l) => *l,
+        }
+    }
+
+    /// The features of hint-to-goal patterns for the scaled goal states `states`
+    /// (row-major) with `actions` (row-major, [`Memory::hint_actions`] per state):
+    /// what the memory would hold had the plant stayed in that state, as the delay
+    /// line holds at an episode start. The delay line repeats the state; the augmented
+    /// state appends the actions as the ones in flight; a reservoir runs from an
+    /// episode's start on the state (and the action) held for `cycles` cycles, which
+    /// brings it close to its fixed point for that input, the only reservoir state
+    /// that follows from a plant state alone.
+    pub fn hint_features(&self, states: &[f64], actions: &[f64], cycles: usize) -> Vec<f64> {
+        let m = self.state_dim;
+        let (batch, k) = (states.len() / m, self.hint_actions());
+        assert_eq!(actions.len(), batch * k, "hint_features: {k} actions per state");
+        match &self.kind {
+            Kind::Reservoir(_) => {
+                let mut t = self.start(states);
+                for _ in 1..cycles.max(1) {
+                    self.observe(&mut t, states, actions);
+                }
+                t.features
+            }
+            Kind::DelayLine(_) => self.start(states).features,
+            Kind::Augmented(_) => {
+                let mut out = Vec::with_capacity(batch * (m + k));
+                for i in 0..batch {
+                    out.extend_from_slice(&states[i * m..(i + 1) * m]);
+                    out.extend_from_slice(&actions[i * k..(i + 1) * k]);
+                }
+                out
+            }
+        }
     }
 
     /// Width of a feature vector.
@@ -179,6 +237,7 @@ impl Memory {
             scratch: vec![0.0; batch * f],
             inputs: Vec::new(),
             batch,
+            cycles: 0,
         };
         match &self.kind {
             Kind::Reservoir(r) if r.input_dim() > m => {
@@ -229,8 +288,11 @@ impl Memory {
                 }
             }
             Kind::Augmented(l) => {
+                let fill = self.first_choice_fills && t.cycles == 0;
                 for ((row, s), &a) in t.features.chunks_exact_mut(f).zip(states.chunks_exact(m)).zip(actions) {
-                    if *l > 0 {
+                    if fill {
+                        row[m..].fill(a);
+                    } else if *l > 0 {
                         row.copy_within(m..f - 1, m + 1);
                         row[m] = a;
                     }
@@ -238,6 +300,7 @@ impl Memory {
                 }
             }
         }
+        t.cycles += 1;
     }
 }
 

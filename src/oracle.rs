@@ -20,8 +20,9 @@ use std::collections::BTreeMap;
 
 use nalgebra::{Matrix4, Vector4};
 
+use crate::episode::Episode;
 use crate::evaluation::TestSet;
-use crate::plant::{CartPole, Delayed, Dynamics, Plant, Region};
+use crate::plant::{CartPole, Dynamics, GoalReading, Plant, QueueStart, Region};
 
 /// The discrete-time LQR of the cart-pole linearised about upright at its control
 /// cycle: gain K (u = −K·s) and cost-to-go matrix P (sᵀPs).
@@ -79,19 +80,52 @@ pub enum Outcome {
     NotReached,
 }
 
-/// The state after `delay` cycles of `null_action`, or the outcome if those cycles end
-/// the episode already.
-fn after_delay(cp: &CartPole, start: &[f64], delay: usize, null_action: f64) -> Result<[f64; 4], Outcome> {
-    let mut s: [f64; 4] = start[..4].try_into().expect("cart-pole state");
-    for t in 0..delay {
-        cp.step(&mut s, null_action);
-        match cp.region(&s) {
-            Region::Goal => return Err(Outcome::Goal(t + 1)),
-            Region::Failure => return Err(Outcome::NotReached),
-            Region::Working => {}
+/// Where the agent's free choices begin: the states the plant can be in at that
+/// plant cycle, and the cycle; or the outcome, if the forced cycles decide it already.
+/// Under [`QueueStart::NullAction`] the first d cycles run under the null action;
+/// under [`QueueStart::Wait`] nothing is forced (the plant waits for the queue); under
+/// [`QueueStart::FirstChoice`] one free choice is held for d + 1 cycles, so each force
+/// gives one state.
+fn free_from(cp: &CartPole, start: &[f64], episode: &Episode) -> Result<(Vec<[f64; 4]>, usize), Outcome> {
+    let s: [f64; 4] = start[..4].try_into().expect("cart-pole state");
+    let hold = |force: f64, cycles: usize| -> Result<[f64; 4], Outcome> {
+        let mut s = s;
+        for t in 0..cycles {
+            cp.step(&mut s, force);
+            let region = cp.region(&s);
+            if region == Region::Goal && episode.goal.ends(region) {
+                return Err(Outcome::Goal(t + 1));
+            }
+            if region == Region::Failure {
+                return Err(Outcome::NotReached);
+            }
+        }
+        Ok(s)
+    };
+    let cycles = episode.cycles;
+    match episode.queue {
+        QueueStart::NullAction => {
+            let d = episode.delay.min(cycles);
+            hold(episode.null_action, d).map(|s| (vec![s], d))
+        }
+        QueueStart::Wait => Ok((vec![s], 0)),
+        QueueStart::FirstChoice => {
+            let d = (episode.delay + 1).min(cycles);
+            let mut states = Vec::new();
+            for &a in &cp.actions {
+                match hold(a, d) {
+                    Ok(s) => states.push(s),
+                    Err(Outcome::Goal(t)) => return Err(Outcome::Goal(t)),
+                    Err(Outcome::NotReached) => {}
+                }
+            }
+            if states.is_empty() {
+                Err(Outcome::NotReached)
+            } else {
+                Ok((states, d))
+            }
         }
     }
-    Ok(s)
 }
 
 /// Grid cell of a state, for the beam's diversity: 0.005 rad, 0.02 rad/s, 0.01 m,
@@ -101,23 +135,27 @@ fn cell(s: &[f64; 4]) -> [i64; 4] {
     std::array::from_fn(|i| (s[i] / w[i]).floor() as i64)
 }
 
-/// Beam search of width `width` for forces that bring the cart-pole from `start` into
-/// the goal within `cycles` cycles, the first `delay` of them under `null_action`.
-pub fn beam_search(
-    cp: &CartPole,
-    start: &[f64],
-    delay: usize,
-    null_action: f64,
-    cycles: usize,
-    width: usize,
-) -> Outcome {
-    let s = match after_delay(cp, start, delay.min(cycles), null_action) {
-        Ok(s) => s,
+/// Beam search of width `width` for forces that bring the cart-pole from `start` to
+/// success under `episode`'s rules: into the goal within its cycles, or, when the goal
+/// does not end an episode, into the goal at its last cycle (goal states then stay in
+/// the beam like any other).
+pub fn beam_search(cp: &CartPole, start: &[f64], episode: &Episode, width: usize) -> Outcome {
+    let (mut beam, from) = match free_from(cp, start, episode) {
+        Ok(b) => b,
         Err(o) => return o,
     };
+    let cycles = episode.cycles;
+    let terminal = episode.goal == GoalReading::Terminal;
+    if from >= cycles {
+        let in_goal = !terminal && beam.iter().any(|s| cp.region(s) == Region::Goal);
+        return if in_goal {
+            Outcome::Goal(cycles)
+        } else {
+            Outcome::NotReached
+        };
+    }
     let lqr = Lqr::new(cp);
-    let mut beam = vec![s];
-    for t in delay..cycles {
+    for t in from..cycles {
         // Best state per grid cell; BTreeMap so ties and order never depend on hashing.
         let mut next: BTreeMap<[i64; 4], (f64, [f64; 4])> = BTreeMap::new();
         for s in &beam {
@@ -125,9 +163,10 @@ pub fn beam_search(
                 let mut c = *s;
                 cp.step(&mut c, a);
                 match cp.region(&c) {
-                    Region::Goal => return Outcome::Goal(t + 1),
+                    Region::Goal if terminal => return Outcome::Goal(t + 1),
+                    Region::Goal if t + 1 == cycles => return Outcome::Goal(t + 1),
                     Region::Failure => continue,
-                    Region::Working => {}
+                    Region::Goal | Region::Working => {}
                 }
                 let h = lqr.cost(&c);
                 let e = next.entry(cell(&c)).or_insert((h, c));
@@ -147,42 +186,34 @@ pub fn beam_search(
 }
 
 /// The closed-loop bang-bang LQR controller with the model-based prediction through
-/// the delay, run through the real delay wrapper.
-pub fn bang_bang_lqr(cp: &CartPole, start: &[f64], delay: usize, null_action: f64, cycles: usize) -> Outcome {
+/// the delay (the current state advanced through the forces still queued), run
+/// through the real delay wrapper under `episode`'s rules.
+pub fn bang_bang_lqr(cp: &CartPole, start: &[f64], episode: &Episode) -> Outcome {
     let lqr = Lqr::new(cp);
     let fmax = cp.actions.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-    let mut env = Delayed::new(Plant::CartPole(cp.clone()), delay, null_action);
-    env.reset(start);
-    let mut queue: std::collections::VecDeque<f64> = std::iter::repeat_n(null_action, delay).collect();
-    for t in 0..cycles {
+    let ending = episode.run(cp.clone(), start, |env, _| {
         // Predict where the force chosen now will act.
         let mut s: [f64; 4] = env.state()[..4].try_into().expect("cart-pole state");
-        for &f in &queue {
+        for f in env.delay().pending() {
             cp.step(&mut s, f);
         }
         let u = -(lqr.k.transpose() * Vector4::from_column_slice(&s))[0];
-        let force = if u >= 0.0 { fmax } else { -fmax };
-        queue.push_back(force);
-        queue.pop_front();
-        let tr = env.step(force);
-        match tr.region {
-            Region::Goal => return Outcome::Goal(t + 1),
-            Region::Failure => return Outcome::NotReached,
-            Region::Working => {}
-        }
+        if u >= 0.0 { fmax } else { -fmax }
+    });
+    if episode.success(&ending) {
+        Outcome::Goal(ending.decisions)
+    } else {
+        Outcome::NotReached
     }
-    Outcome::NotReached
 }
 
-/// Share [%] of `tests` an oracle brings to the goal; None for a plant it does not
-/// know (only the cart-pole).
+/// Share [%] of `tests` an oracle brings to success under `episode`; None for a plant
+/// it does not know (only the cart-pole).
 pub fn goal_reach(
     plant: &Plant,
     tests: &TestSet,
-    delay: usize,
-    null_action: f64,
-    cycles: usize,
-    oracle: impl Fn(&CartPole, &[f64], usize, f64, usize) -> Outcome,
+    episode: &Episode,
+    oracle: impl Fn(&CartPole, &[f64], &Episode) -> Outcome,
 ) -> Option<f64> {
     let Plant::CartPole(cp) = plant else { return None };
     if tests.starts.is_empty() {
@@ -191,7 +222,7 @@ pub fn goal_reach(
     let hit = tests
         .starts
         .iter()
-        .filter(|s| matches!(oracle(cp, s, delay, null_action, cycles), Outcome::Goal(_)))
+        .filter(|s| matches!(oracle(cp, s, episode), Outcome::Goal(_)))
         .count();
     Some(100.0 * hit as f64 / tests.starts.len() as f64)
 }
@@ -206,27 +237,58 @@ mod tests {
         let plant = Plant::by_name("cartpole").unwrap();
         let Plant::CartPole(cp) = &plant else { unreachable!() };
         let tests = TestSet::draw(&plant, 30, 2015);
-        for delay in [0, 5, 10] {
-            let ceiling = 100.0 - lost_before_first_action(&plant, &tests, delay, 0.0);
-            let bang = goal_reach(&plant, &tests, delay, 0.0, 200, bang_bang_lqr).unwrap();
-            let beam = goal_reach(&plant, &tests, delay, 0.0, 200, |c, s, d, n, t| {
-                beam_search(c, s, d, n, t, 64)
-            })
-            .unwrap();
-            assert!(
-                bang <= beam + 1e-9 && beam <= ceiling + 1e-9,
-                "d = {delay}: {bang} ≤ {beam} ≤ {ceiling}"
-            );
+        for queue in [QueueStart::NullAction, QueueStart::Wait, QueueStart::FirstChoice] {
+            for delay in [0, 5, 10] {
+                let e = Episode {
+                    queue,
+                    ..Episode::literal(200, delay, 0.0)
+                };
+                let ceiling = 100.0 - lost_before_first_action(&plant, &tests, &e);
+                let bang = goal_reach(&plant, &tests, &e, bang_bang_lqr).unwrap();
+                let beam = goal_reach(&plant, &tests, &e, |c, s, e| beam_search(c, s, e, 64)).unwrap();
+                assert!(
+                    bang <= beam + 1e-9 && beam <= ceiling + 1e-9,
+                    "{queue:?}, d = {delay}: {bang} ≤ {beam} ≤ {ceiling}"
+                );
+                if queue == QueueStart::Wait {
+                    assert_eq!(ceiling, 100.0, "a waiting queue loses no start");
+                }
+            }
         }
+        let literal = |d| Episode::literal(200, d, 0.0);
         // The search finds a way from an easy start at once.
         assert!(matches!(
-            beam_search(cp, &[0.1, 0.0, 0.0, 0.0], 0, 0.0, 200, 16),
+            beam_search(cp, &[0.1, 0.0, 0.0, 0.0], &literal(0), 16),
             Outcome::Goal(_)
         ));
-        // A start lost during the delay is not reached.
-        assert_eq!(
-            beam_search(cp, &[0.5, 0.0, 0.0, 0.0], 25, 0.0, 200, 16),
-            Outcome::NotReached
-        );
+        // A start lost during the delay is not reached, unless the plant waits.
+        let far = [0.5, 0.0, 0.0, 0.0];
+        assert_eq!(beam_search(cp, &far, &literal(25), 16), Outcome::NotReached);
+        let wait = Episode {
+            queue: QueueStart::Wait,
+            ..literal(25)
+        };
+        assert!(matches!(beam_search(cp, &far, &wait, 16), Outcome::Goal(_)));
+    }
+
+    #[test]
+    fn with_a_non_terminal_goal_the_oracles_must_end_inside_it() {
+        let plant = Plant::by_name("cartpole").unwrap();
+        let Plant::CartPole(cp) = &plant else { unreachable!() };
+        let e = Episode {
+            goal: GoalReading::NonTerminal,
+            ..Episode::literal(200, 0, 0.0)
+        };
+        // From an easy start a closed-loop controller can hold the goal to the end.
+        let start = [0.1, 0.0, 0.0, 0.0];
+        assert_eq!(beam_search(cp, &start, &e, 64), Outcome::Goal(200));
+        // And a run that ends inside the goal is what the episode's rules call success.
+        let ending = e.run(cp.clone(), &start, |env, _| {
+            let lqr = Lqr::new(cp);
+            let u = -(lqr.k.transpose() * Vector4::from_column_slice(env.state()))[0];
+            if u >= 0.0 { 10.0 } else { -10.0 }
+        });
+        assert_eq!(e.success(&ending), ending.last == Region::Goal);
+        assert_eq!(ending.decisions, 200, "only a failure ends it early");
     }
 }

@@ -22,6 +22,8 @@ pub enum Stream {
     Exploration = 5,
     /// The fixed test set of start states.
     TestSet = 6,
+    /// The goal states (and actions) of hint-to-goal patterns.
+    HintToGoal = 7,
 }
 
 /// SplitMix64 finaliser: spreads nearby seeds (0, 1, 2 …) over the whole state space.

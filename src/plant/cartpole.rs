@@ -163,6 +163,20 @@ impl Dynamics for CartPole {
     fn input_scale(&self) -> &[f64] {
         &self.input_scale
     }
+
+    fn sample_goal<R: Rng + ?Sized>(&self, rng: &mut R, velocity_fraction: f64, out: &mut [f64]) {
+        // Rejection keeps the open bounds of the goal exact (a draw on the edge is redrawn).
+        loop {
+            out[0] = uniform(rng, [-self.goal_theta, self.goal_theta]);
+            out[2] = uniform(rng, [-self.goal_x, self.goal_x]);
+            if out[0].abs() < self.goal_theta && out[2].abs() < self.goal_x {
+                break;
+            }
+        }
+        let v = |k: usize| velocity_fraction / self.input_scale[k];
+        out[1] = uniform(rng, [-v(1), v(1)]);
+        out[3] = uniform(rng, [-v(3), v(3)]);
+    }
 }
 
 /// A draw from U[lo, hi]; a degenerate interval gives its one value.

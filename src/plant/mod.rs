@@ -10,7 +10,7 @@ mod delay;
 mod mountain_car;
 
 pub use cartpole::CartPole;
-pub use delay::{ActionDelay, Delayed, Transition};
+pub use delay::{ActionDelay, Delayed, QueueStart, Transition};
 pub use mountain_car::MountainCar;
 
 use rand::Rng;
@@ -34,7 +34,8 @@ pub enum Region {
 }
 
 impl Region {
-    /// Whether an episode ends on entering this region.
+    /// Whether an episode ends on entering this region under the thesis' reading
+    /// (the goal ends it); [`GoalReading::ends`] under either reading.
     pub fn is_terminal(self) -> bool {
         self != Region::Working
     }
@@ -46,6 +47,38 @@ impl Region {
             Region::Goal => "goal",
             Region::Failure => "failure",
         }
+    }
+}
+
+/// Whether entering the goal ends an episode (issue 18: a reading of the thesis,
+/// declared per run). The thesis text ends it; CLSquare's NFQ cart-pole demo does not:
+/// there a cycle inside the goal costs the goal cost and the episode goes on until it
+/// leaves the working region or runs out of cycles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GoalReading {
+    /// Entering the goal ends the episode as a success (today's runs).
+    #[default]
+    Terminal,
+    /// The goal is a zero-cost part of the working region.
+    NonTerminal,
+}
+
+impl GoalReading {
+    /// The names accepted in configs.
+    pub const NAMES: &'static str = "terminal, non_terminal";
+
+    /// Whether a transition into `region` ends the episode.
+    pub fn ends(self, region: Region) -> bool {
+        match self {
+            GoalReading::Terminal => region.is_terminal(),
+            GoalReading::NonTerminal => region == Region::Failure,
+        }
+    }
+
+    /// Whether this is the default reading (left out of serialised configs).
+    pub fn is_terminal(&self) -> bool {
+        *self == GoalReading::Terminal
     }
 }
 
@@ -67,6 +100,10 @@ pub trait Dynamics {
     /// Per-dimension factors that bring the state to roughly [−1, 1] over the
     /// working region before it enters a function approximator (spec §3, decision).
     fn input_scale(&self) -> &[f64];
+    /// Draw a state inside the goal (for hint-to-goal patterns): the positions uniform
+    /// over the goal, each velocity uniform over `velocity_fraction` times the range
+    /// that [`Dynamics::input_scale`] maps to [−1, 1].
+    fn sample_goal<R: Rng + ?Sized>(&self, rng: &mut R, velocity_fraction: f64, out: &mut [f64]);
     /// Draw a start state that is neither in the goal nor outside the working
     /// region (a start that ends the episode before any action is no test).
     fn sample_working_start<R: Rng + ?Sized>(&self, rng: &mut R, out: &mut [f64]) {
@@ -158,6 +195,9 @@ impl Dynamics for Plant {
     }
     fn input_scale(&self) -> &[f64] {
         delegate!(self, p => p.input_scale())
+    }
+    fn sample_goal<R: Rng + ?Sized>(&self, rng: &mut R, velocity_fraction: f64, out: &mut [f64]) {
+        delegate!(self, p => p.sample_goal(rng, velocity_fraction, out))
     }
 }
 

@@ -159,6 +159,20 @@ impl Dynamics for MountainCar {
     fn input_scale(&self) -> &[f64] {
         &self.input_scale
     }
+
+    fn sample_goal<R: Rng + ?Sized>(&self, rng: &mut R, velocity_fraction: f64, out: &mut [f64]) {
+        // The goal is open to the right: positions from its edge to where the input
+        // scaling reaches 1 (at least 0.1 m), each drawn again if on the edge.
+        let top = (1.0 / self.input_scale[0]).max(self.goal_position + 0.1);
+        loop {
+            out[0] = uniform(rng, [self.goal_position, top]);
+            if out[0] > self.goal_position {
+                break;
+            }
+        }
+        let v = velocity_fraction / self.input_scale[1];
+        out[1] = uniform(rng, [-v, v]);
+    }
 }
 
 #[cfg(test)]

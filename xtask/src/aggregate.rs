@@ -240,7 +240,7 @@ pub fn traces(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
             push(
                 k,
                 "applied_force_n",
-                tr.applied_force.get(k).copied().unwrap_or(f64::NAN),
+                tr.applied_force.get(k).copied().flatten().unwrap_or(f64::NAN),
             );
             for (j, v) in tr.features[k].iter().enumerate() {
                 push(k, &format!("f{j}"), *v);
@@ -355,12 +355,15 @@ pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         .par_iter()
         .map(|&(d, config)| {
             let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
-            let (null, cycles) = (config.null_action, config.cycles());
-            let lost = esfq::evaluation::lost_before_first_action(&config.plant, &tests, d, null);
-            let beam = esfq::oracle::goal_reach(&config.plant, &tests, d, null, cycles, |c, s, d, n, t| {
-                esfq::oracle::beam_search(c, s, d, n, t, BEAM)
+            let episode = esfq::episode::Episode {
+                delay: d,
+                ..config.episode()
+            };
+            let lost = esfq::evaluation::lost_before_first_action(&config.plant, &tests, &episode);
+            let beam = esfq::oracle::goal_reach(&config.plant, &tests, &episode, |c, s, e| {
+                esfq::oracle::beam_search(c, s, e, BEAM)
             });
-            let bang = esfq::oracle::goal_reach(&config.plant, &tests, d, null, cycles, esfq::oracle::bang_bang_lqr);
+            let bang = esfq::oracle::goal_reach(&config.plant, &tests, &episode, esfq::oracle::bang_bang_lqr);
             (d as i64, config.plant.name().to_string(), 100.0 - lost, beam, bang)
         })
         .collect();
@@ -403,17 +406,21 @@ pub fn floors(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         .par_iter()
         .map(|&(d, config)| {
             let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
-            let (null, cycles) = (config.null_action, config.cycles());
+            let null = config.null_action;
+            let episode = esfq::episode::Episode {
+                delay: d,
+                ..config.episode()
+            };
             let reach = esfq::floor::standard(&config.plant, null)
                 .into_iter()
-                .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &tests, d, null, cycles, p))
+                .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &tests, &episode, p))
                 .collect();
             // The same floors on the held-out starts, where the runs have them.
             let held = config.test.held_out.as_ref().map(|h| {
                 let starts = esfq::evaluation::TestSet::draw(&config.plant, h.size, h.seed);
                 esfq::floor::standard(&config.plant, null)
                     .into_iter()
-                    .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &starts, d, null, cycles, p))
+                    .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &starts, &episode, p))
                     .fold(0.0, f64::max)
             });
             (d as i64, config.plant.name().to_string(), reach, held)

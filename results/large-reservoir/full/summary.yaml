@@ -6,23 +6,53 @@ max_goal_reach:
     delay: 1
     seeds: 10
     max_over_seeds: 10.00
-    mean_over_seeds: 6.10
-    std_over_seeds: 1.85
-    mean_final_over_seeds: 1.50
-    mean_over_episodes_and_seeds: 1.74
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_over_seeds: 6.60
+    std_over_seeds: 2.17
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 2.79
+    mean_held_out_best: 3.11
+    mean_held_out_last: 2.79
   - learner: ridge-n100
     delay: 5
     seeds: 10
-    max_over_seeds: 4.00
-    mean_over_seeds: 3.20
-    std_over_seeds: 0.92
-    mean_final_over_seeds: 2.30
-    mean_over_episodes_and_seeds: 2.29
-    mean_held_out_best: null
-    mean_held_out_last: null
+    max_over_seeds: 6.00
+    mean_over_seeds: 4.00
+    std_over_seeds: 1.05
+    mean_final_over_seeds: 2.40
+    mean_over_episodes_and_seeds: 2.22
+    mean_held_out_best: 2.47
+    mean_held_out_last: 1.99
   - learner: ridge-n100
+    delay: 10
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: 0.45
+    mean_held_out_last: 0.38
+  - learner: ridge-n1000
+    delay: 1
+    seeds: 10
+    max_over_seeds: 24.00
+    mean_over_seeds: 8.90
+    std_over_seeds: 6.61
+    mean_final_over_seeds: 2.80
+    mean_over_episodes_and_seeds: 2.94
+    mean_held_out_best: 4.96
+    mean_held_out_last: 2.39
+  - learner: ridge-n1000
+    delay: 5
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 3.30
+    std_over_seeds: 0.82
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.86
+    mean_held_out_best: 2.51
+    mean_held_out_last: 1.88
+  - learner: ridge-n1000
     delay: 10
     seeds: 10
     max_over_seeds: 0.00
@@ -30,95 +60,65 @@ max_goal_reach:
     std_over_seeds: 0.00
     mean_final_over_seeds: 0.00
     mean_over_episodes_and_seeds: 0.00
-    mean_held_out_best: null
-    mean_held_out_last: null
-  - learner: ridge-n1000
-    delay: 1
-    seeds: 10
-    max_over_seeds: 12.00
-    mean_over_seeds: 5.80
-    std_over_seeds: 2.20
-    mean_final_over_seeds: 3.50
-    mean_over_episodes_and_seeds: 3.54
-    mean_held_out_best: null
-    mean_held_out_last: null
-  - learner: ridge-n1000
-    delay: 5
-    seeds: 10
-    max_over_seeds: 6.00
-    mean_over_seeds: 3.60
-    std_over_seeds: 1.35
-    mean_final_over_seeds: 2.30
-    mean_over_episodes_and_seeds: 2.32
-    mean_held_out_best: null
-    mean_held_out_last: null
-  - learner: ridge-n1000
-    delay: 10
-    seeds: 10
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.30
-    std_over_seeds: 0.48
-    mean_final_over_seeds: 0.10
-    mean_over_episodes_and_seeds: 0.06
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 0.32
+    mean_held_out_last: 0.32
   - learner: ridge-n20
-    delay: 1
-    seeds: 10
-    max_over_seeds: 16.00
-    mean_over_seeds: 6.10
-    std_over_seeds: 3.48
-    mean_final_over_seeds: 3.10
-    mean_over_episodes_and_seeds: 2.98
-    mean_held_out_best: null
-    mean_held_out_last: null
-  - learner: ridge-n20
-    delay: 5
-    seeds: 10
-    max_over_seeds: 3.00
-    mean_over_seeds: 2.20
-    std_over_seeds: 1.03
-    mean_final_over_seeds: 1.80
-    mean_over_episodes_and_seeds: 1.79
-    mean_held_out_best: null
-    mean_held_out_last: null
-  - learner: ridge-n20
-    delay: 10
-    seeds: 10
-    max_over_seeds: 1.00
-    mean_over_seeds: 0.10
-    std_over_seeds: 0.32
-    mean_final_over_seeds: 0.00
-    mean_over_episodes_and_seeds: 0.00
-    mean_held_out_best: null
-    mean_held_out_last: null
-  - learner: ridge-n300
     delay: 1
     seeds: 10
     max_over_seeds: 8.00
-    mean_over_seeds: 4.90
-    std_over_seeds: 1.97
-    mean_final_over_seeds: 3.00
-    mean_over_episodes_and_seeds: 3.15
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_over_seeds: 5.40
+    std_over_seeds: 0.97
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.90
+    mean_held_out_best: 2.31
+    mean_held_out_last: 2.24
+  - learner: ridge-n20
+    delay: 5
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 4.10
+    std_over_seeds: 0.88
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.05
+    mean_held_out_best: 2.45
+    mean_held_out_last: 1.80
+  - learner: ridge-n20
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.67
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.05
+    mean_held_out_best: 0.32
+    mean_held_out_last: 0.35
+  - learner: ridge-n300
+    delay: 1
+    seeds: 10
+    max_over_seeds: 16.00
+    mean_over_seeds: 6.70
+    std_over_seeds: 4.08
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 2.24
+    mean_held_out_best: 4.07
+    mean_held_out_last: 2.80
   - learner: ridge-n300
     delay: 5
     seeds: 10
-    max_over_seeds: 5.00
-    mean_over_seeds: 3.50
-    std_over_seeds: 1.27
-    mean_final_over_seeds: 2.90
-    mean_over_episodes_and_seeds: 2.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    max_over_seeds: 6.00
+    mean_over_seeds: 4.40
+    std_over_seeds: 0.97
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 1.95
+    mean_held_out_best: 2.58
+    mean_held_out_last: 1.84
   - learner: ridge-n300
     delay: 10
     seeds: 10
     max_over_seeds: 1.00
-    mean_over_seeds: 0.20
-    std_over_seeds: 0.42
-    mean_final_over_seeds: 0.00
-    mean_over_episodes_and_seeds: 0.00
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: 0.38
+    mean_held_out_last: 0.35

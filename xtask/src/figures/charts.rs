@@ -35,13 +35,16 @@ impl Figure for ByDelay {
     where
         DB::ErrorType: 'static,
     {
-        let (main, side) = match self.zoom {
+        // With a zoom the left panel is too narrow for a legend that hides nothing:
+        // the legend goes below the zoom, outside every plotting area.
+        let (main, side, key) = match self.zoom {
             Some(_) => {
                 let area = root.titled(&self.title, ("sans-serif", 20))?;
                 let (left, right) = area.split_horizontally(area.dim_in_pixel().0 * 64 / 100);
-                (left, Some(right))
+                let (zoom, key) = right.split_vertically(right.dim_in_pixel().1 * 52 / 100);
+                (left, Some(zoom), Some(key))
             }
-            None => (root.clone(), None),
+            None => (root.clone(), None, None),
         };
         let title = if self.zoom.is_some() { "" } else { self.title.as_str() };
         let mut chart = percent_chart(
@@ -89,8 +92,11 @@ impl Figure for ByDelay {
                 .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 2, 4, style));
         }
         let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
-        for ((learner, points), c) in self.series.iter().zip(colours) {
-            line_with_error_bars(&mut chart, points, learner, c)?;
+        for ((learner, points), c) in self.series.iter().zip(&colours) {
+            line_with_error_bars(&mut chart, points, learner, *c)?;
+        }
+        if let Some(key) = key {
+            return self.draw_key(&key, &colours);
         }
         // Place the legend where it hides least: the lines, their ± bars, the ceiling
         // and the oracle (on near-upright starts the oracle drops in the upper right).
@@ -133,6 +139,65 @@ impl Figure for ByDelay {
 }
 
 impl ByDelay {
+    /// The legend in an area of its own, in the order the in-chart legend has: the
+    /// reference lines, then the learners.
+    fn draw_key<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, colours: &[RGBColor]) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        enum Glyph {
+            Band(RGBAColor),
+            Dashed(ShapeStyle, u32, u32),
+            Line(RGBColor),
+        }
+        let mut entries: Vec<(Glyph, &str)> = Vec::new();
+        if !self.floor.is_empty() {
+            entries.push((Glyph::Band(RGBColor(150, 150, 150).mix(0.3)), FLOOR_LABEL));
+        }
+        if let Some((_, label)) = self.thesis {
+            entries.push((Glyph::Dashed(RGBColor(200, 0, 0).stroke_width(1), 12, 4), label));
+        }
+        if !self.bound.is_empty() {
+            entries.push((Glyph::Dashed(BLACK.stroke_width(2), 8, 6), BOUND_LABEL));
+        }
+        if !self.oracle.is_empty() {
+            entries.push((Glyph::Dashed(RGBColor(90, 90, 90).stroke_width(2), 2, 4), ORACLE_LABEL));
+        }
+        for (learner, &c) in self.series.keys().zip(colours) {
+            entries.push((Glyph::Line(c), learner.as_str()));
+        }
+        let (w, h) = area.dim_in_pixel();
+        let font = ("sans-serif", 14).into_font();
+        let row = 20i32;
+        let (x0, y0) = (16i32, 24i32);
+        let height = row * entries.len() as i32 + 12;
+        let width = w as i32 - 2 * x0 + 8;
+        area.draw(&Rectangle::new(
+            [(x0 - 8, y0 - 6), (x0 - 8 + width, (y0 - 6 + height).min(h as i32 - 2))],
+            BLACK.stroke_width(1),
+        ))?;
+        for (i, (glyph, label)) in entries.iter().enumerate() {
+            let y = y0 + row * i as i32 + row / 2 - 4;
+            let (a, b) = ((x0, y), (x0 + 24, y));
+            match glyph {
+                Glyph::Band(c) => area.draw(&Rectangle::new([(x0, y - 6), (x0 + 24, y + 6)], c.filled()))?,
+                Glyph::Dashed(style, size, gap) => {
+                    area.draw(&DashedPathElement::new(vec![a, b], *size, *gap, *style))?
+                }
+                Glyph::Line(c) => area.draw(&PathElement::new(vec![a, b], c.stroke_width(3)))?,
+            }
+            let style = font
+                .clone()
+                .color(&BLACK)
+                .pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Center,
+                ));
+            area.draw(&Text::new(label.to_string(), (x0 + 32, y), style))?;
+        }
+        Ok(())
+    }
+
     /// The zoomed panel: delays up to `zx`, y up to just above the learners' points
     /// (bars reaching higher are cut at the top).
     fn draw_zoom<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, zx: f64) -> Result<()>
