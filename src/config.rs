@@ -42,6 +42,12 @@ pub struct TestConfig {
     /// the serialised config, so runs without it keep their cache keys).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub held_out: Option<HeldOutConfig>,
+    /// A second test run after every episode beside the first, with starts of its own
+    /// and its own episode length: another lab's test protocol (CLSquare's NFQ demo
+    /// tests 10 starts of 500 cycles), reported beside ours. Default: none (left out
+    /// of the serialised config).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub second: Option<SecondTestConfig>,
 }
 
 impl Default for TestConfig {
@@ -50,8 +56,25 @@ impl Default for TestConfig {
             size: 100,
             seed: 2015,
             held_out: None,
+            second: None,
         }
     }
+}
+
+/// The second test set: `size` starts drawn uniformly from `start_box` (one
+/// [low, high] per state variable, in the plant's state order; a draw outside the
+/// working region or in the goal is redrawn), each run for `cycles` cycles.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SecondTestConfig {
+    /// Number of starts, ≥ 1.
+    pub size: usize,
+    /// Its seed.
+    pub seed: u64,
+    /// Cycles per test episode, ≥ 1.
+    pub cycles: usize,
+    /// One [low, high] per state variable.
+    pub start_box: Vec<[f64; 2]>,
 }
 
 /// The held-out test set.
@@ -273,6 +296,29 @@ impl RunConfig {
                         self.test.seed
                     ),
                 ));
+            }
+        }
+        if let Some(t) = &self.test.second {
+            if t.size == 0 {
+                return Err(Error::invalid("test.second.size", 0, "an integer ≥ 1"));
+            }
+            if t.cycles == 0 {
+                return Err(Error::invalid("test.second.cycles", 0, "an integer ≥ 1"));
+            }
+            use crate::plant::Dynamics;
+            let n = self.plant.state_dim();
+            if t.start_box.len() != n {
+                return Err(Error::invalid(
+                    "test.second.start_box",
+                    format!("{} intervals", t.start_box.len()),
+                    &format!(
+                        "{n} intervals, one per state variable ({})",
+                        self.plant.state_names().join(", ")
+                    ),
+                ));
+            }
+            for iv in &t.start_box {
+                crate::plant::validate_interval("test.second.start_box", *iv)?;
             }
         }
         if let Some(i) = self.trace_start

@@ -35,6 +35,27 @@ impl TestSet {
             .collect();
         TestSet { starts }
     }
+
+    /// Draw `size` starts uniformly from `start_box` (one [low, high] per state
+    /// variable), redrawing any outside the working region or in the goal.
+    pub fn draw_box(plant: &Plant, start_box: &[[f64; 2]], size: usize, seed: u64) -> Self {
+        use rand::Rng;
+        let mut rng = stream(seed, Stream::TestSet);
+        let starts = (0..size)
+            .map(|_| {
+                loop {
+                    let s: Vec<f64> = start_box
+                        .iter()
+                        .map(|&[lo, hi]| lo + (hi - lo) * rng.random::<f64>())
+                        .collect();
+                    if plant.region(&s) == Region::Working {
+                        break s;
+                    }
+                }
+            })
+            .collect();
+        TestSet { starts }
+    }
 }
 
 /// The greedy action: the first one of least Q (ties go to the lower index, so the

@@ -70,6 +70,9 @@ pub struct EpisodeRecord {
     pub fit: FitReport,
     /// Greedy test result after the Q iteration.
     pub test: TestResult,
+    /// The same policy on the second test set (`test.second`), when the config has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub second_test: Option<TestResult>,
     /// Wall time.
     pub timing: Timing,
 }
@@ -195,6 +198,8 @@ pub struct Learner {
     memory: Memory,
     readout: QReadout,
     test_set: TestSet,
+    /// The second test set and its episode length, when the config has one.
+    second: Option<(TestSet, usize)>,
     /// Every feature row of every trajectory, row-major `rows × feature_dim`.
     rows: Vec<f64>,
     /// (row of z_t, action index); z_{t+1} is the next row.
@@ -235,8 +240,14 @@ impl Learner {
         .with_queue_start(config.delay_queue);
         let q_bound = config.costs.q_bound(config.gamma);
         let readout = QReadout::new(&config.readout, memory.feature_dim(), actions, q_bound, config.seed);
+        let second = config
+            .test
+            .second
+            .as_ref()
+            .map(|t| (TestSet::draw_box(&plant, &t.start_box, t.size, t.seed), t.cycles));
         let mut learner = Learner {
             test_set: TestSet::draw(&plant, config.test.size, config.test.seed),
+            second,
             config: config.clone(),
             plant,
             memory,
@@ -341,6 +352,7 @@ impl Learner {
         let (fit, fit_s) = self.q_iteration()?;
         let t2 = Instant::now();
         let test = self.test();
+        let second_test = self.second_test();
         let t3 = Instant::now();
         Ok(EpisodeRecord {
             episode,
@@ -351,6 +363,7 @@ impl Learner {
             batch_size: self.patterns.len() - self.hints,
             fit,
             test,
+            second_test,
             timing: Timing {
                 interaction_s: (t1 - t0).as_secs_f64(),
                 q_iteration_s: (t2 - t1).as_secs_f64(),
@@ -486,6 +499,15 @@ impl Learner {
     pub fn trace(&mut self, index: usize) -> Trace {
         let (mut policy, tests, config) = self.policy();
         trace(&mut policy, tests, index, &config.costs)
+    }
+
+    /// The greedy policy on the second test set, under the run's rules but its own
+    /// episode length.
+    fn second_test(&mut self) -> Option<TestResult> {
+        let (starts, cycles) = self.second.clone()?;
+        let (mut policy, _, config) = self.policy();
+        policy.episode.cycles = cycles;
+        Some(evaluate(&mut policy, &starts, &config.costs))
     }
 
     /// The greedy policy on the fixed test set.
@@ -884,5 +906,57 @@ mod tests {
         let r = Learner::new(&c).unwrap().test();
         assert_eq!((r.entered_goal_pct, r.goal_time_pct), (None, None));
         assert!(!serde_json::to_string(&r).unwrap().contains("goal_time"));
+    }
+
+    /// The second test set: its starts are drawn from its own box, every episode
+    /// records the policy on it with its own episode length, and it changes nothing
+    /// else the run records.
+    #[test]
+    fn a_second_test_runs_after_every_episode_on_its_own_starts_and_length() {
+        let mut c = config("episodes = 3\n[memory]\nkind = \"delay_line\"\nlength = 0\n");
+        let plain = Learner::run(&c, &mut ()).unwrap();
+        c.test.second = Some(crate::config::SecondTestConfig {
+            size: 4,
+            seed: 77,
+            cycles: 30,
+            start_box: vec![[-0.5, 0.5], [0.0, 0.0], [-1.0, 1.0], [0.0, 0.0]],
+        });
+        c.validate().unwrap();
+        let with = Learner::run(&c, &mut ()).unwrap();
+        let strip = |r: &RunRecord| {
+            let mut r = r.without_timing();
+            r.episodes.iter_mut().for_each(|e| e.second_test = None);
+            r
+        };
+        assert_eq!(strip(&plain), strip(&with), "the first test and training are untouched");
+        assert!(plain.episodes.iter().all(|e| e.second_test.is_none()));
+        let starts = TestSet::draw_box(&c.plant, &c.test.second.as_ref().unwrap().start_box, 4, 77);
+        assert!(
+            starts
+                .starts
+                .iter()
+                .all(|s| s[0].abs() <= 0.5 && s[2].abs() <= 1.0 && s[1] == 0.0)
+        );
+        assert!(
+            starts.starts.iter().any(|s| s[2].abs() > 0.5),
+            "x beyond the training box"
+        );
+        for e in &with.episodes {
+            let r = e.second_test.expect("asked for");
+            assert!(r.mean_length <= 30.0 && r.mean_length >= 1.0);
+        }
+        // The last episode's entry is the final policy on those starts, 30 cycles each.
+        let mut learner = Learner::new(&c).unwrap();
+        for e in 1..=3 {
+            learner.episode(e).unwrap();
+        }
+        let (mut policy, _, config) = learner.policy();
+        policy.episode.cycles = 30;
+        let direct = evaluate(&mut policy, &starts, &config.costs);
+        assert_eq!(with.episodes[2].second_test, Some(direct));
+        // A box of the wrong dimension is refused, naming the field.
+        c.test.second.as_mut().unwrap().start_box.pop();
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("test.second.start_box") && e.contains("4 intervals"), "{e}");
     }
 }

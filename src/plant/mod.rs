@@ -284,8 +284,8 @@ pub(crate) fn validate_integration(dt: f64, substeps: usize) -> Result<()> {
     Ok(())
 }
 
-/// Check that an interval is ordered and finite.
-pub(crate) fn validate_interval(field: &str, iv: [f64; 2]) -> Result<()> {
+/// Check that an interval is ordered and finite; the error names `field`.
+pub fn validate_interval(field: &str, iv: [f64; 2]) -> Result<()> {
     if !(iv[0].is_finite() && iv[1].is_finite() && iv[0] <= iv[1]) {
         return Err(Error::invalid(
             field,

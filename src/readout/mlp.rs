@@ -64,6 +64,13 @@ pub struct MlpParams {
     /// Float type of the passes. Default f32 (see `paper/setup.md` for the check that
     /// it changes no conclusion).
     pub precision: Precision,
+    /// Rescale inputs and targets from the pattern set at every Q iteration (our
+    /// reading of CLSquare's `autoscale_mode = 2`): each feature to mean 0 and standard
+    /// deviation 1 over the patterns, the targets affinely from their least and largest
+    /// value onto `target_range` (with a linear output, onto [0, 1]). Default false:
+    /// the fixed maps above (left out of the serialised config).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub autoscale: bool,
 }
 
 impl Default for MlpParams {
@@ -78,6 +85,7 @@ impl Default for MlpParams {
             reinit_each_iteration: false,
             rprop: RpropParams::default(),
             precision: Precision::F32,
+            autoscale: false,
         }
     }
 }

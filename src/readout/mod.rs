@@ -84,7 +84,16 @@ impl QReadout {
     pub fn weights(&self) -> Vec<f64> {
         match self {
             QReadout::Ridge(r) => r.all_weights().to_vec(),
-            QReadout::Mlp(m) => m.mlp.weights().to_vec(),
+            QReadout::Mlp(m) => {
+                let mut w = m.mlp.weights().to_vec();
+                // With autoscale the scaling is part of the Q-function.
+                if let Some(s) = &m.scaling {
+                    w.extend(&s.shift);
+                    w.extend(&s.gain);
+                    w.extend([s.targets.0, s.targets.1]);
+                }
+                w
+            }
         }
     }
 
@@ -93,14 +102,27 @@ impl QReadout {
         match self {
             QReadout::Ridge(r) => r.set_all_weights(weights),
             QReadout::Mlp(m) => {
-                if weights.len() != m.mlp.num_weights() {
+                let (n, f) = (m.mlp.num_weights(), m.features);
+                let extra = if m.params.autoscale { 2 * f + 2 } else { 0 };
+                if weights.len() != n + extra {
                     return Err(crate::error::Error::invalid(
                         "readout weights",
                         weights.len(),
-                        &format!("{} numbers (the MLP's weights)", m.mlp.num_weights()),
+                        &format!(
+                            "{} numbers (the MLP's weights, and its scaling with autoscale)",
+                            n + extra
+                        ),
                     ));
                 }
-                m.mlp.weights_mut().copy_from_slice(weights);
+                m.mlp.weights_mut().copy_from_slice(&weights[..n]);
+                if m.params.autoscale {
+                    let rest = &weights[n..];
+                    m.scaling = Some(Scaling {
+                        shift: rest[..f].to_vec(),
+                        gain: rest[f..2 * f].to_vec(),
+                        targets: (rest[2 * f], rest[2 * f + 1]),
+                    });
+                }
                 m.infer_net.load(&m.mlp);
                 Ok(())
             }
@@ -117,6 +139,70 @@ impl QReadout {
             }
             QReadout::Mlp(m) => Ok(m.fit(rows, patterns, targets)),
         }
+    }
+}
+
+/// The input and target scaling of an autoscaled MLP, fitted to the pattern set of
+/// the last Q iteration.
+#[derive(Debug, Clone, PartialEq)]
+struct Scaling {
+    /// Per feature: subtracted, then multiplied by `gain`.
+    shift: Vec<f64>,
+    gain: Vec<f64>,
+    /// The least and the largest target, mapped onto the output range.
+    targets: (f64, f64),
+}
+
+impl Scaling {
+    /// Mean and standard deviation of every feature over the patterns' rows (in
+    /// pattern order), and the targets' range; a constant feature or target keeps a
+    /// gain (or span) of 1.
+    fn fit(rows: &[f64], f: usize, patterns: &[(usize, usize)], targets: &[f64]) -> Scaling {
+        let n = patterns.len().max(1) as f64;
+        let mut mean = vec![0.0; f];
+        for &(r, _) in patterns {
+            for (m, x) in mean.iter_mut().zip(&rows[r * f..(r + 1) * f]) {
+                *m += x;
+            }
+        }
+        mean.iter_mut().for_each(|m| *m /= n);
+        let mut var = vec![0.0; f];
+        for &(r, _) in patterns {
+            for ((v, x), m) in var.iter_mut().zip(&rows[r * f..(r + 1) * f]).zip(&mean) {
+                *v += (x - m) * (x - m);
+            }
+        }
+        let gain = var
+            .iter()
+            .map(|v| {
+                let sd = (v / n).sqrt();
+                if sd > 1e-12 { 1.0 / sd } else { 1.0 }
+            })
+            .collect();
+        let lo = targets.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = targets.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let targets = if lo.is_finite() && hi - lo > 1e-12 {
+            (lo, hi)
+        } else if lo.is_finite() {
+            (lo, lo + 1.0)
+        } else {
+            (0.0, 1.0)
+        };
+        Scaling {
+            shift: mean,
+            gain,
+            targets,
+        }
+    }
+
+    fn apply(&self, rows: &[f64], out: &mut Vec<f64>) {
+        let f = self.shift.len();
+        out.clear();
+        out.extend(
+            rows.iter()
+                .enumerate()
+                .map(|(i, x)| (x - self.shift[i % f]) * self.gain[i % f]),
+        );
     }
 }
 
@@ -144,6 +230,9 @@ pub struct MlpQ {
     infer_set: Packed,
     infer_net: Net32,
     infer_out: Vec<f64>,
+    /// With `autoscale`, after the first fit.
+    scaling: Option<Scaling>,
+    scaled_rows: Vec<f64>,
 }
 
 impl MlpQ {
@@ -179,6 +268,8 @@ impl MlpQ {
             infer_set: Packed::default(),
             infer_net,
             infer_out: Vec::new(),
+            scaling: None,
+            scaled_rows: Vec::new(),
         }
     }
 
@@ -188,6 +279,17 @@ impl MlpQ {
     }
 
     fn q_to_output(&self, q: f64) -> f64 {
+        if let Some(s) = &self.scaling {
+            let (a, b) = s.targets;
+            let unit = (q - a) / (b - a);
+            return match self.params.output {
+                OutputUnit::Linear => unit,
+                OutputUnit::Logistic => {
+                    let [lo, hi] = self.params.target_range;
+                    lo + (hi - lo) * unit
+                }
+            };
+        }
         match self.params.output {
             OutputUnit::Linear => q,
             OutputUnit::Logistic => {
@@ -198,6 +300,17 @@ impl MlpQ {
     }
 
     fn output_to_q(&self, o: f64) -> f64 {
+        if let Some(s) = &self.scaling {
+            let (a, b) = s.targets;
+            let unit = match self.params.output {
+                OutputUnit::Linear => o,
+                OutputUnit::Logistic => {
+                    let [lo, hi] = self.params.target_range;
+                    (o - lo) / (hi - lo)
+                }
+            };
+            return a + unit * (b - a);
+        }
         match self.params.output {
             OutputUnit::Linear => o,
             OutputUnit::Logistic => {
@@ -210,6 +323,14 @@ impl MlpQ {
     fn q_values(&mut self, features: &[f64], out: &mut [f64]) {
         let (f, na) = (self.features, self.action_inputs.len());
         let batch = features.len() / f;
+        let mut scaled = std::mem::take(&mut self.scaled_rows);
+        let features = match &self.scaling {
+            Some(s) => {
+                s.apply(features, &mut scaled);
+                &scaled[..]
+            }
+            None => features,
+        };
         self.infer_inputs.clear();
         for row in features.chunks_exact(f) {
             for &a in &self.action_inputs {
@@ -231,9 +352,27 @@ impl MlpQ {
         for q in &mut out[..batch * na] {
             *q = self.output_to_q(*q);
         }
+        self.scaled_rows = scaled;
     }
 
     fn fit(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> FitReport {
+        let f = self.features;
+        let mut scaled_rows = std::mem::take(&mut self.scaled_rows);
+        let rows = if self.params.autoscale {
+            let s = Scaling::fit(rows, f, patterns, targets);
+            s.apply(rows, &mut scaled_rows);
+            self.scaling = Some(s);
+            &scaled_rows[..]
+        } else {
+            rows
+        };
+        let report = self.fit_scaled(rows, patterns, targets);
+        self.scaled_rows = scaled_rows;
+        report
+    }
+
+    /// The fit on rows already scaled (or not, without autoscale).
+    fn fit_scaled(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> FitReport {
         let f = self.features;
         self.train_inputs.clear();
         self.train_targets.clear();
@@ -315,5 +454,64 @@ mod tests {
         q.q_values(&[0.1, 0.9], &mut out);
         assert!(out[0] < out[1] && out[2] > out[3], "{out:?}");
         assert!((out[0] - 0.25).abs() < 0.05 && (out[3] - 0.35).abs() < 0.05, "{out:?}");
+    }
+
+    /// With `autoscale` the inputs are standardised and the targets mapped from their
+    /// own range, both from the patterns of the fit; the scaling travels with the
+    /// weights, so a stored policy is restored exactly. Off, it is absent from the
+    /// serialised config.
+    #[test]
+    fn autoscale_fits_its_scaling_to_the_patterns_and_is_restored_with_the_weights() {
+        let plain = serde_json::to_string(&ReadoutConfig::default()).unwrap();
+        assert!(!plain.contains("autoscale"), "{plain}");
+        // Reservoir-like features: 0.5 ± 0.1, which a fixed map leaves nearly constant.
+        let rows: Vec<f64> = (0..60)
+            .flat_map(|i| [0.5 + 0.1 * ((i % 7) as f64 / 3.0 - 1.0), 0.45 + 0.002 * i as f64])
+            .collect();
+        let patterns: Vec<(usize, usize)> = (0..60).map(|i| (i, i % 2)).collect();
+        let targets: Vec<f64> = (0..60).map(|i| 0.2 + 0.01 * (i % 13) as f64).collect();
+        for precision in [Precision::F32, Precision::F64] {
+            let params = MlpParams {
+                autoscale: true,
+                epochs: 50,
+                precision,
+                ..MlpParams::default()
+            };
+            let config = ReadoutConfig::Mlp(params);
+            assert!(serde_json::to_string(&config).unwrap().contains("\"autoscale\":true"));
+            let mut q = QReadout::new(&config, 2, &[-10.0, 10.0], 1.01, 5);
+            q.fit(&rows, &patterns, &targets).unwrap();
+            let QReadout::Mlp(m) = &q else { unreachable!() };
+            let s = m.scaling.clone().expect("fitted");
+            // Standardised inputs: mean 0 and standard deviation 1 over the patterns.
+            let mut z = Vec::new();
+            s.apply(&rows, &mut z);
+            for k in 0..2 {
+                let col: Vec<f64> = z.iter().skip(k).step_by(2).copied().collect();
+                let mean = col.iter().sum::<f64>() / 60.0;
+                let var = col.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / 60.0;
+                assert!(
+                    mean.abs() < 1e-12 && (var - 1.0).abs() < 1e-9,
+                    "{precision:?} feature {k}: {mean} {var}"
+                );
+            }
+            assert_eq!(s.targets, (0.2, 0.2 + 0.01 * 12.0));
+            // The targets' extremes land on the ends of the output range.
+            assert!((m.q_to_output(0.2) - 0.05).abs() < 1e-15 && (m.q_to_output(0.32) - 0.95).abs() < 1e-12);
+            assert!((m.output_to_q(m.q_to_output(0.27)) - 0.27).abs() < 1e-14);
+            // A fresh readout given the stored weights computes the same Q-values.
+            let _ = m;
+            let mut out = vec![0.0; 120];
+            q.q_values(&rows, &mut out);
+            let mut fresh = QReadout::new(&config, 2, &[-10.0, 10.0], 1.01, 9);
+            let w = q.weights();
+            let QReadout::Mlp(m) = &q else { unreachable!() };
+            assert_eq!(w.len(), m.mlp.num_weights() + 2 * 2 + 2);
+            fresh.set_weights(&w).unwrap();
+            let mut again = vec![0.0; 120];
+            fresh.q_values(&rows, &mut again);
+            assert_eq!(out, again, "{precision:?}");
+            assert!(fresh.set_weights(&w[..w.len() - 1]).is_err());
+        }
     }
 }

@@ -87,7 +87,31 @@ pub fn episodes_frame(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         "batch_size" => batch_size,
         "reservoir_size" => reservoir_size,
     )?;
+    let df = with_reading_columns(df, cells)?;
     Ok(sorted(df.lazy(), &["experiment", "learner", "delay", "seed", "episode"]).collect()?)
+}
+
+/// The columns only some readings record, added only where some cell has them (so
+/// the tables of every experiment under the literal reading keep their shape): under
+/// a non-terminal goal the share of test runs that entered the goal and of test
+/// cycles spent in it; with a second test set (`test.second`) its goal reach, failures
+/// and, under a non-terminal goal, its goal time.
+fn with_reading_columns(mut df: DataFrame, cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
+    type Get = fn(&esfq::learner::EpisodeRecord) -> Option<f64>;
+    let optional: [(&str, Get); 5] = [
+        ("entered_goal_pct", |e| e.test.entered_goal_pct),
+        ("goal_time_pct", |e| e.test.goal_time_pct),
+        ("second_goal_reach_pct", |e| e.second_test.map(|t| t.goal_reach_pct)),
+        ("second_failure_pct", |e| e.second_test.map(|t| t.failure_pct)),
+        ("second_goal_time_pct", |e| e.second_test.and_then(|t| t.goal_time_pct)),
+    ];
+    for (name, get) in optional {
+        let values: Vec<Option<f64>> = cells.iter().flat_map(|(_, r)| r.episodes.iter().map(get)).collect();
+        if values.iter().any(Option::is_some) {
+            df.with_column(Column::new(name.into(), values))?;
+        }
+    }
+    Ok(df)
 }
 
 fn sorted(lf: LazyFrame, by: &[&str]) -> LazyFrame {
@@ -190,12 +214,20 @@ pub fn max_goal_reach(per_seed: &DataFrame) -> Result<DataFrame> {
 pub fn learning_curves(episodes: &DataFrame) -> Result<DataFrame> {
     let keys = ["experiment", "learner", "delay", "episode"];
     let g = col("goal_reach_pct");
-    let lf = episodes.clone().lazy().group_by_stable(keys.map(col)).agg([
+    let mut aggs = vec![
         len().alias("seeds"),
         g.clone().mean().alias("mean_goal_reach_pct"),
         g.std(1).alias("std_goal_reach_pct"),
         col("batch_size").mean().alias("mean_batch_size"),
-    ]);
+    ];
+    // The reading columns, where the runs have them (`with_reading_columns`).
+    for name in ["goal_time_pct", "second_goal_reach_pct", "second_goal_time_pct"] {
+        if episodes.column(name).is_ok() {
+            aggs.push(col(name).mean().alias(format!("mean_{name}")));
+            aggs.push(col(name).std(1).alias(format!("std_{name}")));
+        }
+    }
+    let lf = episodes.clone().lazy().group_by_stable(keys.map(col)).agg(aggs);
     Ok(sorted(lf, &keys).collect()?)
 }
 
@@ -669,6 +701,14 @@ pub fn write_tables(
                 let pairs: Vec<(String, String)> = experiments.iter().flat_map(|e| e.paired_learners()).collect();
                 let mut t = crate::stats::paired(seeds.as_ref().expect("built"), &pairs)?;
                 written.extend(write(dir, "paired_differences", &mut t)?);
+            }
+            Table::Sensitivity => {
+                let members: Vec<crate::experiment::FactorMember> = experiments
+                    .iter()
+                    .flat_map(|e| e.factor_members().iter().cloned())
+                    .collect();
+                let mut t = crate::stats::sensitivity(seeds.as_ref().expect("built"), &members)?;
+                written.extend(write(dir, "sensitivity", &mut t)?);
             }
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();

@@ -578,8 +578,15 @@ fn verify(files: &[PathBuf], precision: Option<&str>) -> Result<()> {
         if !same {
             differ += 1;
         }
+        // Whether today's code still files this config under the same key (a new option
+        // left out of the serialised config at its default keeps every key).
+        let key = if experiment::cache_key(&file.identity, &file.config) == file.key {
+            "same key"
+        } else {
+            "another key today"
+        };
         println!(
-            "{} {}: {}",
+            "{} {}: {}, {key}",
             path.display(),
             file.identity.label(),
             if same { "identical" } else { "DIFFERENT" }

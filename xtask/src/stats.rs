@@ -318,10 +318,41 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
 /// spread the two share (the same reservoir, weights and starts) cancels. Needs the
 /// `per_seed` table.
 pub fn paired(per_seed: &DataFrame, pairs: &[(String, String)]) -> Result<DataFrame> {
+    let rows = paired_rows(per_seed, "max_goal_reach_pct", pairs, "paired")?;
+    Ok(df!(
+        "learner" => rows.iter().map(|r| r.learner.clone()).collect::<Vec<_>>(),
+        "versus" => rows.iter().map(|r| r.versus.clone()).collect::<Vec<_>>(),
+        "delay" => rows.iter().map(|r| r.delay).collect::<Vec<_>>(),
+        "pairs" => rows.iter().map(|r| r.pairs).collect::<Vec<_>>(),
+        "mean_difference_pct" => rows.iter().map(|r| r.mean).collect::<Vec<_>>(),
+        "std_difference_pct" => rows.iter().map(|r| r.sd).collect::<Vec<_>>(),
+        "ci95_low" => rows.iter().map(|r| r.lo).collect::<Vec<_>>(),
+        "ci95_high" => rows.iter().map(|r| r.hi).collect::<Vec<_>>(),
+    )?)
+}
+
+/// One paired comparison at one delay.
+struct PairRow {
+    learner: String,
+    versus: String,
+    delay: i64,
+    pairs: i64,
+    mean: f64,
+    sd: f64,
+    lo: f64,
+    hi: f64,
+    /// Means of each side over the pairs.
+    mean_learner: f64,
+    mean_versus: f64,
+}
+
+/// The paired differences of `column` of `per_seed` for each pair and delay; the
+/// bootstrap stream of each is named by `tag`, the pair and the delay.
+fn paired_rows(per_seed: &DataFrame, column: &str, pairs: &[(String, String)], tag: &str) -> Result<Vec<PairRow>> {
     let learner = per_seed.column("learner")?.str()?.clone();
     let delay = per_seed.column("delay")?.i64()?.clone();
     let seed = per_seed.column("seed")?.i64()?.clone();
-    let value = per_seed.column("max_goal_reach_pct")?.f64()?.clone();
+    let value = per_seed.column(column)?.f64()?.clone();
     let mut by: BTreeMap<(String, i64, i64), f64> = BTreeMap::new();
     for i in 0..per_seed.height() {
         if let (Some(l), Some(d), Some(s), Some(v)) = (learner.get(i), delay.get(i), seed.get(i), value.get(i)) {
@@ -331,38 +362,82 @@ pub fn paired(per_seed: &DataFrame, pairs: &[(String, String)]) -> Result<DataFr
     let mut delays: Vec<i64> = by.keys().map(|k| k.1).collect();
     delays.sort_unstable();
     delays.dedup();
-    let (mut ll, mut lv, mut ld, mut ln, mut lm, mut lsd, mut llo, mut lhi) =
-        (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    let mut rows = Vec::new();
     for (l, versus) in pairs {
         for &d in &delays {
-            let diffs: Vec<f64> = by
+            let both: Vec<(f64, f64)> = by
                 .range((l.clone(), d, i64::MIN)..=(l.clone(), d, i64::MAX))
-                .filter_map(|((_, _, s), v)| by.get(&(versus.clone(), d, *s)).map(|w| v - w))
+                .filter_map(|((_, _, s), v)| by.get(&(versus.clone(), d, *s)).map(|w| (*v, *w)))
                 .collect();
-            if diffs.is_empty() {
+            if both.is_empty() {
                 continue;
             }
+            let diffs: Vec<f64> = both.iter().map(|(v, w)| v - w).collect();
             let m = mean(&diffs);
             let sd = if diffs.len() > 1 {
                 (diffs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (diffs.len() - 1) as f64).sqrt()
             } else {
                 f64::NAN
             };
-            let reps = replicates(&diffs, &mut rng_for(&format!("paired/{l}/{versus}/{d}")), RESAMPLES);
+            let reps = replicates(&diffs, &mut rng_for(&format!("{tag}/{l}/{versus}/{d}")), RESAMPLES);
             let (lo, hi) = mean_interval(&diffs, &reps, PERCENT_DIFFERENCE);
-            ll.push(l.clone());
-            lv.push(versus.clone());
-            ld.push(d);
-            ln.push(diffs.len() as i64);
-            lm.push(m);
-            lsd.push(sd);
-            llo.push(lo);
-            lhi.push(hi);
+            rows.push(PairRow {
+                learner: l.clone(),
+                versus: versus.clone(),
+                delay: d,
+                pairs: diffs.len() as i64,
+                mean: m,
+                sd,
+                lo,
+                hi,
+                mean_learner: mean(&both.iter().map(|p| p.0).collect::<Vec<_>>()),
+                mean_versus: mean(&both.iter().map(|p| p.1).collect::<Vec<_>>()),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// The sensitivity study's table: for every factor member (`[factor.*]`) against its
+/// learner under the literal reading, per delay and measure (`best`: the best test;
+/// `final`: the last episode's test; `held_out_best`: the best episode's policy on
+/// the held-out starts, where the runs have them), the paired per-seed difference
+/// (factor − literal), its mean with a 95 % bootstrap-t interval over the seed
+/// pairs, and both sides' means. Needs the `per_seed` table.
+pub fn sensitivity(per_seed: &DataFrame, members: &[crate::experiment::FactorMember]) -> Result<DataFrame> {
+    let mut measures = vec![("best", "max_goal_reach_pct"), ("final", "final_goal_reach_pct")];
+    if per_seed.column("held_out_best_pct").is_ok() {
+        measures.push(("held_out_best", "held_out_best_pct"));
+    }
+    let pairs: Vec<(String, String)> = members.iter().map(|m| (m.member.clone(), m.learner.clone())).collect();
+    let factor_of: BTreeMap<&str, &str> = members.iter().map(|m| (m.member.as_str(), m.factor.as_str())).collect();
+    let (mut learner, mut factor, mut delay, mut measure, mut n) = (vec![], vec![], vec![], vec![], vec![]);
+    let (mut m, mut sd, mut lo, mut hi, mut lit, mut fac) = (vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (name, column) in measures {
+        for r in paired_rows(per_seed, column, &pairs, &format!("sensitivity/{name}"))? {
+            learner.push(r.versus.clone());
+            factor.push(
+                factor_of
+                    .get(r.learner.as_str())
+                    .copied()
+                    .unwrap_or_default()
+                    .to_string(),
+            );
+            delay.push(r.delay);
+            measure.push(name.to_string());
+            n.push(r.pairs);
+            m.push(r.mean);
+            sd.push(r.sd);
+            lo.push(r.lo);
+            hi.push(r.hi);
+            lit.push(r.mean_versus);
+            fac.push(r.mean_learner);
         }
     }
     Ok(df!(
-        "learner" => ll, "versus" => lv, "delay" => ld, "pairs" => ln,
-        "mean_difference_pct" => lm, "std_difference_pct" => lsd, "ci95_low" => llo, "ci95_high" => lhi,
+        "learner" => learner, "factor" => factor, "delay" => delay, "measure" => measure, "pairs" => n,
+        "mean_literal_pct" => lit, "mean_factor_pct" => fac,
+        "mean_difference_pct" => m, "std_difference_pct" => sd, "ci95_low" => lo, "ci95_high" => hi,
     )?)
 }
 

@@ -116,6 +116,24 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 &["parameter", "values", "optimized", "only_with_readout", "config_key"],
             )?;
         }
+        "sensitivity" => {
+            let df = read_table(dir, "sensitivity")?;
+            rows(
+                &mut out,
+                &df,
+                "sensitivity",
+                &[
+                    "learner",
+                    "factor",
+                    "delay",
+                    "measure",
+                    "pairs",
+                    "mean_difference_pct",
+                    "ci95_low",
+                    "ci95_high",
+                ],
+            )?;
+        }
         "fig5.4" | "fig5.5" | "fig5.6" => search_figures(&mut out, target.name, dir)?,
         "hpo" => hpo(&mut out, dir)?,
         "fig5.3" => {

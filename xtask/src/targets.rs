@@ -49,6 +49,10 @@ pub enum Table {
     /// learner whose seeds it runs on, with a paired bootstrap interval
     /// (`crate::stats::paired`).
     PairedDifferences,
+    /// For each one-at-a-time factor member (`[factor.*]`): its paired per-seed
+    /// differences to its learner under the literal reading, for the best, the final
+    /// and the held-out best goal reach (`crate::stats::sensitivity`).
+    Sensitivity,
     /// For each learner declared over a grid: every member's mean best test and the
     /// member the tables report under the learner's name
     /// (`crate::aggregate::grid_choice`); nothing where no grid is declared.
@@ -185,6 +189,18 @@ pub const TARGETS: &[Target] = &[
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, PairedDifferences],
+    },
+    Target {
+        name: "nfq-reference",
+        description: "CLSquare's NFQ cart-pole demo as its public configuration allows (hint-to-goal, goal not terminal; not in the thesis)",
+        experiments: &["nfq-reference"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, EpisodesTo80, Floors],
+    },
+    Target {
+        name: "sensitivity",
+        description: "each reading the thesis leaves open, one factor at a time, against the literal one (not in the thesis)",
+        experiments: &["sensitivity"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, Sensitivity],
     },
 ];
 

@@ -411,6 +411,7 @@ fn verify_recomputes_cached_cells_bitwise() {
     let out = run(&dir, &refs);
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(text.matches("identical").count(), 3, "{text}");
+    assert_eq!(text.matches("same key").count(), 3, "{text}");
     // A tampered result is caught.
     let f = &files[0];
     let body = read_cell(f);

@@ -67,5 +67,7 @@ snapshot_tests! {
     narrow_starts => "narrow-starts",
     nfq_sanity => "nfq-sanity",
     exploration => "exploration",
+    nfq_reference => "nfq-reference",
+    sensitivity => "sensitivity",
     hpo => "hpo",
 }

@@ -179,6 +179,14 @@ impl Experiment {
         }
     }
 
+    /// The one-at-a-time factor members (none for other bodies).
+    pub fn factor_members(&self) -> &[super::FactorMember] {
+        match &self.body {
+            Body::Learning(l) => &l.factors,
+            _ => &[],
+        }
+    }
+
     /// (learner, the learner whose seeds it runs on) for every `seeds_of` learner, in
     /// declaration order.
     pub fn paired_learners(&self) -> Vec<(String, String)> {

@@ -24,6 +24,9 @@ pub(super) struct FileDecl {
     pub(super) search: Option<SearchDecl>,
     #[serde(default)]
     pub(super) parameter: Vec<Spanned<ParameterDecl>>,
+    /// One-at-a-time factors (`factors.rs`).
+    #[serde(default)]
+    pub(super) factor: Table,
 }
 
 #[derive(Deserialize)]

@@ -12,6 +12,7 @@ use toml::{Spanned, Table, Value};
 
 use super::PROFILES;
 use super::decl::{FileDecl, ProfileDecl, line_of};
+use super::factors::{self, FactorMember};
 use super::grid::{self, Grid};
 use super::searched;
 
@@ -32,6 +33,8 @@ pub struct Learning {
     /// Learners declared over a grid of one parameter, each expanded into its members
     /// (which `learners` holds in its place).
     pub(super) grids: Vec<Grid>,
+    /// The one-at-a-time factor members (`[factor.*]`), in expansion order.
+    pub(super) factors: Vec<FactorMember>,
 }
 
 /// One validated profile of a learning experiment.
@@ -56,7 +59,8 @@ pub(super) fn learning(path: &Path, text: &str, decl: FileDecl) -> Result<Learni
         .base
         .map(Spanned::into_inner)
         .ok_or_else(|| anyhow!("{file}: missing [base] (the shared run config)"))?;
-    let (mut learners, grids) = grid::expand(&file, learners(&file, text, decl.learner)?)?;
+    let (learners, grids) = grid::expand(&file, learners(&file, text, decl.learner)?)?;
+    let (mut learners, factors) = factors::expand(&file, learners, &decl.factor, !grids.is_empty())?;
     let names: Vec<&str> = learners.iter().map(|(n, _, _)| n.as_str()).collect();
     let seeds_of = seeds_of(&file, &learners, &names)?;
     let profiles = profiles(&file, text, decl.profile, &names, &grids)?;
@@ -72,6 +76,7 @@ pub(super) fn learning(path: &Path, text: &str, decl: FileDecl) -> Result<Learni
         profiles,
         searched,
         grids,
+        factors,
     })
 }
 

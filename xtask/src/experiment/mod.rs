@@ -15,6 +15,7 @@
 
 mod cells;
 mod decl;
+mod factors;
 mod grid;
 mod learning;
 mod searched;
@@ -28,9 +29,10 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, anyhow, bail};
 use toml::Table;
 
-pub use cells::{Cell, Identity, merge};
+pub use cells::{Cell, Identity, cache_key, merge};
 use decl::FileDecl;
 pub use decl::MatrixDecl;
+pub use factors::FactorMember;
 pub use grid::Grid;
 pub use learning::Learning;
 pub use searched::Searched;

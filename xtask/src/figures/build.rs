@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
-use super::charts::{BySize, CurvePanels, CurvesWithBatch, SearchProgress, ToEighty};
+use super::charts::{BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, ToEighty};
 use super::matrices::Matrices;
 use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
 use super::*;
@@ -233,6 +233,88 @@ pub(super) fn curve_panels(job: &Job) -> Result<Drawn> {
         panels,
     };
     Ok((render(&f, job.stem)?, vec!["learning_curves"]))
+}
+
+/// CLSquare's NFQ demo (issue 18): the learning curves on our test set (inside the
+/// goal at the last cycle), on the demo's own test (10 starts of 500 cycles), and the
+/// share of our test's cycles spent in the goal.
+pub(super) fn nfq_reference(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "learning_curves")?;
+    let seeds = seeds_label(&df)?;
+    let mut panels = vec![curves_of(
+        &df,
+        None,
+        "our test: in the goal at the end".into(),
+        "goal_reach_pct",
+    )?];
+    if df.column("mean_second_goal_reach_pct").is_ok() {
+        panels.push(curves_of(
+            &df,
+            None,
+            "CLSquare's test: in the goal at the end".into(),
+            "second_goal_reach_pct",
+        )?);
+    }
+    if df.column("mean_goal_time_pct").is_ok() {
+        panels.push(curves_of(
+            &df,
+            None,
+            "our test: share of cycles in the goal".into(),
+            "goal_time_pct",
+        )?);
+    }
+    for (i, p) in panels.iter_mut().enumerate() {
+        p.legend = i == 0;
+    }
+    let f = CurvePanels {
+        title: job.title("CLSquare's NFQ cart-pole demo, mean ± std", &seeds),
+        panels,
+    };
+    Ok((render(&f, job.stem)?, vec!["learning_curves"]))
+}
+
+/// The sensitivity study (issue 18): per learner, each factor's paired effect on the
+/// mean best goal reach against the literal reading, with its 95 % interval, over delay.
+pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "sensitivity")?;
+    let (learner, factor, delay, measure) = (
+        strings(&df, "learner")?,
+        strings(&df, "factor")?,
+        ints(&df, "delay")?,
+        strings(&df, "measure")?,
+    );
+    let (m, lo, hi) = (
+        floats(&df, "mean_difference_pct")?,
+        floats(&df, "ci95_low")?,
+        floats(&df, "ci95_high")?,
+    );
+    let mut panels: Vec<(String, BTreeMap<String, Vec<BarPoint>>)> = Vec::new();
+    for i in 0..learner.len() {
+        if measure[i] != "best" {
+            continue;
+        }
+        if !panels.iter().any(|p| p.0 == learner[i]) {
+            panels.push((learner[i].clone(), BTreeMap::new()));
+        }
+        let panel = panels.iter_mut().find(|p| p.0 == learner[i]).expect("pushed");
+        let (l, h) = (lo[i].unwrap_or(f64::NAN), hi[i].unwrap_or(f64::NAN));
+        panel.1.entry(factor[i].clone()).or_default().push((
+            delay[i].unwrap_or(0) as f64,
+            m[i].unwrap_or(0.0),
+            (l.is_finite() && h.is_finite()).then_some((l, h)),
+        ));
+    }
+    let x_max = delay.iter().flatten().copied().max().unwrap_or(0) as f64;
+    let pairs = ints(&df, "pairs")?.into_iter().flatten().max().unwrap_or(0);
+    let f = Effects {
+        title: job.title(
+            "effect of each reading on the mean best goal reach (factor − literal, 95 % interval)",
+            &format!("{pairs} seed pairs per point"),
+        ),
+        panels,
+        x_max,
+    };
+    Ok((render(&f, job.stem)?, vec!["sensitivity"]))
 }
 
 /// A declared experiment run under its own name: goal reach against delay (mean over

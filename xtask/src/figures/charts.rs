@@ -186,13 +186,10 @@ impl ByDelay {
                 }
                 Glyph::Line(c) => area.draw(&PathElement::new(vec![a, b], c.stroke_width(3)))?,
             }
-            let style = font
-                .clone()
-                .color(&BLACK)
-                .pos(plotters::style::text_anchor::Pos::new(
-                    plotters::style::text_anchor::HPos::Left,
-                    plotters::style::text_anchor::VPos::Center,
-                ));
+            let style = font.clone().color(&BLACK).pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Left,
+                plotters::style::text_anchor::VPos::Center,
+            ));
             area.draw(&Text::new(label.to_string(), (x0 + 32, y), style))?;
         }
         Ok(())
@@ -525,6 +522,95 @@ impl Figure for ToEighty {
         }
         // Below the "never" row, which runs along the top.
         legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
+        Ok(())
+    }
+}
+
+/// Effects with intervals, one panel per learner and a line per factor over delay,
+/// around a zero line (the sensitivity study).
+pub(super) struct Effects {
+    pub(super) title: String,
+    /// learner → factor → (delay, mean effect, interval)
+    pub(super) panels: Vec<(String, BTreeMap<String, Vec<BarPoint>>)>,
+    pub(super) x_max: f64,
+}
+
+impl Figure for Effects {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let root = root.titled(&self.title, ("sans-serif", 16))?;
+        let n = self.panels.len().max(1);
+        let grid = if n <= 2 { (1, n) } else { (2, n.div_ceil(2)) };
+        let areas = root.split_evenly(grid);
+        // One y range for all panels, symmetric about 0 and just beyond the intervals.
+        let reach = self
+            .panels
+            .iter()
+            .flat_map(|p| p.1.values().flatten())
+            .map(|&(_, m, e)| e.map_or(m.abs(), |(lo, hi)| lo.abs().max(hi.abs())))
+            .fold(5.0f64, f64::max);
+        let y = ((reach * 1.1 / 5.0).ceil() * 5.0).min(100.0);
+        let factors: Vec<&String> = {
+            let mut f: Vec<&String> = self.panels.iter().flat_map(|p| p.1.keys()).collect();
+            f.sort();
+            f.dedup();
+            f
+        };
+        for (k, (area, (learner, series))) in areas.iter().zip(&self.panels).enumerate() {
+            let mut chart = ChartBuilder::on(area)
+                .caption(learner, ("sans-serif", 17))
+                .margin(10)
+                .x_label_area_size(36)
+                .y_label_area_size(52)
+                .build_cartesian_2d(-0.5f64..self.x_max + 0.5, -y..y)?;
+            chart
+                .configure_mesh()
+                .x_desc("action delay d [cycles]")
+                .y_desc("effect [points]")
+                .x_labels(self.x_max as usize + 2)
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .light_line_style(WHITE.mix(0.0))
+                .label_style(("sans-serif", 13))
+                .axis_desc_style(("sans-serif", 14))
+                .draw()?;
+            chart.draw_series(std::iter::once(PathElement::new(
+                vec![(-0.5, 0.0), (self.x_max + 0.5, 0.0)],
+                BLACK.stroke_width(1),
+            )))?;
+            for (name, points) in series {
+                let i = factors.iter().position(|f| *f == name).unwrap_or(0);
+                let c = colour(i);
+                // Spread the factors a little around each delay so the bars do not overlap.
+                let shift = (i as f64 - (factors.len() as f64 - 1.0) / 2.0) * 0.06;
+                for &(x, _, e) in points {
+                    if let Some((lo, hi)) = e {
+                        chart.draw_series(std::iter::once(PathElement::new(
+                            vec![(x + shift, lo), (x + shift, hi)],
+                            c.stroke_width(2),
+                        )))?;
+                    }
+                }
+                chart
+                    .draw_series(LineSeries::new(
+                        points.iter().map(|p| (p.0 + shift, p.1)),
+                        c.stroke_width(1),
+                    ))?
+                    .label(name.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                chart.draw_series(points.iter().map(|p| Circle::new((p.0 + shift, p.1), 3, c.filled())))?;
+            }
+            if k == 0 {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperRight)
+                    .label_font(("sans-serif", 12))
+                    .background_style(WHITE.mix(0.9))
+                    .border_style(BLACK)
+                    .draw()?;
+            }
+        }
         Ok(())
     }
 }

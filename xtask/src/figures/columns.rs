@@ -218,12 +218,18 @@ pub fn curve_delay(delays: &[i64]) -> Option<i64> {
 }
 
 pub(super) fn curves(df: &DataFrame, delay: Option<i64>, title: String) -> Result<Curves> {
+    curves_of(df, delay, title, "goal_reach_pct")
+}
+
+/// The learning curves of `mean_<measure>` ± `std_<measure>` of a `learning_curves`
+/// table (the goal reach, or a reading's other measures).
+pub(super) fn curves_of(df: &DataFrame, delay: Option<i64>, title: String, measure: &str) -> Result<Curves> {
     let (learner, d, ep, mean, std) = (
         strings(df, "learner")?,
         ints(df, "delay")?,
         ints(df, "episode")?,
-        floats(df, "mean_goal_reach_pct")?,
-        floats(df, "std_goal_reach_pct")?,
+        floats(df, &format!("mean_{measure}"))?,
+        floats(df, &format!("std_{measure}"))?,
     );
     let mut series: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
     let mut episodes: f64 = 1.0;

@@ -71,6 +71,8 @@ pub fn has_figure(name: &str) -> bool {
             | "narrow-starts"
             | "nfq-sanity"
             | "exploration"
+            | "nfq-reference"
+            | "sensitivity"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -95,6 +97,8 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "fig5.4" | "fig5.5" | "fig5.6" => build::search_evaluations(&job)?,
         "hpo" => build::hpo(&job)?,
         "precision" | "nfq-sanity" | "exploration" => build::curve_panels(&job)?,
+        "nfq-reference" => build::nfq_reference(&job)?,
+        "sensitivity" => build::sensitivity(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
         "fig5.11" => build::fig5_11(&job)?,
         "fig5.9" => build::fig5_9(&job)?,
@@ -222,6 +226,14 @@ mod tests {
         write(dir, "upper_bound", &mut bound).unwrap();
         let mut floors = df!("delay" => [1i64, 27], "best_floor_pct" => [7.0, 0.0]).unwrap();
         write(dir, "floors", &mut floors).unwrap();
+        let mut sensitivity = df!(
+            "learner" => learners(), "factor" => ["hint", "hint", "wait", "wait"].map(String::from).to_vec(),
+            "delay" => [1i64, 27, 1, 27], "measure" => vec!["best".to_string(); 4], "pairs" => [10i64, 10, 10, 10],
+            "mean_difference_pct" => [3.0, -2.0, 0.0, 8.0], "ci95_low" => [1.0, -5.0, 0.0, 2.0],
+            "ci95_high" => [5.0, 1.0, 0.0, 14.0],
+        )
+        .unwrap();
+        write(dir, "sensitivity", &mut sensitivity).unwrap();
     }
 
     #[test]
