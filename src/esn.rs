@@ -35,11 +35,15 @@ pub enum Activation {
     Tanh,
     /// max(0, z).
     Relu,
+    /// z: a linear reservoir. Not in the thesis' search space; for the memory
+    /// measurements (a shift register of identity units has a memory capacity known
+    /// exactly).
+    Identity,
 }
 
 impl Activation {
     /// The names accepted in configs.
-    pub const NAMES: &'static str = "logistic, tanh, relu";
+    pub const NAMES: &'static str = "logistic, tanh, relu, identity";
 
     /// f(z).
     #[inline]
@@ -48,6 +52,7 @@ impl Activation {
             Activation::Logistic => 1.0 / (1.0 + (-z).exp()),
             Activation::Tanh => z.tanh(),
             Activation::Relu => z.max(0.0),
+            Activation::Identity => z,
         }
     }
 }

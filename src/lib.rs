@@ -11,11 +11,15 @@
 //! - [`learner`]: growing-batch fitted-Q iteration (ESFQ and the NFQ baselines);
 //! - [`evaluation`]: the fixed test set and greedy test rollouts;
 //! - [`oracle`]: controllers that know the model and the delay (a yardstick);
+//! - [`capacity`] and [`decode`]: the reservoir as a memory, measured before learning
+//!   (Jaeger's memory capacity; linear decoders of what a state holds);
 //! - [`config`]: the one validated configuration of a learning run.
 //!
 //! The library does no file I/O; the `esfq` binary and `xtask` do.
 
+pub mod capacity;
 pub mod config;
+pub mod decode;
 pub mod episode;
 pub mod error;
 pub mod esn;

@@ -1,7 +1,8 @@
 //! `esfq`: make and check single runs from outside the library.
 //!
 //! - `esfq simulate`: drive a plant (behind a delay) with a given force sequence;
-//! - `esfq reservoir`: print the reservoir states for an input sequence, and
+//! - `esfq reservoir`: print the reservoir states for an input sequence, or its
+//!   short-term memory capacity (`--memory-capacity`), and
 //!   save or load the weights as JSON so another implementation can reproduce them;
 //! - `esfq train`: one learning run, written as CSV and JSON.
 
@@ -59,14 +60,24 @@ enum Command {
         #[arg(long)]
         config: Option<PathBuf>,
         /// CSV of inputs, one row per time step; a non-numeric first row is a header.
-        #[arg(long)]
-        inputs: PathBuf,
+        #[arg(long, required_unless_present = "memory_capacity")]
+        inputs: Option<PathBuf>,
         /// Write W_in, W, leaking rate and activation to this JSON file.
         #[arg(long)]
         save_weights: Option<PathBuf>,
         /// Use the weights in this JSON file instead of drawing them.
         #[arg(long)]
         load_weights: Option<PathBuf>,
+        /// Instead of the states, print the reservoir's short-term memory capacity
+        /// (Jaeger 2001): MC_k per input for k = 1..40 as CSV, the totals on stderr.
+        #[arg(long, conflicts_with = "inputs")]
+        memory_capacity: bool,
+        /// With --memory-capacity and --config: the number of inputs to draw W_in for.
+        #[arg(long, default_value_t = 1, requires = "memory_capacity")]
+        input_dim: usize,
+        /// With --memory-capacity: the seed of the i.i.d. U[-1, 1] input.
+        #[arg(long, default_value_t = 0, requires = "memory_capacity")]
+        input_seed: u64,
     },
     /// One learning run (plant, learner, delay, seed); writes record.csv and record.json.
     Train {
@@ -102,12 +113,17 @@ fn main() -> Result<()> {
             inputs,
             save_weights,
             load_weights,
-        } => reservoir(
-            config.as_deref(),
-            &inputs,
-            save_weights.as_deref(),
-            load_weights.as_deref(),
-        ),
+            memory_capacity,
+            input_dim,
+            input_seed,
+        } => {
+            let (config, save, load) = (config.as_deref(), save_weights.as_deref(), load_weights.as_deref());
+            match inputs {
+                Some(inputs) => reservoir(config, &inputs, save, load),
+                None if memory_capacity => capacity(config, input_dim, input_seed, save, load),
+                None => bail!("give --inputs, or --memory-capacity"),
+            }
+        }
         Command::Train {
             config,
             out,
@@ -271,8 +287,9 @@ fn read_inputs(path: &Path) -> Result<(Vec<f64>, usize)> {
     }
 }
 
-fn reservoir(config: Option<&Path>, inputs: &Path, save: Option<&Path>, load: Option<&Path>) -> Result<()> {
-    let (data, width) = read_inputs(inputs)?;
+/// The reservoir of `esfq reservoir`: loaded from weights, or drawn from a config for
+/// `width` inputs; its weights saved where asked.
+fn load_or_draw(config: Option<&Path>, width: usize, save: Option<&Path>, load: Option<&Path>) -> Result<Reservoir> {
     let res = match (load, config) {
         (Some(w), _) => {
             let text = fs::read_to_string(w).with_context(|| format!("reading {}", w.display()))?;
@@ -283,6 +300,43 @@ fn reservoir(config: Option<&Path>, inputs: &Path, save: Option<&Path>, load: Op
         (None, Some(c)) => reservoir_from_config(c, width)?,
         (None, None) => bail!("give --config (to draw a reservoir) or --load-weights"),
     };
+    if let Some(path) = save {
+        fs::write(path, serde_json::to_string_pretty(&res.weights())?)
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
+    Ok(res)
+}
+
+/// `esfq reservoir --memory-capacity`: MC_k per input as CSV, totals on stderr.
+fn capacity(config: Option<&Path>, inputs: usize, seed: u64, save: Option<&Path>, load: Option<&Path>) -> Result<()> {
+    let res = load_or_draw(config, inputs, save, load)?;
+    let c = esfq::capacity::CapacityConfig {
+        seed,
+        ..Default::default()
+    };
+    let mc = esfq::capacity::memory_capacity(&res, &c)?;
+    let mut out = csv::Writer::from_writer(std::io::stdout().lock());
+    out.write_record(["input", "k", "mc"])?;
+    for (j, per_k) in mc.per_input.iter().enumerate() {
+        for (k, v) in per_k.iter().enumerate() {
+            out.write_record([j.to_string(), (k + 1).to_string(), format!("{v:.6}")])?;
+        }
+    }
+    out.flush()?;
+    let per_input: Vec<String> = mc.per_input_total().iter().map(|v| format!("{v:.3}")).collect();
+    eprintln!(
+        "memory capacity (k = 1..{}): total {:.3}, per input [{}]; bound N = {} per input for a linear reservoir",
+        c.max_delay,
+        mc.total(),
+        per_input.join(", "),
+        res.size()
+    );
+    Ok(())
+}
+
+fn reservoir(config: Option<&Path>, inputs: &Path, save: Option<&Path>, load: Option<&Path>) -> Result<()> {
+    let (data, width) = read_inputs(inputs)?;
+    let res = load_or_draw(config, width, None, load)?;
     if res.input_dim() != width {
         bail!(
             "{}: rows have {width} columns, the reservoir takes {} inputs",

@@ -24,6 +24,8 @@ pub enum Stream {
     TestSet = 6,
     /// The goal states (and actions) of hint-to-goal patterns.
     HintToGoal = 7,
+    /// The i.i.d. input of a memory-capacity measurement.
+    CapacityInput = 8,
 }
 
 /// SplitMix64 finaliser: spreads nearby seeds (0, 1, 2 …) over the whole state space.

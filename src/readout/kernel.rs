@@ -527,6 +527,11 @@ fn block<S: Simd, const TJ: usize, const NV: usize, const TI: usize, const TK: u
                         *d = flush(*d * (a > 0.0) as u8 as f32);
                     }
                 }
+                Activation::Identity => {
+                    for d in prev.iter_mut() {
+                        *d = flush(*d);
+                    }
+                }
             }
         }
     }
@@ -700,6 +705,7 @@ fn activate(f: Activation, v: &mut [f32]) {
                 *z = z.max(0.0);
             }
         }
+        Activation::Identity => {}
     }
 }
 

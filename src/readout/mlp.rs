@@ -128,6 +128,7 @@ fn derivative_from_output(act: Activation, a: f64) -> f64 {
         Activation::Logistic => a * (1.0 - a),
         Activation::Tanh => 1.0 - a * a,
         Activation::Relu => (a > 0.0) as u8 as f64,
+        Activation::Identity => 1.0,
     }
 }
 

@@ -132,7 +132,7 @@ pub fn per_seed(episodes: &DataFrame) -> Result<DataFrame> {
         .clone()
         .gt_eq(lit(SUCCESS_PCT))
         .and(col("episode").lt_eq(lit(EPISODES_TO_80_WITHIN)));
-    let lf = episodes.clone().lazy().group_by_stable(keys.map(col)).agg([
+    let mut aggs = vec![
         goal.clone().max().alias("max_goal_reach_pct"),
         col("episode")
             .filter(goal.clone().eq(goal.clone().max()))
@@ -148,7 +148,21 @@ pub fn per_seed(episodes: &DataFrame) -> Result<DataFrame> {
         col("batch_size").max().alias("final_batch_size"),
         col("cell_key").first().alias("cell_key"),
         col("reservoir_size").first().alias("reservoir_size"),
-    ]);
+    ];
+    // With a second test set (`test.second`, e.g. CLSquare's own test in
+    // nfq-reference): its best over episodes, and its figure at the episode the first
+    // test set picked (what the best episode's policy does on the other test).
+    if episodes.column("second_goal_reach_pct").is_ok() {
+        let second = col("second_goal_reach_pct");
+        aggs.push(second.clone().max().alias("second_max_goal_reach_pct"));
+        aggs.push(
+            second
+                .filter(goal.clone().eq(goal.clone().max()))
+                .first()
+                .alias("second_at_best_episode_pct"),
+        );
+    }
+    let lf = episodes.clone().lazy().group_by_stable(keys.map(col)).agg(aggs);
     Ok(sorted(lf, &keys).collect()?)
 }
 
@@ -623,6 +637,7 @@ pub fn grid_choice(cells: &[Run], experiments: &[&Experiment]) -> Result<(Vec<Ru
 /// Build and write every table `tables` asks for.
 pub fn write_tables(
     dir: &Path,
+    profile: &str,
     tables: &[Table],
     cells: &[(Cell, RunRecord)],
     experiments: &[&Experiment],
@@ -644,6 +659,7 @@ pub fn write_tables(
                 | Table::UpperBound
                 | Table::Floors
                 | Table::GridChoice
+                | Table::MemoryCapacity
         )
     });
     let (episodes, seeds) = if needs_cells {
@@ -709,6 +725,15 @@ pub fn write_tables(
                     .collect();
                 let mut t = crate::stats::sensitivity(seeds.as_ref().expect("built"), &members)?;
                 written.extend(write(dir, "sensitivity", &mut t)?);
+            }
+            Table::MemoryCapacity => {
+                let mut measurements = Vec::new();
+                for e in experiments {
+                    measurements.extend(e.measurements(profile)?);
+                }
+                let (mut summary, mut per_k) = crate::capacity::tables(&measurements)?;
+                written.extend(write(dir, "memory_capacity", &mut summary)?);
+                written.extend(write(dir, "memory_capacity_k", &mut per_k)?);
             }
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();

@@ -10,6 +10,7 @@
 mod aggregate;
 mod bench;
 mod cache;
+mod capacity;
 mod experiment;
 mod figures;
 mod hpo;
@@ -348,7 +349,7 @@ fn reproduce(
             written.extend(hpo::write(&dir, &best, profile, &searches)?);
         }
         written.extend(
-            aggregate::write_tables(&dir, target.tables, &loaded, exps)
+            aggregate::write_tables(&dir, profile, target.tables, &loaded, exps)
                 .with_context(|| format!("aggregating {}", target.name))?,
         );
         eprintln!(
@@ -395,6 +396,13 @@ fn list(exp_dir: &Path) -> Result<()> {
                         })
                         .sum();
                     Ok(format!("{n}*"))
+                } else if t.tables.contains(&targets::Table::MemoryCapacity) {
+                    // Measurements, made when the tables are written (not cached cells).
+                    let mut n = 0;
+                    for e in &exps {
+                        n += e.measurements(p)?.len();
+                    }
+                    Ok(format!("{n}m"))
                 } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
                     Ok("-".to_string())
                 } else {
@@ -409,6 +417,7 @@ fn list(exp_dir: &Path) -> Result<()> {
         );
     }
     println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
+    println!("(* configurations a search proposes; m reservoirs measured, not cached cells)");
     // Declared learning experiments no thesis target reads run under their own name.
     let used: BTreeSet<&str> = targets::TARGETS
         .iter()

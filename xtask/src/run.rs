@@ -47,7 +47,11 @@ pub fn ensure(cells: &[Cell], cache: &Cache, provenance: &Provenance, jobs: usiz
         }
     }
     if todo.is_empty() {
-        eprintln!("all {} cells cached", cells.len());
+        // A target without learning runs (a figure of matrices, a measurement) has
+        // no cells to speak of.
+        if !cells.is_empty() {
+            eprintln!("all {} cells cached", cells.len());
+        }
         return Ok(0);
     }
     eprintln!("{} of {} cells to compute, {} jobs", todo.len(), cells.len(), jobs);

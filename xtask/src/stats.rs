@@ -36,8 +36,17 @@ fn rng_for(what: &str) -> Pcg64 {
     Pcg64::seed_from_u64(u64::from_le_bytes(h.as_bytes()[..8].try_into().expect("8 bytes")))
 }
 
-fn mean(v: &[f64]) -> f64 {
+pub(crate) fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len().max(1) as f64
+}
+
+/// Sample standard deviation (ddof 1); NaN for fewer than two values.
+pub(crate) fn sample_std(v: &[f64]) -> f64 {
+    if v.len() < 2 {
+        return f64::NAN;
+    }
+    let m = mean(v);
+    (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
 }
 
 #[cfg(test)]
@@ -260,6 +269,7 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
     let (mut ml, mut md, mut mn, mut mm, mut mlo, mut mhi) = (vec![], vec![], vec![], vec![], vec![], vec![]);
     let (mut hm, mut hlo, mut hhi) = (vec![], vec![], vec![]);
     let mut boot: BTreeMap<(String, i64), Vec<(f64, f64)>> = BTreeMap::new();
+    let mut held_boot: BTreeMap<(String, i64), Vec<(f64, f64)>> = BTreeMap::new();
     for ((l, d), v) in &groups {
         let reps = replicates(v, &mut rng_for(&format!("{l}/{d}")), RESAMPLES);
         let (lo, hi) = mean_interval(v, &reps, PERCENT);
@@ -275,6 +285,7 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
             Some(h) => {
                 let reps = replicates(h, &mut rng_for(&format!("held-out/{l}/{d}")), RESAMPLES);
                 let (lo, hi) = mean_interval(h, &reps, PERCENT);
+                held_boot.insert((l.clone(), *d), reps);
                 (Some(mean(h)), Some(lo), Some(hi))
             }
             None => (None, None, None),
@@ -289,6 +300,7 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
         "mean_held_out_best_pct" => hm, "held_out_ci95_low" => hlo, "held_out_ci95_high" => hhi,
     )?;
     let (mut dl, mut dd, mut dm, mut dlo, mut dhi) = (vec![], vec![], vec![], vec![], vec![]);
+    let (mut hdm, mut hdlo, mut hdhi) = (vec![], vec![], vec![]);
     for ((l, d), v) in &groups {
         let Some(base) = groups.get(&(BASELINE.to_string(), *d)) else {
             continue;
@@ -303,10 +315,28 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
         dm.push(mean(v) - mean(base));
         dlo.push(lo);
         dhi.push(hi);
+        // The same difference for the best episodes' policies on the held-out starts,
+        // from the replicates of the two held-out means (the same resamples as their
+        // `bootstrap_means` intervals), where both learners have them for every seed.
+        let (hk, hb) = ((l.clone(), *d), (BASELINE.to_string(), *d));
+        match (held.get(&hk), held.get(&hb), held_boot.get(&hk), held_boot.get(&hb)) {
+            (Some(h), Some(hbase), Some(ra), Some(rb)) => {
+                let (lo, hi) = difference_interval(h, hbase, ra, rb, PERCENT_DIFFERENCE);
+                hdm.push(Some(mean(h) - mean(hbase)));
+                hdlo.push(Some(lo));
+                hdhi.push(Some(hi));
+            }
+            _ => {
+                hdm.push(None);
+                hdlo.push(None);
+                hdhi.push(None);
+            }
+        }
     }
     let diffs = df!(
         "learner" => dl, "versus" => vec![BASELINE.to_string(); dd.len()], "delay" => dd,
         "difference_pct" => dm, "ci95_low" => dlo, "ci95_high" => dhi,
+        "held_out_difference_pct" => hdm, "held_out_ci95_low" => hdlo, "held_out_ci95_high" => hdhi,
     )?;
     Ok((means, diffs))
 }
@@ -374,11 +404,7 @@ fn paired_rows(per_seed: &DataFrame, column: &str, pairs: &[(String, String)], t
             }
             let diffs: Vec<f64> = both.iter().map(|(v, w)| v - w).collect();
             let m = mean(&diffs);
-            let sd = if diffs.len() > 1 {
-                (diffs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (diffs.len() - 1) as f64).sqrt()
-            } else {
-                f64::NAN
-            };
+            let sd = sample_std(&diffs);
             let reps = replicates(&diffs, &mut rng_for(&format!("{tag}/{l}/{versus}/{d}")), RESAMPLES);
             let (lo, hi) = mean_interval(&diffs, &reps, PERCENT_DIFFERENCE);
             rows.push(PairRow {
@@ -637,7 +663,29 @@ mod tests {
         );
         // Deterministic.
         let (_, again) = bootstrap(&df).unwrap();
-        assert!(diffs.equals(&again));
+        assert!(diffs.equals_missing(&again));
+    }
+
+    #[test]
+    fn held_out_differences_follow_the_held_out_column_and_are_null_without_it() {
+        let df = df!(
+            "learner" => ["esfq", "esfq", "esfq", "nfq-delay-line", "nfq-delay-line", "nfq-delay-line"].map(String::from).to_vec(),
+            "delay" => [1i64, 1, 1, 1, 1, 1],
+            "max_goal_reach_pct" => [50.0, 60.0, 55.0, 10.0, 20.0, 15.0],
+            "held_out_best_pct" => [5.0, 7.0, 6.0, 9.0, 11.0, 10.0],
+        )
+        .unwrap();
+        let (_, diffs) = bootstrap(&df).unwrap();
+        let col = |c: &str| diffs.column(c).unwrap().f64().unwrap().get(0);
+        // On the test set ESFQ is 40 points ahead; held out it is 4 points behind.
+        assert_eq!(col("difference_pct"), Some(40.0));
+        assert!((col("held_out_difference_pct").unwrap() + 4.0).abs() < 1e-12);
+        let (lo, hi) = (col("held_out_ci95_low").unwrap(), col("held_out_ci95_high").unwrap());
+        assert!(lo < -4.0 && -4.0 < hi && hi < 40.0, "{lo} {hi}");
+        // Without held-out figures the columns exist and are null.
+        let plain = df.drop("held_out_best_pct").unwrap();
+        let (_, diffs) = bootstrap(&plain).unwrap();
+        assert_eq!(diffs.column("held_out_ci95_low").unwrap().f64().unwrap().get(0), None);
     }
 
     #[test]

@@ -136,6 +136,25 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
         }
         "fig5.4" | "fig5.5" | "fig5.6" => search_figures(&mut out, target.name, dir)?,
         "hpo" => hpo(&mut out, dir)?,
+        "memory-capacity" => {
+            let df = read_table(dir, "memory_capacity")?;
+            rows(
+                &mut out,
+                &df,
+                "memory_capacity",
+                &[
+                    "reservoir",
+                    "parameter",
+                    "value",
+                    "size",
+                    "inputs",
+                    "draws",
+                    "mean_mc",
+                    "std_mc",
+                    "bound",
+                ],
+            )?;
+        }
         "fig5.3" => {
             let df = read_table(dir, "matrix_spectra")?;
             rows(

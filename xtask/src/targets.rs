@@ -57,6 +57,9 @@ pub enum Table {
     /// member the tables report under the learner's name
     /// (`crate::aggregate::grid_choice`); nothing where no grid is declared.
     GridChoice,
+    /// Per declared reservoir: its short-term memory capacity over draws, and MC_k
+    /// per delay k (`crate::capacity`; measured when written, not cached).
+    MemoryCapacity,
 }
 
 use Table::*;
@@ -189,6 +192,12 @@ pub const TARGETS: &[Target] = &[
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, PairedDifferences],
+    },
+    Target {
+        name: "memory-capacity",
+        description: "short-term memory capacity of the default, searched and varied reservoirs (Jaeger 2001; not in the thesis)",
+        experiments: &["memory-capacity"],
+        tables: &[MemoryCapacity],
     },
     Target {
         name: "nfq-reference",

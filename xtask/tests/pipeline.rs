@@ -238,6 +238,13 @@ fn list_counts_cells_per_profile() {
     assert_eq!(counts, ["14", "72", "2170"], "{fig57}");
     let hpo = text.lines().find(|l| l.starts_with("hpo ")).expect("hpo listed");
     assert!(hpo.contains(" 8* ") && hpo.contains(" 288* "), "{hpo}");
+    // The memory-capacity target counts the reservoirs it measures, per profile.
+    let mc = text
+        .lines()
+        .find(|l| l.starts_with("memory-capacity "))
+        .expect("memory-capacity listed");
+    let counts: Vec<&str> = mc.split_whitespace().skip(1).take(3).collect();
+    assert!(counts.iter().all(|c| c.ends_with('m') && c.len() > 1), "{mc}");
 }
 
 #[test]

@@ -69,5 +69,6 @@ snapshot_tests! {
     exploration => "exploration",
     nfq_reference => "nfq-reference",
     sensitivity => "sensitivity",
+    memory_capacity => "memory-capacity",
     hpo => "hpo",
 }

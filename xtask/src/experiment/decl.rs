@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use toml::{Spanned, Table};
 
+use super::capacity::{CapacityDecl, ReservoirDecl};
 use super::space::{ParameterDecl, SearchProfile};
 use esfq::esn::ReservoirParams;
 
@@ -27,6 +28,11 @@ pub(super) struct FileDecl {
     /// One-at-a-time factors (`factors.rs`).
     #[serde(default)]
     pub(super) factor: Table,
+    /// A memory-capacity experiment's protocol (`capacity.rs`).
+    pub(super) capacity: Option<CapacityDecl>,
+    /// Its reservoirs.
+    #[serde(default)]
+    pub(super) reservoir: Vec<ReservoirDecl>,
 }
 
 #[derive(Deserialize)]

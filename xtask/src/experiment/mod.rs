@@ -13,6 +13,7 @@
 //! experiment's space and profiles, and [`cells`] expands a learning experiment into
 //! keyed cells. This module knows declarations only: it runs, caches and draws nothing.
 
+mod capacity;
 mod cells;
 mod decl;
 mod factors;
@@ -29,6 +30,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, anyhow, bail};
 use toml::Table;
 
+pub use capacity::{Capacity, Measurement};
 pub use cells::{Cell, Identity, cache_key, merge};
 use decl::FileDecl;
 pub use decl::MatrixDecl;
@@ -61,6 +63,8 @@ pub enum Body {
     Learning(Learning),
     /// Reservoir matrices drawn directly (no learning).
     Matrices(Vec<MatrixDecl>),
+    /// Reservoirs measured as memories (no learning; `esfq::capacity`).
+    Capacity(Capacity),
     /// A hyper-parameter search: the space, the objective's run config and the
     /// profiles (run by `crate::hpo`).
     Search {
@@ -84,8 +88,22 @@ impl Experiment {
             .to_string();
         let decl: FileDecl = toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
         let description = decl.description.clone();
+        if decl.capacity.is_none() && !decl.reservoir.is_empty() {
+            bail!(
+                "{}: [[reservoir]] entries need a [capacity] table (the measurement protocol)",
+                path.display()
+            );
+        }
         let body = if let Some(search) = decl.search {
             space::search(path, &text, search, decl.parameter)?
+        } else if let Some(capacity) = decl.capacity {
+            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() || !decl.matrix.is_empty() {
+                bail!(
+                    "{}: a file declares either [capacity]/[[reservoir]] or [base]/[[learner]]/[profile.*]/[[matrix]], not both",
+                    path.display()
+                );
+            }
+            Body::Capacity(Capacity::new(path, capacity, decl.reservoir, &PROFILES)?)
         } else if !decl.matrix.is_empty() {
             if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() {
                 bail!(
@@ -144,6 +162,14 @@ impl Experiment {
         match &self.body {
             Body::Search { parameters, .. } => parameters,
             _ => &[],
+        }
+    }
+
+    /// The memory-capacity measurements of `profile`, for a capacity experiment.
+    pub fn measurements(&self, profile: &str) -> Result<Vec<Measurement>> {
+        match &self.body {
+            Body::Capacity(c) => c.measurements(&self.name, self.path.parent().unwrap_or(Path::new(".")), profile),
+            _ => Ok(Vec::new()),
         }
     }
 

@@ -422,3 +422,67 @@ fn grid_members_run_on_their_learners_seeds_and_profiles_may_name_the_learner() 
         );
     }
 }
+
+const CAPACITY: &str = r#"description = "mc"
+[capacity]
+train = 300
+test = 200
+[capacity.profile.full]
+draws = 3
+[capacity.profile.default]
+draws = 2
+[capacity.profile.quick]
+draws = 1
+max_size = 30
+
+[[reservoir]]
+name = "plain"
+
+[[reservoir]]
+name = "sizes"
+inputs = 4
+vary = { size = [10, 50] }
+"#;
+
+#[test]
+fn a_capacity_experiment_expands_entries_values_and_draws_with_distinct_seeds() {
+    let e = Experiment::load(&write("capacity-good", CAPACITY)).unwrap();
+    let full = e.measurements("full").unwrap();
+    // plain ×3, sizes 10 ×3, sizes 50 ×3.
+    assert_eq!(full.len(), 9);
+    let seeds: std::collections::BTreeSet<u64> = full.iter().map(|m| m.seed).collect();
+    assert_eq!(seeds.len(), 9, "every draw has its own seed");
+    assert_eq!(full[3].params.size, 10);
+    assert_eq!(full[3].inputs, 4);
+    assert_eq!((full[3].parameter.as_str(), full[3].value), ("size", 10.0));
+    assert_eq!(full[0].protocol.train, 300);
+    // quick leaves out the 50-unit reservoir; the same identity keeps its seed.
+    let quick = e.measurements("quick").unwrap();
+    assert_eq!(quick.len(), 2);
+    assert_eq!(quick[1].seed, full[3].seed);
+    // Not a learning experiment: no cells.
+    assert!(e.cells("full").unwrap().is_empty());
+}
+
+#[test]
+fn a_bad_capacity_experiment_names_the_file_and_what_is_wrong() {
+    let two = CAPACITY.replace(
+        "vary = { size = [10, 50] }",
+        "vary = { size = [10], leaking_rate = [0.5] }",
+    );
+    let e = Experiment::load(&write("capacity-two", &two)).unwrap_err().to_string();
+    assert!(e.contains("capacity-two.toml") && e.contains("one parameter"), "{e}");
+    let bad = CAPACITY.replace("vary = { size = [10, 50] }", "vary = { spectral_radius = [-1.0] }");
+    let e = format!("{:#}", Experiment::load(&write("capacity-bad", &bad)).unwrap_err());
+    assert!(e.contains("capacity-bad.toml") && e.contains("spectral_radius"), "{e}");
+    let no_profile = CAPACITY.replace("[capacity.profile.quick]\ndraws = 1\nmax_size = 30\n", "");
+    let e = Experiment::load(&write("capacity-profile", &no_profile))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("[capacity.profile.quick]"), "{e}");
+    let orphan = "description = \"x\"\n[[reservoir]]\nname = \"a\"\n";
+    let e = Experiment::load(&write("capacity-orphan", orphan))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("[capacity]"), "{e}");
+}

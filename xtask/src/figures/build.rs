@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
+use super::capacity::Capacity;
 use super::charts::{BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, ToEighty};
 use super::matrices::Matrices;
 use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
@@ -513,4 +514,68 @@ pub(super) fn tab5_1(job: &Job) -> Result<Drawn> {
     let path = with_suffix(job.stem, "md");
     std::fs::write(&path, md)?;
     Ok((vec![path], vec!["search_space"]))
+}
+
+/// The reservoir as a memory (issue 19): MC_k curves of the default reservoir (one and
+/// four inputs), the searched incumbents at a few delays and a textbook tanh
+/// reservoir; total MC against N with the bound.
+pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
+    let k = read_table(job.table_dir, "memory_capacity_k")?;
+    let (res, param, value, input, kk, mean) = (
+        strings(&k, "reservoir")?,
+        strings(&k, "parameter")?,
+        floats(&k, "value")?,
+        strings(&k, "input")?,
+        ints(&k, "k")?,
+        floats(&k, "mean_mc_k")?,
+    );
+    let mut curves: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+    for i in 0..res.len() {
+        let label = match (res[i].as_str(), param[i].as_str(), value[i]) {
+            ("default", _, _) => "default, 1 input".to_string(),
+            ("default-4-inputs", _, _) => "default, 4 inputs".to_string(),
+            ("tanh-100", _, _) => "100 tanh units, ρ 0.95, 1 input".to_string(),
+            ("searched", "delay", Some(d)) if [1.0, 5.0, 10.0, 20.0].contains(&d) => {
+                format!("searched for d = {d:.0}, 4 inputs")
+            }
+            _ => continue,
+        };
+        // Multi-input reservoirs: the sum over inputs.
+        let multi = res[i].ends_with("4-inputs") || res[i] == "searched";
+        if (multi && input[i] != "all") || (!multi && input[i] != "0") {
+            continue;
+        }
+        curves
+            .entry(label)
+            .or_default()
+            .push((kk[i].unwrap_or(0) as f64, mean[i].unwrap_or(f64::NAN)));
+    }
+    let s = read_table(job.table_dir, "memory_capacity")?;
+    let (sres, size, smean, sstd, draws) = (
+        strings(&s, "reservoir")?,
+        ints(&s, "size")?,
+        floats(&s, "mean_mc")?,
+        floats(&s, "std_mc")?,
+        ints(&s, "draws")?,
+    );
+    let mut by_size: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    for i in 0..sres.len() {
+        let label = match sres[i].as_str() {
+            "size" => "logistic defaults, 1 input",
+            "size-4-inputs" => "logistic defaults, 4 inputs",
+            _ => continue,
+        };
+        by_size.entry(label.to_string()).or_default().push((
+            size[i].unwrap_or(0) as f64,
+            smean[i].unwrap_or(f64::NAN),
+            sstd[i].unwrap_or(f64::NAN),
+        ));
+    }
+    let n = draws.iter().flatten().copied().max().unwrap_or(0);
+    let f = Capacity {
+        title: job.title("short-term memory capacity", &format!("{n} draws per reservoir")),
+        curves,
+        by_size,
+    };
+    Ok((render(&f, job.stem)?, vec!["memory_capacity", "memory_capacity_k"]))
 }

@@ -130,10 +130,18 @@ where
         .x_label_area_size(48)
         .y_label_area_size(64)
         .build_cartesian_2d(0f64..x_max + 1.0, 0f64..y_max)?;
+    // Plotters' 10 x labels of three digits (episodes) run into each other in a
+    // panel a third of a figure wide.
+    let x_labels = if root.dim_in_pixel().0 < 500 && x_max > 50.0 {
+        5
+    } else {
+        10
+    };
     chart
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)
+        .x_labels(x_labels)
         .x_label_formatter(&|x| format!("{x:.0}"))
         .y_label_formatter(&|y| {
             if y_max < 20.0 {

@@ -325,6 +325,8 @@ pub(super) struct Curves {
     pub(super) legend: bool,
     /// The share of test starts not lost during the delay [%], drawn as a dashed line.
     pub(super) ceiling: Option<f64>,
+    /// What the y axis measures.
+    pub(super) y_desc: &'static str,
 }
 
 impl Figure for Curves {
@@ -337,7 +339,7 @@ impl Figure for Curves {
             &self.title,
             (self.episodes, self.y_max),
             "training episode",
-            "goal reach on the test starts [%]",
+            self.y_desc,
         )?;
         let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
         for ((learner, pts), c) in self.series.iter().zip(colours) {

@@ -251,6 +251,11 @@ pub(super) fn curves_of(df: &DataFrame, delay: Option<i64>, title: String, measu
         y_max: 105.0,
         legend: true,
         ceiling: None,
+        y_desc: if measure.ends_with("goal_time_pct") {
+            "test cycles inside the goal [%]"
+        } else {
+            "goal reach on the test starts [%]"
+        },
     })
 }
 

@@ -9,6 +9,7 @@
 
 mod build;
 mod canvas;
+mod capacity;
 mod charts;
 mod columns;
 mod matrices;
@@ -72,6 +73,7 @@ pub fn has_figure(name: &str) -> bool {
             | "nfq-sanity"
             | "exploration"
             | "nfq-reference"
+            | "memory-capacity"
             | "sensitivity"
             | "hpo"
             | "fig5.4"
@@ -99,6 +101,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "precision" | "nfq-sanity" | "exploration" => build::curve_panels(&job)?,
         "nfq-reference" => build::nfq_reference(&job)?,
         "sensitivity" => build::sensitivity(&job)?,
+        "memory-capacity" => build::memory_capacity(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
         "fig5.11" => build::fig5_11(&job)?,
         "fig5.9" => build::fig5_9(&job)?,
@@ -234,6 +237,22 @@ mod tests {
         )
         .unwrap();
         write(dir, "sensitivity", &mut sensitivity).unwrap();
+        let mut mc = df!(
+            "reservoir" => ["default", "size", "size"].map(String::from).to_vec(),
+            "parameter" => ["-", "size", "size"].map(String::from).to_vec(), "value" => [f64::NAN, 10.0, 100.0],
+            "size" => [20i64, 10, 100], "inputs" => [1i64, 1, 1], "draws" => [2i64, 2, 2],
+            "mean_mc" => [3.0, 2.0, 5.0], "std_mc" => [0.5, 0.2, 1.0], "min_mc" => [2.5, 1.8, 4.0],
+            "max_mc" => [3.5, 2.2, 6.0], "bound" => [20.0, 10.0, 100.0],
+        )
+        .unwrap();
+        write(dir, "memory_capacity", &mut mc).unwrap();
+        let mut mc_k = df!(
+            "reservoir" => vec!["default".to_string(); 3], "parameter" => vec!["-".to_string(); 3],
+            "value" => vec![f64::NAN; 3], "input" => vec!["0".to_string(); 3], "k" => [1i64, 2, 3],
+            "mean_mc_k" => [0.9, 0.5, 0.1], "std_mc_k" => [0.1, 0.1, 0.05],
+        )
+        .unwrap();
+        write(dir, "memory_capacity_k", &mut mc_k).unwrap();
     }
 
     #[test]

@@ -19,18 +19,21 @@
 //!   Markdown table of VALUE, one row per ROW_KEY and one column per COLUMN_KEY; VALUE
 //!   may be `COL[LOW,HIGH]` (with its interval) or `COL±SD`, and with COLUMN_KEY `-` a
 //!   comma-separated list of such columns, side by side;
-//! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked.
+//! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked;
+//! - `{{second-reading TARGET/PROFILE}}`: the factors [`reading::choose`] picks from
+//!   that `sensitivity` table (issue 18's declared rule), as a sentence.
 //!
 //! A filter's value may list alternatives, `delay=1|5|10`.
 //!
 //! The modules: [`template`] expands the placeholders, [`pivot`] lays out tables,
 //! [`tables`] reads the result tables, [`profiles`] says which profile each target is
-//! read from, and [`claims`] holds one function per thesis claim with its rule. It
+//! read from, [`reading`] holds the second reading's rule, and [`claims`] holds one function per thesis claim with its rule. It
 //! reads tables and writes Markdown: it runs no learning and draws no figure.
 
 mod claims;
 mod pivot;
 mod profiles;
+mod reading;
 mod tables;
 mod template;
 #[cfg(test)]

@@ -120,6 +120,12 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         ["pivot", path, row_key, col_key, value, decimals, filters @ ..] => {
             pivot(r, path, row_key, col_key, value, decimals, filters)
         }
+        ["second-reading", path] => {
+            let (target, profile) = path
+                .split_once('/')
+                .ok_or_else(|| anyhow!("wants TARGET/PROFILE, got {path}"))?;
+            super::reading::describe(r, target, profile)
+        }
         ["figure", target, profile] => Ok(format!(
             "![{target}, profile {profile}](../figures/{target}-{profile}.png)"
         )),
@@ -137,7 +143,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | figure T P | \
              value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
-             pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V…)"
+             pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V… | second-reading T/P)"
         ),
     }
 }

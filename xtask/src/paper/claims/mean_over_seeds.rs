@@ -4,7 +4,7 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict, delay_list, floor_at, learns};
+use super::{Claim, Verdict, any_value, delay_list, floor_at, learns};
 
 /// ESFQ's mean above NFQ's; the better of the default and the searched reservoirs.
 pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
@@ -15,7 +15,10 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
     let means = r.table("fig5.8", p.of("fig5.8"), "bootstrap_means")?;
     let floors = r.table_if_any("fig5.8", p.of("fig5.8"), "floors")?;
     let max = r.table("fig5.8", p.of("fig5.8"), "max_goal_reach")?;
-    let informative = informative_delays(&means, &max, floors.as_ref())?;
+    let margins = informative_delays(&means, &max, floors.as_ref())?;
+    let informative: Vec<i64> = margins.iter().map(|m| m.0).collect();
+    // Delays that pass by a hair: the reader should know how thin the premise is there.
+    let thin: Vec<i64> = margins.iter().filter(|m| m.1 < THIN_MARGIN).map(|m| m.0).collect();
     // Per ESFQ learner: at those delays, how often the interval of its difference to
     // NFQ lies above 0, below 0, or around it.
     let tally = |learner: &str| -> Result<(usize, usize, usize, Vec<i64>)> {
@@ -26,10 +29,19 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             if d < 1 || !informative.contains(&d) {
                 continue;
             }
-            let (lo, hi) = (
-                diffs.f("ci95_low", row)?.unwrap_or(0.0),
-                diffs.f("ci95_high", row)?.unwrap_or(0.0),
+            // The held-out difference where the cells have it: the best episodes'
+            // policies on starts no selection has seen, as fig 5.7 is judged.
+            let held = (
+                diffs.f("held_out_ci95_low", row).ok().flatten(),
+                diffs.f("held_out_ci95_high", row).ok().flatten(),
             );
+            let (lo, hi) = match held {
+                (Some(lo), Some(hi)) => (lo, hi),
+                _ => (
+                    diffs.f("ci95_low", row)?.unwrap_or(0.0),
+                    diffs.f("ci95_high", row)?.unwrap_or(0.0),
+                ),
+            };
             if lo > 0.0 {
                 better += 1;
                 better_at.push(d);
@@ -78,11 +90,17 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
         ours: format!(
-            "ESFQ − NFQ, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}): {}; {}",
+            "ESFQ − NFQ {}, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}; by less than {THIN_MARGIN} point at d = {}): {}; {}",
+            if any_value(&diffs, "held_out_ci95_low")? {
+                "on the best episodes' policies on the held-out starts"
+            } else {
+                "on the best test"
+            },
             n_seeds.map_or("?".into(), |s| format!("{s:.0}")),
             informative.len(),
             if floors.is_some() { "floor" } else { "0 % line (no floors in these results)" },
             delay_list(&informative),
+            delay_list(&thin),
             describe("defaults", &plain),
             describe("searched reservoirs", &tuned),
         ),
@@ -91,18 +109,23 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             verdict58
         },
-        why: "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference, for the defaults and the searched reservoirs, the better of the two: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay".into(),
+        why: "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference (of the held-out figures where the runs have them), for the defaults and the searched reservoirs, the better of the two: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay".into(),
     })
 }
 
-/// The delays at which some learner learns: where the cells have held-out figures,
+/// A margin over the floor [points] below which a delay counts, but the claims table
+/// says that it passes by a hair.
+const THIN_MARGIN: f64 = 0.5;
+
+/// The delays at which some learner learns, each with the largest margin by which a
+/// learner's lower bound clears the floor there: where the cells have held-out figures,
 /// the interval of its held-out mean (`means`, a `bootstrap_means` table) lies above
 /// the best held-out floor; without them, its mean over seeds and episodes (`max`, a
 /// `max_goal_reach` table; not inflated by picking the best of 200 tests) lies above
 /// the best floor. Without a floors table (results aggregated before it existed) the
 /// floor is 0.
-fn informative_delays(means: &Tab, max: &Tab, floors: Option<&Tab>) -> Result<Vec<i64>> {
-    let mut out: Vec<i64> = Vec::new();
+fn informative_delays(means: &Tab, max: &Tab, floors: Option<&Tab>) -> Result<Vec<(i64, f64)>> {
+    let mut out: Vec<(i64, f64)> = Vec::new();
     for row in 0..means.frame().height() {
         let d = means.f("delay", row)?.unwrap_or(-1.0) as i64;
         // The claim is about the delayed plant (fig 5.8's d = 1–30), not d = 0.
@@ -127,11 +150,13 @@ fn informative_delays(means: &Tab, max: &Tab, floors: Option<&Tab>) -> Result<Ve
         };
         if let Some(floor) = floor
             && learns(low, floor)
-            && !out.contains(&d)
         {
-            out.push(d);
+            match out.iter_mut().find(|m| m.0 == d) {
+                Some(m) => m.1 = m.1.max(low - floor),
+                None => out.push((d, low - floor)),
+            }
         }
     }
-    out.sort_unstable();
+    out.sort_unstable_by_key(|m| m.0);
     Ok(out)
 }

@@ -14,6 +14,7 @@ mod learning_speed;
 mod mean_over_seeds;
 mod mountain_car;
 mod readouts;
+mod reference;
 mod search;
 
 use anyhow::{Result, anyhow};
@@ -60,7 +61,7 @@ pub struct Claim {
 type Judge = fn(&Results, &Profiles) -> Result<Claim>;
 
 /// Every claim of spec §8, in the order of the claims table.
-const CLAIMS: [Judge; 16] = [
+const CLAIMS: [Judge; 17] = [
     best_run::fig5_7_esfq,
     best_run::fig5_7_nfq,
     mean_over_seeds::fig5_8,
@@ -77,6 +78,7 @@ const CLAIMS: [Judge; 16] = [
     delay27::fig5_9,
     delay27::fig5_9_spread,
     best_run::fig5_7_narrow,
+    reference::nfq_reference,
 ];
 
 /// Every claim of spec §8 measured on the tables `p` names.
@@ -208,11 +210,17 @@ fn floor_at(floors: &Tab, d: i64, held_out: bool) -> Result<Option<f64>> {
 /// Whether a `max_goal_reach` table holds held-out figures: the column exists and is
 /// not all null (cells run without a held-out set leave it empty).
 pub(super) fn has_held_out(max: &Tab) -> Result<bool> {
-    if !max.has("max_held_out_best") {
+    any_value(max, "max_held_out_best")
+}
+
+/// Whether `column` exists in `t` and holds a value in some row: tables aggregated
+/// before a column existed lack it, and cells without a held-out set leave it null.
+pub(super) fn any_value(t: &Tab, column: &str) -> Result<bool> {
+    if !t.has(column) {
         return Ok(false);
     }
-    for row in 0..max.frame().height() {
-        if max.f("max_held_out_best", row)?.is_some() {
+    for row in 0..t.frame().height() {
+        if t.f(column, row)?.is_some() {
             return Ok(true);
         }
     }
