@@ -103,6 +103,13 @@ pub struct ReservoirParams {
     /// serialised config then, so that the cache keys of earlier cells stay valid).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub action_feedback: bool,
+    /// Not in the thesis (its Fig 4.2 gives the readout the reservoir state alone):
+    /// the readout also sees the current scaled plant state, features x(t) ⊕ s_t, as
+    /// standard echo state practice feeds the input beside the state (Lukoševičius
+    /// 2012, [1; u(t); x(t)]). The reservoir then only has to add what s_t lacks, the
+    /// history. Default false (left out of the serialised config then).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub state_to_readout: bool,
 }
 
 impl Default for ReservoirParams {
@@ -118,6 +125,7 @@ impl Default for ReservoirParams {
             init: ReservoirInit::Normal,
             washout: 10,
             action_feedback: false,
+            state_to_readout: false,
         }
     }
 }

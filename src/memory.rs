@@ -86,6 +86,8 @@ pub struct Memory {
     /// The delay queue starts filled with the first choice, so the augmented state's
     /// actions in flight are all that choice after the first cycle.
     first_choice_fills: bool,
+    /// A reservoir's features are x(t) ⊕ s_t (`state_to_readout`).
+    state_to_readout: bool,
 }
 
 /// The features of a batch of episodes, row-major `batch × feature_dim`.
@@ -95,6 +97,9 @@ pub struct Tracker {
     scratch: Vec<f64>,
     /// The reservoir's inputs s ⊕ a, when the action is fed back.
     inputs: Vec<f64>,
+    /// The reservoir states, row-major `batch × N`, when the features are more than
+    /// the state (`state_to_readout`); otherwise the features are the states.
+    states: Vec<f64>,
     batch: usize,
     /// Cycles observed since the start (the same for every row).
     cycles: usize,
@@ -115,17 +120,27 @@ impl Tracker {
     /// depend on its own episode alone, so dropping finished ones changes no other row.
     pub fn retain(&mut self, keep: &[bool]) {
         assert_eq!(keep.len(), self.batch, "retain: one flag per tracked episode");
-        let f = self.features.len() / self.batch.max(1);
-        let mut to = 0;
-        for (from, _) in keep.iter().enumerate().filter(|(_, k)| **k) {
-            if from != to {
-                self.features.copy_within(from * f..(from + 1) * f, to * f);
-            }
-            to += 1;
+        let kept = compact_rows(&mut self.features, self.batch, keep);
+        if !self.states.is_empty() {
+            compact_rows(&mut self.states, self.batch, keep);
         }
-        self.features.truncate(to * f);
-        self.batch = to;
+        self.batch = kept;
     }
+}
+
+/// Keep the rows of `buf` (`rows` equal rows, row-major) whose `keep` flag is set, in
+/// their order; returns how many are left.
+fn compact_rows(buf: &mut Vec<f64>, rows: usize, keep: &[bool]) -> usize {
+    let w = buf.len() / rows.max(1);
+    let mut to = 0;
+    for (from, _) in keep.iter().enumerate().filter(|(_, k)| **k) {
+        if from != to {
+            buf.copy_within(from * w..(from + 1) * w, to * w);
+        }
+        to += 1;
+    }
+    buf.truncate(to * w);
+    to
 }
 
 impl Memory {
@@ -133,6 +148,7 @@ impl Memory {
     /// `null_action` is the scaled null action; `seed` draws the reservoir.
     pub fn new(config: &MemoryConfig, state_dim: usize, delay: usize, null_action: f64, seed: u64) -> Result<Self> {
         config.validate()?;
+        let state_to_readout = matches!(config, MemoryConfig::Reservoir(r) if r.state_to_readout);
         let (kind, washout) = match config {
             MemoryConfig::Reservoir(reservoir) => (
                 Kind::Reservoir(Reservoir::generate(
@@ -151,6 +167,7 @@ impl Memory {
             washout,
             null_action,
             first_choice_fills: false,
+            state_to_readout,
         })
     }
 
@@ -191,6 +208,7 @@ impl Memory {
                 for _ in 1..cycles.max(1) {
                     self.observe(&mut t, states, actions);
                 }
+                // With `state_to_readout` the features carry the hint state itself.
                 t.features
             }
             Kind::DelayLine(_) => self.start(states).features,
@@ -208,7 +226,7 @@ impl Memory {
     /// Width of a feature vector.
     pub fn feature_dim(&self) -> usize {
         match &self.kind {
-            Kind::Reservoir(r) => r.size(),
+            Kind::Reservoir(r) => r.size() + if self.state_to_readout { self.state_dim } else { 0 },
             Kind::DelayLine(l) => (l + 1) * self.state_dim,
             Kind::Augmented(l) => self.state_dim + l,
         }
@@ -232,19 +250,24 @@ impl Memory {
         let m = self.state_dim;
         let batch = starts.len() / m;
         let f = self.feature_dim();
+        let n = self.reservoir().map_or(0, Reservoir::size);
         let mut t = Tracker {
             features: vec![0.0; batch * f],
             scratch: vec![0.0; batch * f],
             inputs: Vec::new(),
+            states: if self.state_to_readout {
+                vec![0.0; batch * n]
+            } else {
+                Vec::new()
+            },
             batch,
             cycles: 0,
         };
         match &self.kind {
-            Kind::Reservoir(r) if r.input_dim() > m => {
+            Kind::Reservoir(r) => {
                 let nulls = vec![self.null_action; batch];
-                self.feed_back(r, &mut t, starts, &nulls);
+                self.step_reservoir(r, &mut t, starts, &nulls);
             }
-            Kind::Reservoir(r) => r.step_batch(&mut t.features, starts, &mut t.scratch),
             Kind::DelayLine(l) => {
                 for (row, s) in t.features.chunks_exact_mut(f).zip(starts.chunks_exact(m)) {
                     for k in 0..=*l {
@@ -262,16 +285,38 @@ impl Memory {
         t
     }
 
-    /// One reservoir step on inputs s ⊕ a (`action_feedback`: the reservoir was drawn
-    /// with one input more than the plant has states).
-    fn feed_back(&self, r: &Reservoir, t: &mut Tracker, states: &[f64], actions: &[f64]) {
+    /// One reservoir step on the scaled `states` (and, with `action_feedback`, the
+    /// reservoir drawn with one input more than the plant has states, inputs s ⊕ a);
+    /// with `state_to_readout` the features become x(t) ⊕ s_t.
+    fn step_reservoir(&self, r: &Reservoir, t: &mut Tracker, states: &[f64], actions: &[f64]) {
         let m = self.state_dim;
-        t.inputs.clear();
-        for (s, &a) in states.chunks_exact(m).zip(actions) {
-            t.inputs.extend_from_slice(s);
-            t.inputs.push(a);
+        let x = if self.state_to_readout {
+            &mut t.states
+        } else {
+            &mut t.features
+        };
+        if r.input_dim() > m {
+            t.inputs.clear();
+            for (s, &a) in states.chunks_exact(m).zip(actions) {
+                t.inputs.extend_from_slice(s);
+                t.inputs.push(a);
+            }
+            r.step_batch(x, &t.inputs, &mut t.scratch);
+        } else {
+            r.step_batch(x, states, &mut t.scratch);
         }
-        r.step_batch(&mut t.features, &t.inputs, &mut t.scratch);
+        if self.state_to_readout {
+            let n = r.size();
+            for ((row, x), s) in t
+                .features
+                .chunks_exact_mut(n + m)
+                .zip(t.states.chunks_exact(n))
+                .zip(states.chunks_exact(m))
+            {
+                row[..n].copy_from_slice(x);
+                row[n..].copy_from_slice(s);
+            }
+        }
     }
 
     /// Advance every episode by one cycle: `states` are the new scaled plant states,
@@ -279,8 +324,7 @@ impl Memory {
     pub fn observe(&self, t: &mut Tracker, states: &[f64], actions: &[f64]) {
         let (m, f) = (self.state_dim, self.feature_dim());
         match &self.kind {
-            Kind::Reservoir(r) if r.input_dim() > m => self.feed_back(r, t, states, actions),
-            Kind::Reservoir(r) => r.step_batch(&mut t.features, states, &mut t.scratch),
+            Kind::Reservoir(r) => self.step_reservoir(r, t, states, actions),
             Kind::DelayLine(_) => {
                 for (row, s) in t.features.chunks_exact_mut(f).zip(states.chunks_exact(m)) {
                     row.copy_within(0..f - m, m);
@@ -363,6 +407,54 @@ mod tests {
                 .unwrap()
                 .contains("\"action_feedback\":true")
         );
+    }
+
+    #[test]
+    fn state_to_readout_appends_the_state_to_the_plain_reservoir_bit_for_bit() {
+        for feedback in [false, true] {
+            let plain = ReservoirParams {
+                action_feedback: feedback,
+                ..ReservoirParams::default()
+            };
+            let extended = ReservoirParams {
+                state_to_readout: true,
+                ..plain.clone()
+            };
+            let (a, b) = (
+                Memory::new(&MemoryConfig::Reservoir(plain), 2, 1, -0.25, 9).unwrap(),
+                Memory::new(&MemoryConfig::Reservoir(extended.clone()), 2, 1, -0.25, 9).unwrap(),
+            );
+            assert_eq!((a.feature_dim(), b.feature_dim()), (20, 22));
+            let starts = [0.1, 0.2, -0.3, 0.4, 0.5, -0.6];
+            let (mut ta, mut tb) = (a.start(&starts), b.start(&starts));
+            let steps: [([f64; 6], [f64; 3]); 2] = [
+                ([0.2, 0.1, 0.0, -0.1, 0.3, 0.3], [1.0, -1.0, 1.0]),
+                ([0.3, 0.0, 0.1, -0.2, 0.2, 0.4], [-1.0, -1.0, 1.0]),
+            ];
+            let check = |ta: &Tracker, tb: &Tracker, s: &[f64]| {
+                for (i, (x, z)) in ta.features().chunks(20).zip(tb.features().chunks(22)).enumerate() {
+                    assert_eq!(&z[..20], x, "row {i}: the reservoir part, bit for bit");
+                    assert_eq!(&z[20..], &s[2 * i..2 * i + 2], "row {i}: the current state");
+                }
+            };
+            check(&ta, &tb, &starts);
+            a.observe(&mut ta, &steps[0].0, &steps[0].1);
+            b.observe(&mut tb, &steps[0].0, &steps[0].1);
+            check(&ta, &tb, &steps[0].0);
+            // Dropping a finished episode keeps the others' reservoir states too.
+            ta.retain(&[true, false, true]);
+            tb.retain(&[true, false, true]);
+            let (s, u) = (&steps[1].0, &steps[1].1);
+            let (s2, u2) = ([s[0], s[1], s[4], s[5]], [u[0], u[2]]);
+            a.observe(&mut ta, &s2, &u2);
+            b.observe(&mut tb, &s2, &u2);
+            check(&ta, &tb, &s2);
+            // Off by default, and then absent from the serialised config (cache keys).
+            let text = serde_json::to_string(&MemoryConfig::default()).unwrap();
+            assert!(!text.contains("state_to_readout"), "{text}");
+            let on = serde_json::to_string(&MemoryConfig::Reservoir(extended)).unwrap();
+            assert!(on.contains("\"state_to_readout\":true"), "{on}");
+        }
     }
 
     #[test]

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
-use super::capacity::Capacity;
+use super::capacity::{Capacity, SizeSeries};
 use super::charts::{BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, ToEighty};
 use super::matrices::Matrices;
 use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
@@ -529,7 +529,7 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
         ints(&k, "k")?,
         floats(&k, "mean_mc_k")?,
     );
-    let mut curves: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+    let mut curves: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for i in 0..res.len() {
         let label = match (res[i].as_str(), param[i].as_str(), value[i]) {
             ("default", _, _) => "default, 1 input".to_string(),
@@ -545,10 +545,11 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
         if (multi && input[i] != "all") || (!multi && input[i] != "0") {
             continue;
         }
-        curves
-            .entry(label)
-            .or_default()
-            .push((kk[i].unwrap_or(0) as f64, mean[i].unwrap_or(f64::NAN)));
+        let point = (kk[i].unwrap_or(0) as f64, mean[i].unwrap_or(f64::NAN));
+        match curves.iter_mut().find(|c| c.0 == label) {
+            Some(c) => c.1.push(point),
+            None => curves.push((label, vec![point])),
+        }
     }
     let s = read_table(job.table_dir, "memory_capacity")?;
     let (sres, size, smean, sstd, draws) = (
@@ -558,18 +559,22 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
         floats(&s, "std_mc")?,
         ints(&s, "draws")?,
     );
-    let mut by_size: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    let mut by_size: Vec<SizeSeries> = Vec::new();
     for i in 0..sres.len() {
         let label = match sres[i].as_str() {
             "size" => "logistic defaults, 1 input",
             "size-4-inputs" => "logistic defaults, 4 inputs",
             _ => continue,
         };
-        by_size.entry(label.to_string()).or_default().push((
+        let point = (
             size[i].unwrap_or(0) as f64,
             smean[i].unwrap_or(f64::NAN),
             sstd[i].unwrap_or(f64::NAN),
-        ));
+        );
+        match by_size.iter_mut().find(|c| c.0 == label) {
+            Some(c) => c.1.push(point),
+            None => by_size.push((label.to_string(), vec![point])),
+        }
     }
     let n = draws.iter().flatten().copied().max().unwrap_or(0);
     let f = Capacity {

@@ -2,8 +2,6 @@
 //! hold. Left, MC_k against the delay k for chosen reservoirs; right, the total MC
 //! against the reservoir size with the bound MC = N.
 
-use std::collections::BTreeMap;
-
 use anyhow::Result;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -11,12 +9,15 @@ use plotters::prelude::*;
 
 use super::canvas::{Figure, colour, legend};
 
+/// A labelled series of (N, mean total MC, std) points.
+pub(super) type SizeSeries = (String, Vec<(f64, f64, f64)>);
+
 pub(super) struct Capacity {
     pub(super) title: String,
-    /// label → (k, mean MC_k over draws)
-    pub(super) curves: BTreeMap<String, Vec<(f64, f64)>>,
-    /// label → (N, mean total MC, std)
-    pub(super) by_size: BTreeMap<String, Vec<(f64, f64, f64)>>,
+    /// (label, (k, mean MC_k over draws)), in the tables' order.
+    pub(super) curves: Vec<(String, Vec<(f64, f64)>)>,
+    /// (label, (N, mean total MC, std)), in the tables' order.
+    pub(super) by_size: Vec<SizeSeries>,
 }
 
 impl Figure for Capacity {
@@ -26,8 +27,15 @@ impl Figure for Capacity {
     {
         let root = root.titled(&self.title, ("sans-serif", 20))?;
         let (left, right) = root.split_horizontally(root.dim_in_pixel().0 / 2);
-        let k_max = self.curves.values().flatten().map(|p| p.0).fold(1.0, f64::max);
-        let y_max = self.curves.values().flatten().map(|p| p.1).fold(0.0, f64::max).max(0.1) * 1.1;
+        let k_max = self.curves.iter().flat_map(|c| &c.1).map(|p| p.0).fold(1.0, f64::max);
+        let y_max = self
+            .curves
+            .iter()
+            .flat_map(|c| &c.1)
+            .map(|p| p.1)
+            .fold(0.0, f64::max)
+            .max(0.1)
+            * 1.1;
         let mut chart = ChartBuilder::on(&left)
             .caption("MC_k: decodable share of u(t − k)", ("sans-serif", 17))
             .margin(16)
@@ -51,9 +59,10 @@ impl Figure for Capacity {
                 .label(label.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        // The curves fall to 0 within about 20 steps: the right half is free.
+        legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
 
-        let n_max = self.by_size.values().flatten().map(|p| p.0).fold(10.0, f64::max);
+        let n_max = self.by_size.iter().flat_map(|c| &c.1).map(|p| p.0).fold(10.0, f64::max);
         let top = n_max * 1.5;
         let mut chart = ChartBuilder::on(&right)
             .caption("total MC against size (log-log)", ("sans-serif", 17))
@@ -82,7 +91,7 @@ impl Figure for Capacity {
             .label("bound MC = N")
             .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 20, y)], 6, 4, bound.stroke_width(1)));
         for (i, (label, pts)) in self.by_size.iter().enumerate() {
-            let c = colour(i + self.curves.len());
+            let c = colour(i);
             chart
                 .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
                 .label(label.as_str())
