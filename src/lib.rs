@@ -11,8 +11,9 @@
 //! - [`learner`]: growing-batch fitted-Q iteration (ESFQ and the NFQ baselines);
 //! - [`evaluation`]: the fixed test set and greedy test rollouts;
 //! - [`oracle`]: controllers that know the model and the delay (a yardstick);
-//! - [`capacity`] and [`decode`]: the reservoir as a memory, measured before learning
-//!   (Jaeger's memory capacity; linear decoders of what a state holds);
+//! - [`capacity`], [`probe`] and [`decode`]: the reservoir as a memory, measured before
+//!   learning (Jaeger's memory capacity; what of the delayed plant's hidden state a
+//!   linear decoder reads from a memory's features);
 //! - [`config`]: the one validated configuration of a learning run.
 //!
 //! The library does no file I/O; the `esfq` binary and `xtask` do.
@@ -30,6 +31,7 @@ mod linalg;
 pub mod memory;
 pub mod oracle;
 pub mod plant;
+pub mod probe;
 pub mod readout;
 pub mod rng;
 

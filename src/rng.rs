@@ -26,6 +26,8 @@ pub enum Stream {
     HintToGoal = 7,
     /// The i.i.d. input of a memory-capacity measurement.
     CapacityInput = 8,
+    /// Start states and random forces of a probe's behaviour policy.
+    ProbeBehaviour = 9,
 }
 
 /// SplitMix64 finaliser: spreads nearby seeds (0, 1, 2 …) over the whole state space.

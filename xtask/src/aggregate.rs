@@ -660,6 +660,7 @@ pub fn write_tables(
                 | Table::Floors
                 | Table::GridChoice
                 | Table::MemoryCapacity
+                | Table::Probes
         )
     });
     let (episodes, seeds) = if needs_cells {
@@ -734,6 +735,15 @@ pub fn write_tables(
                 let (mut summary, mut per_k) = crate::capacity::tables(&measurements)?;
                 written.extend(write(dir, "memory_capacity", &mut summary)?);
                 written.extend(write(dir, "memory_capacity_k", &mut per_k)?);
+            }
+            Table::Probes => {
+                let mut jobs = Vec::new();
+                for e in experiments {
+                    jobs.extend(e.probe_jobs(profile)?);
+                }
+                let (mut long, mut summary) = crate::probes::tables(&jobs)?;
+                written.extend(write(dir, "probes", &mut long)?);
+                written.extend(write(dir, "probe_summary", &mut summary)?);
             }
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();

@@ -15,6 +15,7 @@ mod experiment;
 mod figures;
 mod hpo;
 mod paper;
+mod probes;
 mod run;
 mod search;
 mod slurm;
@@ -396,11 +397,13 @@ fn list(exp_dir: &Path) -> Result<()> {
                         })
                         .sum();
                     Ok(format!("{n}*"))
-                } else if t.tables.contains(&targets::Table::MemoryCapacity) {
+                } else if t.tables.contains(&targets::Table::MemoryCapacity)
+                    || t.tables.contains(&targets::Table::Probes)
+                {
                     // Measurements, made when the tables are written (not cached cells).
                     let mut n = 0;
                     for e in &exps {
-                        n += e.measurements(p)?.len();
+                        n += e.measurements(p)?.len() + e.probe_jobs(p)?.len();
                     }
                     Ok(format!("{n}m"))
                 } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
@@ -417,7 +420,7 @@ fn list(exp_dir: &Path) -> Result<()> {
         );
     }
     println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
-    println!("(* configurations a search proposes; m reservoirs measured, not cached cells)");
+    println!("(* configurations a search proposes; m reservoirs measured or memories probed, not cached cells)");
     // Declared learning experiments no thesis target reads run under their own name.
     let used: BTreeSet<&str> = targets::TARGETS
         .iter()

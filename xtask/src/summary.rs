@@ -136,6 +136,15 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
         }
         "fig5.4" | "fig5.5" | "fig5.6" => search_figures(&mut out, target.name, dir)?,
         "hpo" => hpo(&mut out, dir)?,
+        "probes" => {
+            let df = read_table(dir, "probe_summary")?;
+            rows(
+                &mut out,
+                &df,
+                "probe_summary",
+                &["memory", "delay", "target", "seeds", "mean_r2", "std_r2"],
+            )?;
+        }
         "memory-capacity" => {
             let df = read_table(dir, "memory_capacity")?;
             rows(

@@ -60,6 +60,10 @@ pub enum Table {
     /// Per declared reservoir: its short-term memory capacity over draws, and MC_k
     /// per delay k (`crate::capacity`; measured when written, not cached).
     MemoryCapacity,
+    /// Per declared memory, delay and behaviour seed: the cross-validated R² of
+    /// decoding the state, the forces in flight and past states from its features
+    /// (`crate::probes`; run when written, not cached).
+    Probes,
 }
 
 use Table::*;
@@ -198,6 +202,12 @@ pub const TARGETS: &[Target] = &[
         description: "short-term memory capacity of the default, searched and varied reservoirs (Jaeger 2001; not in the thesis)",
         experiments: &["memory-capacity"],
         tables: &[MemoryCapacity],
+    },
+    Target {
+        name: "probes",
+        description: "what each memory's features hold of the delayed plant's hidden state: linear decoders' R² (not in the thesis)",
+        experiments: &["probes"],
+        tables: &[Probes],
     },
     Target {
         name: "nfq-reference",

@@ -70,5 +70,6 @@ snapshot_tests! {
     nfq_reference => "nfq-reference",
     sensitivity => "sensitivity",
     memory_capacity => "memory-capacity",
+    probes => "probes",
     hpo => "hpo",
 }

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use toml::{Spanned, Table};
 
 use super::capacity::{CapacityDecl, ReservoirDecl};
+use super::probes::{MemoryDecl, ProbeDecl};
 use super::space::{ParameterDecl, SearchProfile};
 use esfq::esn::ReservoirParams;
 
@@ -33,6 +34,11 @@ pub(super) struct FileDecl {
     /// Its reservoirs.
     #[serde(default)]
     pub(super) reservoir: Vec<ReservoirDecl>,
+    /// A task-probe experiment's protocol (`probes.rs`).
+    pub(super) probe: Option<ProbeDecl>,
+    /// Its memories.
+    #[serde(default)]
+    pub(super) memory: Vec<MemoryDecl>,
 }
 
 #[derive(Deserialize)]

@@ -19,6 +19,7 @@ mod decl;
 mod factors;
 mod grid;
 mod learning;
+mod probes;
 mod searched;
 mod space;
 #[cfg(test)]
@@ -37,6 +38,7 @@ pub use decl::MatrixDecl;
 pub use factors::FactorMember;
 pub use grid::Grid;
 pub use learning::Learning;
+pub use probes::{ProbeJob, Probes};
 pub use searched::Searched;
 pub use space::{ParameterDecl, ParameterKind, SearchProfile};
 
@@ -65,6 +67,8 @@ pub enum Body {
     Matrices(Vec<MatrixDecl>),
     /// Reservoirs measured as memories (no learning; `esfq::capacity`).
     Capacity(Capacity),
+    /// Memories probed for what the delayed plant hides (no learning; `esfq::probe`).
+    Probes(Probes),
     /// A hyper-parameter search: the space, the objective's run config and the
     /// profiles (run by `crate::hpo`).
     Search {
@@ -104,6 +108,14 @@ impl Experiment {
                 );
             }
             Body::Capacity(Capacity::new(path, capacity, decl.reservoir, &PROFILES)?)
+        } else if let Some(probe) = decl.probe {
+            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() || !decl.matrix.is_empty() {
+                bail!(
+                    "{}: a file declares either [probe]/[[memory]] or [base]/[[learner]]/[profile.*]/[[matrix]], not both",
+                    path.display()
+                );
+            }
+            Body::Probes(Probes::new(path, probe, decl.memory, &PROFILES)?)
         } else if !decl.matrix.is_empty() {
             if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() {
                 bail!(
@@ -169,6 +181,14 @@ impl Experiment {
     pub fn measurements(&self, profile: &str) -> Result<Vec<Measurement>> {
         match &self.body {
             Body::Capacity(c) => c.measurements(&self.name, self.path.parent().unwrap_or(Path::new(".")), profile),
+            _ => Ok(Vec::new()),
+        }
+    }
+
+    /// The probes of `profile`, for a probe experiment.
+    pub fn probe_jobs(&self, profile: &str) -> Result<Vec<ProbeJob>> {
+        match &self.body {
+            Body::Probes(p) => p.jobs(&self.name, self.path.parent().unwrap_or(Path::new(".")), profile),
             _ => Ok(Vec::new()),
         }
     }

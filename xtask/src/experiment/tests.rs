@@ -486,3 +486,39 @@ fn a_bad_capacity_experiment_names_the_file_and_what_is_wrong() {
         .to_string();
     assert!(e.contains("[capacity]"), "{e}");
 }
+
+#[test]
+fn a_probe_experiment_expands_memories_delays_and_seeds_and_shares_the_behaviour() {
+    let text = r#"description = "p"
+[probe]
+episodes = 20
+[probe.profile.full]
+delays = [1, 3]
+seeds = 2
+[probe.profile.default]
+delays = [1]
+seeds = 1
+[probe.profile.quick]
+delays = [1]
+seeds = 1
+
+[[memory]]
+name = "r"
+memory = { kind = "reservoir" }
+
+[[memory]]
+name = "a"
+memory = { kind = "augmented_state" }
+"#;
+    let e = Experiment::load(&write("probes-good", text)).unwrap();
+    let jobs = e.probe_jobs("full").unwrap();
+    assert_eq!(jobs.len(), 2 * 2 * 2);
+    assert_eq!((jobs[0].config.delay, jobs[2].config.delay), (1, 3));
+    assert_eq!(jobs[0].config.episodes, 20);
+    // The same (delay, seed) gives every memory the same behaviour seed.
+    assert_eq!(jobs[0].config.seed, jobs[4].config.seed);
+    assert_ne!(jobs[0].config.seed, jobs[1].config.seed);
+    let bad = text.replace("kind = \"augmented_state\"", "kind = \"reservoir\", size = 0");
+    let err = format!("{:#}", Experiment::load(&write("probes-bad", &bad)).unwrap_err());
+    assert!(err.contains("probes-bad.toml") && err.contains("memory `a`"), "{err}");
+}

@@ -10,6 +10,7 @@ use anyhow::Result;
 use super::capacity::{Capacity, SizeSeries};
 use super::charts::{BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, ToEighty};
 use super::matrices::Matrices;
+use super::probes::{ProbeSeries, Probes};
 use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
 use super::*;
 
@@ -583,4 +584,51 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
         by_size,
     };
     Ok((render(&f, job.stem)?, vec!["memory_capacity", "memory_capacity_k"]))
+}
+
+/// Task probes (issue 19): R² of the state, the forces in flight and past states per
+/// memory against the delay.
+pub(super) fn probes(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "probe_summary")?;
+    let (memory, delay, target, mean, std, seeds) = (
+        strings(&df, "memory")?,
+        ints(&df, "delay")?,
+        strings(&df, "target")?,
+        floats(&df, "mean_r2")?,
+        floats(&df, "std_r2")?,
+        ints(&df, "seeds")?,
+    );
+    let mut panels: Vec<(String, Vec<ProbeSeries>)> = [
+        ("in_flight", "the forces in flight (mean over the d slots)"),
+        ("state", "the current state s_t (mean over θ, θ̇, x, ẋ)"),
+        ("past", "past states s_{t−k} (mean over k = 1…5)"),
+    ]
+    .iter()
+    .map(|(_, t)| (t.to_string(), Vec::new()))
+    .collect();
+    let order = ["in_flight", "state", "past"];
+    for i in 0..memory.len() {
+        let Some(p) = order.iter().position(|t| *t == target[i]) else {
+            continue;
+        };
+        let point = (
+            delay[i].unwrap_or(0) as f64,
+            mean[i].unwrap_or(f64::NAN),
+            std[i].unwrap_or(f64::NAN),
+        );
+        let series = &mut panels[p].1;
+        match series.iter_mut().find(|s| s.0 == memory[i]) {
+            Some(s) => s.1.push(point),
+            None => series.push((memory[i].clone(), vec![point])),
+        }
+    }
+    let n = seeds.iter().flatten().copied().max().unwrap_or(0);
+    let f = Probes {
+        title: job.title(
+            "what a linear decoder reads from each memory, random ±10 N behaviour",
+            &format!("{n} seeds per point"),
+        ),
+        panels,
+    };
+    Ok((render(&f, job.stem)?, vec!["probe_summary"]))
 }

@@ -13,6 +13,7 @@ mod capacity;
 mod charts;
 mod columns;
 mod matrices;
+mod probes;
 mod runs;
 pub(crate) mod search;
 
@@ -74,6 +75,7 @@ pub fn has_figure(name: &str) -> bool {
             | "exploration"
             | "nfq-reference"
             | "memory-capacity"
+            | "probes"
             | "sensitivity"
             | "hpo"
             | "fig5.4"
@@ -102,6 +104,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "nfq-reference" => build::nfq_reference(&job)?,
         "sensitivity" => build::sensitivity(&job)?,
         "memory-capacity" => build::memory_capacity(&job)?,
+        "probes" => build::probes(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
         "fig5.11" => build::fig5_11(&job)?,
         "fig5.9" => build::fig5_9(&job)?,
@@ -253,6 +256,14 @@ mod tests {
         )
         .unwrap();
         write(dir, "memory_capacity_k", &mut mc_k).unwrap();
+        let mut probes = df!(
+            "memory" => ["reservoir", "reservoir", "augmented-state"].map(String::from).to_vec(),
+            "delay" => [1i64, 3, 1], "target" => ["in_flight", "in_flight", "state"].map(String::from).to_vec(),
+            "seeds" => [2i64, 2, 2], "mean_r2" => [0.1, -0.5, 1.0], "std_r2" => [0.05, 0.1, 0.0],
+            "mean_rows" => [100.0, 90.0, 300.0],
+        )
+        .unwrap();
+        write(dir, "probe_summary", &mut probes).unwrap();
     }
 
     #[test]

@@ -1,0 +1,188 @@
+//! A task-probe experiment (`[probe]` and `[[memory]]`, issue 19): which memories to
+//! probe, behind which delays, under which protocol, per profile. No learning: the
+//! probes are run by `esfq::probe` when the tables are written and are not cached.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use anyhow::{Result, anyhow, bail};
+use serde::Deserialize;
+use toml::{Table, Value};
+
+use esfq::memory::MemoryConfig;
+use esfq::probe::ProbeConfig;
+
+use super::cells::Identity;
+use super::searched::Searched;
+
+/// `[probe]`: the protocol and its profiles.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeDecl {
+    /// Behaviour episodes per probe.
+    pub episodes: Option<usize>,
+    /// Longest episode [cycles].
+    pub cycles: Option<usize>,
+    /// Past states decoded, s_{t−1} … s_{t−K}.
+    pub max_past: Option<usize>,
+    /// Contiguous cross-validation folds.
+    pub folds: Option<usize>,
+    /// Ridge penalty of the decoders.
+    pub ridge: Option<f64>,
+    /// The plant (a `[plant]` run-config table; default the cart-pole).
+    #[serde(default)]
+    pub plant: Table,
+    /// `[probe.profile.<name>]`, one per profile.
+    #[serde(default)]
+    pub profile: BTreeMap<String, ProbeProfile>,
+}
+
+/// `[probe.profile.<name>]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeProfile {
+    pub delays: Vec<usize>,
+    /// Behaviour seeds (and reservoir draws) per memory and delay.
+    pub seeds: u64,
+    /// Override the protocol's episode count.
+    pub episodes: Option<usize>,
+}
+
+/// `[[memory]]`: one memory to probe.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MemoryDecl {
+    pub name: String,
+    /// A `[memory]` run-config table (`kind = "reservoir"` …); with `searched`, the
+    /// reservoir parameters the search's settings are merged over.
+    #[serde(default)]
+    pub memory: Table,
+    /// A search whose adopted incumbent nearest each delay is probed (`"hpo"`).
+    pub searched: Option<String>,
+}
+
+/// One probe to run.
+#[derive(Debug, Clone)]
+pub struct ProbeJob {
+    pub memory_name: String,
+    pub memory: MemoryConfig,
+    pub plant: esfq::plant::Plant,
+    pub config: ProbeConfig,
+    pub seed_index: u64,
+}
+
+/// A validated probe experiment.
+#[derive(Debug, Clone)]
+pub struct Probes {
+    pub decl: ProbeDecl,
+    pub memories: Vec<MemoryDecl>,
+}
+
+impl Probes {
+    pub fn new(path: &Path, decl: ProbeDecl, memories: Vec<MemoryDecl>, profiles: &[&str]) -> Result<Probes> {
+        let at = path.display();
+        for p in profiles {
+            if !decl.profile.contains_key(*p) {
+                bail!(
+                    "{at}: [probe.profile.{p}] is missing (every profile needs one: {})",
+                    profiles.join(", ")
+                );
+            }
+        }
+        if memories.is_empty() {
+            bail!("{at}: a [probe] experiment needs at least one [[memory]]");
+        }
+        plant(&decl.plant).map_err(|e| anyhow!("{at}: probe.plant: {e}"))?;
+        for m in &memories {
+            if m.searched.is_none() {
+                memory(&m.memory).map_err(|e| anyhow!("{at}: memory `{}`: {e}", m.name))?;
+            }
+        }
+        Ok(Probes { decl, memories })
+    }
+
+    /// The probes of `profile`: every memory × delay × seed, in that order.
+    pub fn jobs(&self, experiment: &str, dir: &Path, profile: &str) -> Result<Vec<ProbeJob>> {
+        let p = self
+            .decl
+            .profile
+            .get(profile)
+            .ok_or_else(|| anyhow!("{experiment}: no [probe.profile.{profile}]"))?;
+        let defaults = ProbeConfig::default();
+        let plant = plant(&self.decl.plant)?;
+        let mut out = Vec::new();
+        for m in &self.memories {
+            let searched = match &m.searched {
+                Some(search) => {
+                    let file = dir.join("searched").join(format!("{search}-{profile}.toml"));
+                    if !file.exists() {
+                        bail!(
+                            "{experiment}: memory `{}` reads {}, which does not exist: run `cargo xtask adopt {search} --profile {profile}`",
+                            m.name,
+                            file.display()
+                        );
+                    }
+                    Some(Searched::read(&file)?)
+                }
+                None => None,
+            };
+            for &delay in &p.delays {
+                let config = match &searched {
+                    Some(s) => {
+                        let mut t = m.memory.clone();
+                        t.insert("kind".into(), Value::String("reservoir".into()));
+                        for (k, v) in s.nearest(delay).1 {
+                            if let Some(k) = k.strip_prefix("memory.") {
+                                t.insert(k.to_string(), v.clone());
+                            }
+                        }
+                        memory(&t)?
+                    }
+                    None => memory(&m.memory)?,
+                };
+                for seed_index in 0..p.seeds {
+                    // One seed per (delay, seed index) for every memory: they see the
+                    // same trajectories, and the reservoirs among them are the same
+                    // draw, so the memories are compared pair by pair.
+                    let seed = Identity {
+                        experiment: experiment.to_string(),
+                        learner: "behaviour".into(),
+                        delay,
+                        seed: seed_index,
+                    }
+                    .run_seed();
+                    out.push(ProbeJob {
+                        memory_name: m.name.clone(),
+                        memory: config.clone(),
+                        plant: plant.clone(),
+                        config: ProbeConfig {
+                            delay,
+                            episodes: p.episodes.or(self.decl.episodes).unwrap_or(defaults.episodes),
+                            cycles: self.decl.cycles.unwrap_or(defaults.cycles),
+                            max_past: self.decl.max_past.unwrap_or(defaults.max_past),
+                            folds: self.decl.folds.unwrap_or(defaults.folds),
+                            ridge: self.decl.ridge.unwrap_or(defaults.ridge),
+                            seed,
+                        },
+                        seed_index,
+                    });
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+fn memory(t: &Table) -> Result<MemoryConfig> {
+    let m: MemoryConfig = Value::Table(t.clone()).try_into().map_err(|e| anyhow!("{e}"))?;
+    m.validate().map_err(|e| anyhow!("{e}"))?;
+    Ok(m)
+}
+
+fn plant(t: &Table) -> Result<esfq::plant::Plant> {
+    let mut t = t.clone();
+    t.entry("kind").or_insert(Value::String("cartpole".into()));
+    let p: esfq::plant::Plant = Value::Table(t).try_into().map_err(|e| anyhow!("{e}"))?;
+    p.validate().map_err(|e| anyhow!("{e}"))?;
+    Ok(p)
+}

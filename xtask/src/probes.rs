@@ -1,0 +1,87 @@
+//! The `probes` tables: every declared memory probed by `esfq::probe` (issue 19) per
+//! delay and behaviour seed, then summarised over the seeds. Probes run in parallel,
+//! each a pure function of its seed, and are collected in declaration order.
+
+use anyhow::{Context, Result};
+use polars::prelude::*;
+use rayon::prelude::*;
+
+use esfq::probe::probe;
+
+use crate::experiment::ProbeJob;
+use crate::stats::{mean, sample_std};
+
+/// (`probes`, `probe_summary`): one row per (memory, delay, seed, target, index) with
+/// the cross-validated R² (target `state` indexes the state variables from 1,
+/// `in_flight` the forces in flight from the one to act next, `past` the k of s_{t−k});
+/// and per (memory, delay, target) the mean over seeds and indices with the seeds' std
+/// of the per-seed means, plus the rows decoded from.
+pub fn tables(jobs: &[ProbeJob]) -> Result<(DataFrame, DataFrame)> {
+    let results: Vec<_> = jobs
+        .par_iter()
+        .map(|j| {
+            probe(&j.memory, &j.plant, &j.config)
+                .with_context(|| format!("probe `{}` d={} seed {}", j.memory_name, j.config.delay, j.seed_index))
+        })
+        .collect::<Result<_>>()?;
+    let (mut name, mut delay, mut seed, mut target, mut index, mut r2) =
+        (vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (j, r) in jobs.iter().zip(&results) {
+        for (t, values) in [("state", &r.state), ("in_flight", &r.in_flight), ("past", &r.past)] {
+            for (i, v) in values.iter().enumerate() {
+                name.push(j.memory_name.clone());
+                delay.push(j.config.delay as i64);
+                seed.push(j.seed_index as i64);
+                target.push(t.to_string());
+                index.push(i as i64 + 1);
+                r2.push(*v);
+            }
+        }
+    }
+    // Summary per (memory, delay, target), in the jobs' order.
+    let (mut sn, mut sd, mut st, mut sm, mut ss, mut sr, mut sseeds) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    let mut i = 0;
+    while i < jobs.len() {
+        let mut k = i;
+        while k < jobs.len()
+            && jobs[k].memory_name == jobs[i].memory_name
+            && jobs[k].config.delay == jobs[i].config.delay
+        {
+            k += 1;
+        }
+        for (t, get) in [
+            (
+                "state",
+                (|r: &esfq::probe::ProbeResult| r.state.clone()) as fn(&esfq::probe::ProbeResult) -> Vec<f64>,
+            ),
+            ("in_flight", |r| r.in_flight.clone()),
+            ("past", |r| r.past.clone()),
+        ] {
+            let per_seed: Vec<f64> = results[i..k]
+                .iter()
+                .map(|r| mean(&get(r)))
+                .filter(|v| v.is_finite())
+                .collect();
+            if per_seed.is_empty() {
+                continue;
+            }
+            sn.push(jobs[i].memory_name.clone());
+            sd.push(jobs[i].config.delay as i64);
+            st.push(t.to_string());
+            sm.push(mean(&per_seed));
+            ss.push(sample_std(&per_seed));
+            sr.push(mean(&results[i..k].iter().map(|r| r.rows as f64).collect::<Vec<_>>()));
+            sseeds.push((k - i) as i64);
+        }
+        i = k;
+    }
+    let long = df!(
+        "memory" => name, "delay" => delay, "seed" => seed, "target" => target, "index" => index, "r2" => r2,
+    )?;
+    let summary = df!(
+        "memory" => sn, "delay" => sd, "target" => st, "seeds" => sseeds,
+        "mean_r2" => sm, "std_r2" => ss, "mean_rows" => sr,
+    )?;
+    Ok((long, summary))
+}
