@@ -1964,8 +1964,8 @@ max_goal_reach:
     std_over_seeds: 0.32
     mean_final_over_seeds: 0.10
     mean_over_episodes_and_seeds: 0.10
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 1.44
+    mean_held_out_last: 1.44
   - learner: esfq
     delay: 2
     seeds: 10
@@ -1974,8 +1974,8 @@ max_goal_reach:
     std_over_seeds: 0.48
     mean_final_over_seeds: 0.70
     mean_over_episodes_and_seeds: 0.70
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 1.08
+    mean_held_out_last: 1.08
   - learner: esfq
     delay: 3
     seeds: 10
@@ -1984,8 +1984,8 @@ max_goal_reach:
     std_over_seeds: 0.53
     mean_final_over_seeds: 0.50
     mean_over_episodes_and_seeds: 0.50
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 1.20
+    mean_held_out_last: 1.20
   - learner: esfq
     delay: 4
     seeds: 10
@@ -1994,8 +1994,8 @@ max_goal_reach:
     std_over_seeds: 0.42
     mean_final_over_seeds: 0.80
     mean_over_episodes_and_seeds: 0.80
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 1.02
+    mean_held_out_last: 1.02
   - learner: esfq
     delay: 5
     seeds: 10
@@ -2004,8 +2004,8 @@ max_goal_reach:
     std_over_seeds: 6.24
     mean_final_over_seeds: 0.40
     mean_over_episodes_and_seeds: 0.69
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 11.58
+    mean_held_out_last: 1.86
   - learner: esfq
     delay: 6
     seeds: 10
@@ -2014,8 +2014,8 @@ max_goal_reach:
     std_over_seeds: 3.92
     mean_final_over_seeds: 0.80
     mean_over_episodes_and_seeds: 0.93
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.15
+    mean_held_out_last: 2.16
   - learner: esfq
     delay: 7
     seeds: 10
@@ -2024,8 +2024,8 @@ max_goal_reach:
     std_over_seeds: 2.16
     mean_final_over_seeds: 0.80
     mean_over_episodes_and_seeds: 1.07
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.37
+    mean_held_out_last: 2.22
   - learner: esfq
     delay: 8
     seeds: 10
@@ -2034,8 +2034,8 @@ max_goal_reach:
     std_over_seeds: 2.37
     mean_final_over_seeds: 1.00
     mean_over_episodes_and_seeds: 1.00
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.07
+    mean_held_out_last: 2.12
   - learner: esfq
     delay: 9
     seeds: 10
@@ -2044,8 +2044,8 @@ max_goal_reach:
     std_over_seeds: 2.33
     mean_final_over_seeds: 1.50
     mean_over_episodes_and_seeds: 1.38
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 9.00
+    mean_held_out_last: 2.75
   - learner: esfq
     delay: 10
     seeds: 10
@@ -2054,8 +2054,8 @@ max_goal_reach:
     std_over_seeds: 6.48
     mean_final_over_seeds: 0.90
     mean_over_episodes_and_seeds: 0.82
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.01
+    mean_held_out_last: 2.07
   - learner: esfq
     delay: 11
     seeds: 10
@@ -2064,8 +2064,8 @@ max_goal_reach:
     std_over_seeds: 2.00
     mean_final_over_seeds: 1.50
     mean_over_episodes_and_seeds: 1.09
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.15
+    mean_held_out_last: 2.44
   - learner: esfq
     delay: 12
     seeds: 10
@@ -2074,8 +2074,8 @@ max_goal_reach:
     std_over_seeds: 2.75
     mean_final_over_seeds: 0.60
     mean_over_episodes_and_seeds: 0.81
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.76
+    mean_held_out_last: 1.89
   - learner: esfq
     delay: 13
     seeds: 10
@@ -2084,8 +2084,8 @@ max_goal_reach:
     std_over_seeds: 3.08
     mean_final_over_seeds: 0.60
     mean_over_episodes_and_seeds: 1.28
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.58
+    mean_held_out_last: 1.84
   - learner: esfq
     delay: 14
     seeds: 10
@@ -2094,8 +2094,8 @@ max_goal_reach:
     std_over_seeds: 3.06
     mean_final_over_seeds: 0.60
     mean_over_episodes_and_seeds: 1.13
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.17
+    mean_held_out_last: 2.18
   - learner: esfq
     delay: 15
     seeds: 10
@@ -2104,8 +2104,8 @@ max_goal_reach:
     std_over_seeds: 3.06
     mean_final_over_seeds: 0.40
     mean_over_episodes_and_seeds: 1.21
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.02
+    mean_held_out_last: 1.93
   - learner: esfq
     delay: 16
     seeds: 10
@@ -2114,8 +2114,8 @@ max_goal_reach:
     std_over_seeds: 2.51
     mean_final_over_seeds: 2.30
     mean_over_episodes_and_seeds: 2.81
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.43
+    mean_held_out_last: 3.06
   - learner: esfq
     delay: 17
     seeds: 10
@@ -2124,8 +2124,8 @@ max_goal_reach:
     std_over_seeds: 1.89
     mean_final_over_seeds: 3.40
     mean_over_episodes_and_seeds: 3.58
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.70
+    mean_held_out_last: 4.06
   - learner: esfq
     delay: 18
     seeds: 10
@@ -2134,8 +2134,8 @@ max_goal_reach:
     std_over_seeds: 2.67
     mean_final_over_seeds: 2.50
     mean_over_episodes_and_seeds: 2.99
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.12
+    mean_held_out_last: 2.87
   - learner: esfq
     delay: 19
     seeds: 10
@@ -2144,8 +2144,8 @@ max_goal_reach:
     std_over_seeds: 1.87
     mean_final_over_seeds: 2.20
     mean_over_episodes_and_seeds: 3.28
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.74
+    mean_held_out_last: 2.57
   - learner: esfq
     delay: 20
     seeds: 10
@@ -2154,8 +2154,8 @@ max_goal_reach:
     std_over_seeds: 2.54
     mean_final_over_seeds: 3.10
     mean_over_episodes_and_seeds: 3.89
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.10
+    mean_held_out_last: 3.07
   - learner: esfq
     delay: 21
     seeds: 10
@@ -2164,8 +2164,8 @@ max_goal_reach:
     std_over_seeds: 2.16
     mean_final_over_seeds: 5.00
     mean_over_episodes_and_seeds: 4.59
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.07
+    mean_held_out_last: 4.21
   - learner: esfq
     delay: 22
     seeds: 10
@@ -2174,8 +2174,8 @@ max_goal_reach:
     std_over_seeds: 1.23
     mean_final_over_seeds: 4.60
     mean_over_episodes_and_seeds: 5.01
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.09
+    mean_held_out_last: 4.15
   - learner: esfq
     delay: 23
     seeds: 10
@@ -2184,8 +2184,8 @@ max_goal_reach:
     std_over_seeds: 1.48
     mean_final_over_seeds: 6.10
     mean_over_episodes_and_seeds: 5.88
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.66
+    mean_held_out_last: 4.55
   - learner: esfq
     delay: 24
     seeds: 10
@@ -2194,8 +2194,8 @@ max_goal_reach:
     std_over_seeds: 1.78
     mean_final_over_seeds: 4.20
     mean_over_episodes_and_seeds: 4.16
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.88
+    mean_held_out_last: 5.11
   - learner: esfq
     delay: 25
     seeds: 10
@@ -2204,8 +2204,8 @@ max_goal_reach:
     std_over_seeds: 1.35
     mean_final_over_seeds: 4.50
     mean_over_episodes_and_seeds: 3.86
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.70
+    mean_held_out_last: 4.33
   - learner: esfq
     delay: 26
     seeds: 10
@@ -2214,8 +2214,8 @@ max_goal_reach:
     std_over_seeds: 1.07
     mean_final_over_seeds: 3.70
     mean_over_episodes_and_seeds: 3.75
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.68
+    mean_held_out_last: 4.27
   - learner: esfq
     delay: 27
     seeds: 10
@@ -2224,8 +2224,8 @@ max_goal_reach:
     std_over_seeds: 1.07
     mean_final_over_seeds: 2.30
     mean_over_episodes_and_seeds: 2.54
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.28
+    mean_held_out_last: 2.47
   - learner: esfq
     delay: 28
     seeds: 10
@@ -2234,8 +2234,8 @@ max_goal_reach:
     std_over_seeds: 0.70
     mean_final_over_seeds: 5.20
     mean_over_episodes_and_seeds: 4.72
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.75
+    mean_held_out_last: 2.66
   - learner: esfq
     delay: 29
     seeds: 10
@@ -2244,8 +2244,8 @@ max_goal_reach:
     std_over_seeds: 1.14
     mean_final_over_seeds: 1.90
     mean_over_episodes_and_seeds: 2.08
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.24
+    mean_held_out_last: 2.29
   - learner: esfq
     delay: 30
     seeds: 10
@@ -2254,8 +2254,8 @@ max_goal_reach:
     std_over_seeds: 1.25
     mean_final_over_seeds: 1.20
     mean_over_episodes_and_seeds: 1.39
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 1.84
+    mean_held_out_last: 1.60
   - learner: esfq-action-feedback
     delay: 1
     seeds: 10
@@ -2264,8 +2264,8 @@ max_goal_reach:
     std_over_seeds: 7.60
     mean_final_over_seeds: 0.70
     mean_over_episodes_and_seeds: 0.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 14.25
+    mean_held_out_last: 1.74
   - learner: esfq-action-feedback
     delay: 2
     seeds: 10
@@ -2274,8 +2274,8 @@ max_goal_reach:
     std_over_seeds: 10.54
     mean_final_over_seeds: 2.10
     mean_over_episodes_and_seeds: 2.41
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 20.14
+    mean_held_out_last: 3.33
   - learner: esfq-action-feedback
     delay: 3
     seeds: 10
@@ -2284,8 +2284,8 @@ max_goal_reach:
     std_over_seeds: 5.38
     mean_final_over_seeds: 0.80
     mean_over_episodes_and_seeds: 0.98
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 10.69
+    mean_held_out_last: 2.22
   - learner: esfq-action-feedback
     delay: 4
     seeds: 10
@@ -2294,8 +2294,8 @@ max_goal_reach:
     std_over_seeds: 7.63
     mean_final_over_seeds: 1.30
     mean_over_episodes_and_seeds: 1.26
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 14.48
+    mean_held_out_last: 2.52
   - learner: esfq-action-feedback
     delay: 5
     seeds: 10
@@ -2304,8 +2304,8 @@ max_goal_reach:
     std_over_seeds: 4.74
     mean_final_over_seeds: 0.80
     mean_over_episodes_and_seeds: 1.24
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 11.55
+    mean_held_out_last: 2.16
   - learner: esfq-action-feedback
     delay: 6
     seeds: 10
@@ -2314,8 +2314,8 @@ max_goal_reach:
     std_over_seeds: 5.66
     mean_final_over_seeds: 1.50
     mean_over_episodes_and_seeds: 1.50
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.87
+    mean_held_out_last: 2.76
   - learner: esfq-action-feedback
     delay: 7
     seeds: 10
@@ -2324,8 +2324,8 @@ max_goal_reach:
     std_over_seeds: 5.71
     mean_final_over_seeds: 2.50
     mean_over_episodes_and_seeds: 1.78
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 9.37
+    mean_held_out_last: 3.48
   - learner: esfq-action-feedback
     delay: 8
     seeds: 10
@@ -2334,8 +2334,8 @@ max_goal_reach:
     std_over_seeds: 4.01
     mean_final_over_seeds: 1.00
     mean_over_episodes_and_seeds: 1.27
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.99
+    mean_held_out_last: 2.12
   - learner: esfq-action-feedback
     delay: 9
     seeds: 10
@@ -2344,8 +2344,8 @@ max_goal_reach:
     std_over_seeds: 4.90
     mean_final_over_seeds: 1.10
     mean_over_episodes_and_seeds: 1.74
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 11.10
+    mean_held_out_last: 1.84
   - learner: esfq-action-feedback
     delay: 10
     seeds: 10
@@ -2354,8 +2354,8 @@ max_goal_reach:
     std_over_seeds: 4.55
     mean_final_over_seeds: 1.40
     mean_over_episodes_and_seeds: 1.29
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.88
+    mean_held_out_last: 2.21
   - learner: esfq-action-feedback
     delay: 11
     seeds: 10
@@ -2364,8 +2364,8 @@ max_goal_reach:
     std_over_seeds: 4.21
     mean_final_over_seeds: 1.30
     mean_over_episodes_and_seeds: 1.56
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.64
+    mean_held_out_last: 2.25
   - learner: esfq-action-feedback
     delay: 12
     seeds: 10
@@ -2374,8 +2374,8 @@ max_goal_reach:
     std_over_seeds: 1.95
     mean_final_over_seeds: 0.20
     mean_over_episodes_and_seeds: 0.85
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.29
+    mean_held_out_last: 1.40
   - learner: esfq-action-feedback
     delay: 13
     seeds: 10
@@ -2384,8 +2384,8 @@ max_goal_reach:
     std_over_seeds: 4.67
     mean_final_over_seeds: 1.00
     mean_over_episodes_and_seeds: 1.45
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.61
+    mean_held_out_last: 2.18
   - learner: esfq-action-feedback
     delay: 14
     seeds: 10
@@ -2394,8 +2394,8 @@ max_goal_reach:
     std_over_seeds: 4.89
     mean_final_over_seeds: 0.90
     mean_over_episodes_and_seeds: 1.33
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.01
+    mean_held_out_last: 2.28
   - learner: esfq-action-feedback
     delay: 15
     seeds: 10
@@ -2404,8 +2404,8 @@ max_goal_reach:
     std_over_seeds: 2.77
     mean_final_over_seeds: 1.20
     mean_over_episodes_and_seeds: 1.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.78
+    mean_held_out_last: 2.14
   - learner: esfq-action-feedback
     delay: 16
     seeds: 10
@@ -2414,8 +2414,8 @@ max_goal_reach:
     std_over_seeds: 1.93
     mean_final_over_seeds: 3.70
     mean_over_episodes_and_seeds: 3.25
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.55
+    mean_held_out_last: 3.12
   - learner: esfq-action-feedback
     delay: 17
     seeds: 10
@@ -2424,8 +2424,8 @@ max_goal_reach:
     std_over_seeds: 1.40
     mean_final_over_seeds: 3.60
     mean_over_episodes_and_seeds: 3.25
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.67
+    mean_held_out_last: 2.73
   - learner: esfq-action-feedback
     delay: 18
     seeds: 10
@@ -2434,8 +2434,8 @@ max_goal_reach:
     std_over_seeds: 1.62
     mean_final_over_seeds: 2.50
     mean_over_episodes_and_seeds: 3.07
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.37
+    mean_held_out_last: 2.66
   - learner: esfq-action-feedback
     delay: 19
     seeds: 10
@@ -2444,8 +2444,8 @@ max_goal_reach:
     std_over_seeds: 2.15
     mean_final_over_seeds: 3.30
     mean_over_episodes_and_seeds: 3.94
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.60
+    mean_held_out_last: 2.77
   - learner: esfq-action-feedback
     delay: 20
     seeds: 10
@@ -2454,8 +2454,8 @@ max_goal_reach:
     std_over_seeds: 2.01
     mean_final_over_seeds: 3.50
     mean_over_episodes_and_seeds: 3.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.03
+    mean_held_out_last: 3.33
   - learner: esfq-action-feedback
     delay: 21
     seeds: 10
@@ -2464,8 +2464,8 @@ max_goal_reach:
     std_over_seeds: 1.64
     mean_final_over_seeds: 4.00
     mean_over_episodes_and_seeds: 4.35
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.89
+    mean_held_out_last: 3.76
   - learner: esfq-action-feedback
     delay: 22
     seeds: 10
@@ -2474,8 +2474,8 @@ max_goal_reach:
     std_over_seeds: 1.45
     mean_final_over_seeds: 4.60
     mean_over_episodes_and_seeds: 4.97
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.15
+    mean_held_out_last: 4.49
   - learner: esfq-action-feedback
     delay: 23
     seeds: 10
@@ -2484,8 +2484,8 @@ max_goal_reach:
     std_over_seeds: 2.02
     mean_final_over_seeds: 5.60
     mean_over_episodes_and_seeds: 5.65
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.75
+    mean_held_out_last: 4.75
   - learner: esfq-action-feedback
     delay: 24
     seeds: 10
@@ -2494,8 +2494,8 @@ max_goal_reach:
     std_over_seeds: 2.42
     mean_final_over_seeds: 4.10
     mean_over_episodes_and_seeds: 4.01
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.32
+    mean_held_out_last: 5.16
   - learner: esfq-action-feedback
     delay: 25
     seeds: 10
@@ -2504,8 +2504,8 @@ max_goal_reach:
     std_over_seeds: 1.25
     mean_final_over_seeds: 4.00
     mean_over_episodes_and_seeds: 3.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.98
+    mean_held_out_last: 4.38
   - learner: esfq-action-feedback
     delay: 26
     seeds: 10
@@ -2514,8 +2514,8 @@ max_goal_reach:
     std_over_seeds: 0.88
     mean_final_over_seeds: 4.20
     mean_over_episodes_and_seeds: 3.86
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.72
+    mean_held_out_last: 4.04
   - learner: esfq-action-feedback
     delay: 27
     seeds: 10
@@ -2524,8 +2524,8 @@ max_goal_reach:
     std_over_seeds: 1.25
     mean_final_over_seeds: 2.00
     mean_over_episodes_and_seeds: 2.51
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.51
+    mean_held_out_last: 2.52
   - learner: esfq-action-feedback
     delay: 28
     seeds: 10
@@ -2534,8 +2534,8 @@ max_goal_reach:
     std_over_seeds: 1.71
     mean_final_over_seeds: 4.60
     mean_over_episodes_and_seeds: 3.53
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.77
+    mean_held_out_last: 2.46
   - learner: esfq-action-feedback
     delay: 29
     seeds: 10
@@ -2544,8 +2544,8 @@ max_goal_reach:
     std_over_seeds: 1.20
     mean_final_over_seeds: 2.60
     mean_over_episodes_and_seeds: 2.41
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.96
+    mean_held_out_last: 2.46
   - learner: esfq-action-feedback
     delay: 30
     seeds: 10
@@ -2554,8 +2554,8 @@ max_goal_reach:
     std_over_seeds: 0.88
     mean_final_over_seeds: 1.30
     mean_over_episodes_and_seeds: 1.22
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.25
+    mean_held_out_last: 2.01
   - learner: esfq-washout-1
     delay: 1
     seeds: 10
@@ -2564,8 +2564,8 @@ max_goal_reach:
     std_over_seeds: 7.55
     mean_final_over_seeds: 2.00
     mean_over_episodes_and_seeds: 2.10
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 12.34
+    mean_held_out_last: 2.94
   - learner: esfq-washout-1
     delay: 2
     seeds: 10
@@ -2574,8 +2574,8 @@ max_goal_reach:
     std_over_seeds: 5.25
     mean_final_over_seeds: 1.10
     mean_over_episodes_and_seeds: 1.15
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 9.02
+    mean_held_out_last: 2.59
   - learner: esfq-washout-1
     delay: 3
     seeds: 10
@@ -2584,8 +2584,8 @@ max_goal_reach:
     std_over_seeds: 4.28
     mean_final_over_seeds: 0.20
     mean_over_episodes_and_seeds: 0.72
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 13.24
+    mean_held_out_last: 1.38
   - learner: esfq-washout-1
     delay: 4
     seeds: 10
@@ -2594,8 +2594,8 @@ max_goal_reach:
     std_over_seeds: 4.95
     mean_final_over_seeds: 0.60
     mean_over_episodes_and_seeds: 1.24
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 10.48
+    mean_held_out_last: 1.74
   - learner: esfq-washout-1
     delay: 5
     seeds: 10
@@ -2604,8 +2604,8 @@ max_goal_reach:
     std_over_seeds: 3.78
     mean_final_over_seeds: 0.10
     mean_over_episodes_and_seeds: 0.48
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 10.01
+    mean_held_out_last: 1.44
   - learner: esfq-washout-1
     delay: 6
     seeds: 10
@@ -2614,8 +2614,8 @@ max_goal_reach:
     std_over_seeds: 5.56
     mean_final_over_seeds: 1.70
     mean_over_episodes_and_seeds: 1.41
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.68
+    mean_held_out_last: 3.11
   - learner: esfq-washout-1
     delay: 7
     seeds: 10
@@ -2624,8 +2624,8 @@ max_goal_reach:
     std_over_seeds: 3.63
     mean_final_over_seeds: 2.10
     mean_over_episodes_and_seeds: 1.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.69
+    mean_held_out_last: 3.27
   - learner: esfq-washout-1
     delay: 8
     seeds: 10
@@ -2634,8 +2634,8 @@ max_goal_reach:
     std_over_seeds: 4.00
     mean_final_over_seeds: 0.40
     mean_over_episodes_and_seeds: 0.79
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.78
+    mean_held_out_last: 1.87
   - learner: esfq-washout-1
     delay: 9
     seeds: 10
@@ -2644,8 +2644,8 @@ max_goal_reach:
     std_over_seeds: 3.07
     mean_final_over_seeds: 1.20
     mean_over_episodes_and_seeds: 1.14
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.96
+    mean_held_out_last: 2.57
   - learner: esfq-washout-1
     delay: 10
     seeds: 10
@@ -2654,8 +2654,8 @@ max_goal_reach:
     std_over_seeds: 3.81
     mean_final_over_seeds: 0.60
     mean_over_episodes_and_seeds: 0.70
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.22
+    mean_held_out_last: 1.68
   - learner: esfq-washout-1
     delay: 11
     seeds: 10
@@ -2664,8 +2664,8 @@ max_goal_reach:
     std_over_seeds: 2.07
     mean_final_over_seeds: 0.50
     mean_over_episodes_and_seeds: 1.03
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.87
+    mean_held_out_last: 1.76
   - learner: esfq-washout-1
     delay: 12
     seeds: 10
@@ -2674,8 +2674,8 @@ max_goal_reach:
     std_over_seeds: 1.16
     mean_final_over_seeds: 1.70
     mean_over_episodes_and_seeds: 1.63
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.43
+    mean_held_out_last: 2.57
   - learner: esfq-washout-1
     delay: 13
     seeds: 10
@@ -2684,8 +2684,8 @@ max_goal_reach:
     std_over_seeds: 2.38
     mean_final_over_seeds: 3.10
     mean_over_episodes_and_seeds: 1.88
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.19
+    mean_held_out_last: 3.65
   - learner: esfq-washout-1
     delay: 14
     seeds: 10
@@ -2694,8 +2694,8 @@ max_goal_reach:
     std_over_seeds: 3.38
     mean_final_over_seeds: 1.20
     mean_over_episodes_and_seeds: 1.64
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.77
+    mean_held_out_last: 2.12
   - learner: esfq-washout-1
     delay: 15
     seeds: 10
@@ -2704,8 +2704,8 @@ max_goal_reach:
     std_over_seeds: 3.56
     mean_final_over_seeds: 2.00
     mean_over_episodes_and_seeds: 2.01
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.68
+    mean_held_out_last: 2.51
   - learner: esfq-washout-1
     delay: 16
     seeds: 10
@@ -2714,8 +2714,8 @@ max_goal_reach:
     std_over_seeds: 2.57
     mean_final_over_seeds: 3.50
     mean_over_episodes_and_seeds: 3.26
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.73
+    mean_held_out_last: 3.16
   - learner: esfq-washout-1
     delay: 17
     seeds: 10
@@ -2724,8 +2724,8 @@ max_goal_reach:
     std_over_seeds: 1.34
     mean_final_over_seeds: 3.60
     mean_over_episodes_and_seeds: 3.46
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.62
+    mean_held_out_last: 3.37
   - learner: esfq-washout-1
     delay: 18
     seeds: 10
@@ -2734,8 +2734,8 @@ max_goal_reach:
     std_over_seeds: 1.72
     mean_final_over_seeds: 2.00
     mean_over_episodes_and_seeds: 2.81
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.03
+    mean_held_out_last: 3.35
   - learner: esfq-washout-1
     delay: 19
     seeds: 10
@@ -2744,8 +2744,8 @@ max_goal_reach:
     std_over_seeds: 3.84
     mean_final_over_seeds: 2.90
     mean_over_episodes_and_seeds: 3.55
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.91
+    mean_held_out_last: 2.85
   - learner: esfq-washout-1
     delay: 20
     seeds: 10
@@ -2754,8 +2754,8 @@ max_goal_reach:
     std_over_seeds: 2.72
     mean_final_over_seeds: 4.20
     mean_over_episodes_and_seeds: 4.60
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.90
+    mean_held_out_last: 3.57
   - learner: esfq-washout-1
     delay: 21
     seeds: 10
@@ -2764,8 +2764,8 @@ max_goal_reach:
     std_over_seeds: 1.77
     mean_final_over_seeds: 3.00
     mean_over_episodes_and_seeds: 4.01
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.74
+    mean_held_out_last: 3.60
   - learner: esfq-washout-1
     delay: 22
     seeds: 10
@@ -2774,8 +2774,8 @@ max_goal_reach:
     std_over_seeds: 2.33
     mean_final_over_seeds: 4.50
     mean_over_episodes_and_seeds: 4.25
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.07
+    mean_held_out_last: 4.25
   - learner: esfq-washout-1
     delay: 23
     seeds: 10
@@ -2784,8 +2784,8 @@ max_goal_reach:
     std_over_seeds: 1.51
     mean_final_over_seeds: 6.10
     mean_over_episodes_and_seeds: 5.44
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.12
+    mean_held_out_last: 4.67
   - learner: esfq-washout-1
     delay: 24
     seeds: 10
@@ -2794,8 +2794,8 @@ max_goal_reach:
     std_over_seeds: 2.20
     mean_final_over_seeds: 4.30
     mean_over_episodes_and_seeds: 3.83
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.72
+    mean_held_out_last: 5.37
   - learner: esfq-washout-1
     delay: 25
     seeds: 10
@@ -2804,8 +2804,8 @@ max_goal_reach:
     std_over_seeds: 1.69
     mean_final_over_seeds: 3.70
     mean_over_episodes_and_seeds: 3.86
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.92
+    mean_held_out_last: 4.18
   - learner: esfq-washout-1
     delay: 26
     seeds: 10
@@ -2814,8 +2814,8 @@ max_goal_reach:
     std_over_seeds: 0.79
     mean_final_over_seeds: 4.00
     mean_over_episodes_and_seeds: 3.63
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.51
+    mean_held_out_last: 3.85
   - learner: esfq-washout-1
     delay: 27
     seeds: 10
@@ -2824,8 +2824,8 @@ max_goal_reach:
     std_over_seeds: 1.14
     mean_final_over_seeds: 2.20
     mean_over_episodes_and_seeds: 2.29
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.67
+    mean_held_out_last: 2.89
   - learner: esfq-washout-1
     delay: 28
     seeds: 10
@@ -2834,8 +2834,8 @@ max_goal_reach:
     std_over_seeds: 0.94
     mean_final_over_seeds: 4.00
     mean_over_episodes_and_seeds: 3.61
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.76
+    mean_held_out_last: 2.30
   - learner: esfq-washout-1
     delay: 29
     seeds: 10
@@ -2844,8 +2844,8 @@ max_goal_reach:
     std_over_seeds: 0.67
     mean_final_over_seeds: 2.20
     mean_over_episodes_and_seeds: 2.26
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.76
+    mean_held_out_last: 2.04
   - learner: esfq-washout-1
     delay: 30
     seeds: 10
@@ -2854,8 +2854,8 @@ max_goal_reach:
     std_over_seeds: 1.71
     mean_final_over_seeds: 1.10
     mean_over_episodes_and_seeds: 1.24
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.37
+    mean_held_out_last: 1.78
   - learner: nfq-augmented
     delay: 1
     seeds: 10
@@ -2864,8 +2864,8 @@ max_goal_reach:
     std_over_seeds: 27.48
     mean_final_over_seeds: 8.30
     mean_over_episodes_and_seeds: 9.24
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 44.66
+    mean_held_out_last: 9.72
   - learner: nfq-augmented
     delay: 2
     seeds: 10
@@ -2874,8 +2874,8 @@ max_goal_reach:
     std_over_seeds: 25.07
     mean_final_over_seeds: 6.10
     mean_over_episodes_and_seeds: 7.73
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 34.00
+    mean_held_out_last: 7.10
   - learner: nfq-augmented
     delay: 3
     seeds: 10
@@ -2884,8 +2884,8 @@ max_goal_reach:
     std_over_seeds: 15.76
     mean_final_over_seeds: 13.10
     mean_over_episodes_and_seeds: 6.04
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 29.95
+    mean_held_out_last: 13.78
   - learner: nfq-augmented
     delay: 4
     seeds: 10
@@ -2894,8 +2894,8 @@ max_goal_reach:
     std_over_seeds: 24.53
     mean_final_over_seeds: 3.10
     mean_over_episodes_and_seeds: 4.84
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 27.34
+    mean_held_out_last: 4.28
   - learner: nfq-augmented
     delay: 5
     seeds: 10
@@ -2904,8 +2904,8 @@ max_goal_reach:
     std_over_seeds: 12.32
     mean_final_over_seeds: 6.20
     mean_over_episodes_and_seeds: 3.68
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 18.78
+    mean_held_out_last: 6.13
   - learner: nfq-augmented
     delay: 6
     seeds: 10
@@ -2914,8 +2914,8 @@ max_goal_reach:
     std_over_seeds: 3.89
     mean_final_over_seeds: 4.80
     mean_over_episodes_and_seeds: 3.30
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 13.64
+    mean_held_out_last: 5.60
   - learner: nfq-augmented
     delay: 7
     seeds: 10
@@ -2924,8 +2924,8 @@ max_goal_reach:
     std_over_seeds: 6.84
     mean_final_over_seeds: 2.70
     mean_over_episodes_and_seeds: 2.65
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 12.47
+    mean_held_out_last: 4.15
   - learner: nfq-augmented
     delay: 8
     seeds: 10
@@ -2934,8 +2934,8 @@ max_goal_reach:
     std_over_seeds: 5.74
     mean_final_over_seeds: 3.40
     mean_over_episodes_and_seeds: 2.28
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 13.10
+    mean_held_out_last: 4.60
   - learner: nfq-augmented
     delay: 9
     seeds: 10
@@ -2944,8 +2944,8 @@ max_goal_reach:
     std_over_seeds: 13.24
     mean_final_over_seeds: 5.60
     mean_over_episodes_and_seeds: 3.48
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 17.04
+    mean_held_out_last: 6.44
   - learner: nfq-augmented
     delay: 10
     seeds: 10
@@ -2954,8 +2954,8 @@ max_goal_reach:
     std_over_seeds: 11.21
     mean_final_over_seeds: 5.00
     mean_over_episodes_and_seeds: 3.35
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 15.52
+    mean_held_out_last: 6.96
   - learner: nfq-augmented
     delay: 11
     seeds: 10
@@ -2964,8 +2964,8 @@ max_goal_reach:
     std_over_seeds: 7.92
     mean_final_over_seeds: 4.10
     mean_over_episodes_and_seeds: 3.02
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 11.92
+    mean_held_out_last: 5.56
   - learner: nfq-augmented
     delay: 12
     seeds: 10
@@ -2974,8 +2974,8 @@ max_goal_reach:
     std_over_seeds: 6.86
     mean_final_over_seeds: 2.90
     mean_over_episodes_and_seeds: 3.24
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 12.37
+    mean_held_out_last: 3.43
   - learner: nfq-augmented
     delay: 13
     seeds: 10
@@ -2984,8 +2984,8 @@ max_goal_reach:
     std_over_seeds: 3.59
     mean_final_over_seeds: 4.30
     mean_over_episodes_and_seeds: 2.72
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 10.62
+    mean_held_out_last: 3.97
   - learner: nfq-augmented
     delay: 14
     seeds: 10
@@ -2994,8 +2994,8 @@ max_goal_reach:
     std_over_seeds: 3.34
     mean_final_over_seeds: 2.10
     mean_over_episodes_and_seeds: 3.57
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.18
+    mean_held_out_last: 2.91
   - learner: nfq-augmented
     delay: 15
     seeds: 10
@@ -3004,8 +3004,8 @@ max_goal_reach:
     std_over_seeds: 1.83
     mean_final_over_seeds: 3.80
     mean_over_episodes_and_seeds: 3.66
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.49
+    mean_held_out_last: 2.95
   - learner: nfq-augmented
     delay: 16
     seeds: 10
@@ -3014,8 +3014,8 @@ max_goal_reach:
     std_over_seeds: 2.68
     mean_final_over_seeds: 2.90
     mean_over_episodes_and_seeds: 3.78
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.20
+    mean_held_out_last: 2.88
   - learner: nfq-augmented
     delay: 17
     seeds: 10
@@ -3024,8 +3024,8 @@ max_goal_reach:
     std_over_seeds: 1.78
     mean_final_over_seeds: 5.00
     mean_over_episodes_and_seeds: 4.13
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.21
+    mean_held_out_last: 3.85
   - learner: nfq-augmented
     delay: 18
     seeds: 10
@@ -3034,8 +3034,8 @@ max_goal_reach:
     std_over_seeds: 0.63
     mean_final_over_seeds: 3.20
     mean_over_episodes_and_seeds: 4.98
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.03
+    mean_held_out_last: 2.68
   - learner: nfq-augmented
     delay: 19
     seeds: 10
@@ -3044,8 +3044,8 @@ max_goal_reach:
     std_over_seeds: 1.25
     mean_final_over_seeds: 4.80
     mean_over_episodes_and_seeds: 5.04
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.59
+    mean_held_out_last: 3.10
   - learner: nfq-augmented
     delay: 20
     seeds: 10
@@ -3054,8 +3054,8 @@ max_goal_reach:
     std_over_seeds: 2.30
     mean_final_over_seeds: 4.90
     mean_over_episodes_and_seeds: 5.42
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.24
+    mean_held_out_last: 3.83
   - learner: nfq-augmented
     delay: 21
     seeds: 10
@@ -3064,8 +3064,8 @@ max_goal_reach:
     std_over_seeds: 1.94
     mean_final_over_seeds: 6.60
     mean_over_episodes_and_seeds: 4.85
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 9.72
+    mean_held_out_last: 6.18
   - learner: nfq-augmented
     delay: 22
     seeds: 10
@@ -3074,8 +3074,8 @@ max_goal_reach:
     std_over_seeds: 2.11
     mean_final_over_seeds: 6.00
     mean_over_episodes_and_seeds: 5.98
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 9.07
+    mean_held_out_last: 5.07
   - learner: nfq-augmented
     delay: 23
     seeds: 10
@@ -3084,8 +3084,8 @@ max_goal_reach:
     std_over_seeds: 2.17
     mean_final_over_seeds: 5.30
     mean_over_episodes_and_seeds: 5.21
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.50
+    mean_held_out_last: 4.29
   - learner: nfq-augmented
     delay: 24
     seeds: 10
@@ -3094,8 +3094,8 @@ max_goal_reach:
     std_over_seeds: 2.06
     mean_final_over_seeds: 4.30
     mean_over_episodes_and_seeds: 4.07
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.42
+    mean_held_out_last: 4.75
   - learner: nfq-augmented
     delay: 25
     seeds: 10
@@ -3104,8 +3104,8 @@ max_goal_reach:
     std_over_seeds: 2.97
     mean_final_over_seeds: 5.40
     mean_over_episodes_and_seeds: 3.76
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 8.94
+    mean_held_out_last: 6.62
   - learner: nfq-augmented
     delay: 26
     seeds: 10
@@ -3114,8 +3114,8 @@ max_goal_reach:
     std_over_seeds: 1.41
     mean_final_over_seeds: 4.30
     mean_over_episodes_and_seeds: 3.26
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.02
+    mean_held_out_last: 4.20
   - learner: nfq-augmented
     delay: 27
     seeds: 10
@@ -3124,8 +3124,8 @@ max_goal_reach:
     std_over_seeds: 4.72
     mean_final_over_seeds: 3.30
     mean_over_episodes_and_seeds: 2.96
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.51
+    mean_held_out_last: 2.92
   - learner: nfq-augmented
     delay: 28
     seeds: 10
@@ -3134,8 +3134,8 @@ max_goal_reach:
     std_over_seeds: 1.20
     mean_final_over_seeds: 3.20
     mean_over_episodes_and_seeds: 2.91
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.52
+    mean_held_out_last: 2.39
   - learner: nfq-augmented
     delay: 29
     seeds: 10
@@ -3144,8 +3144,8 @@ max_goal_reach:
     std_over_seeds: 0.97
     mean_final_over_seeds: 2.60
     mean_over_episodes_and_seeds: 2.19
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.60
+    mean_held_out_last: 2.67
   - learner: nfq-augmented
     delay: 30
     seeds: 10
@@ -3154,8 +3154,8 @@ max_goal_reach:
     std_over_seeds: 1.49
     mean_final_over_seeds: 1.50
     mean_over_episodes_and_seeds: 1.31
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.75
+    mean_held_out_last: 2.01
   - learner: nfq-delay-line
     delay: 1
     seeds: 10
@@ -3164,8 +3164,8 @@ max_goal_reach:
     std_over_seeds: 5.27
     mean_final_over_seeds: 4.50
     mean_over_episodes_and_seeds: 3.60
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 14.61
+    mean_held_out_last: 5.45
   - learner: nfq-delay-line
     delay: 2
     seeds: 10
@@ -3174,8 +3174,8 @@ max_goal_reach:
     std_over_seeds: 1.34
     mean_final_over_seeds: 1.70
     mean_over_episodes_and_seeds: 2.01
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.57
+    mean_held_out_last: 2.49
   - learner: nfq-delay-line
     delay: 3
     seeds: 10
@@ -3184,8 +3184,8 @@ max_goal_reach:
     std_over_seeds: 1.26
     mean_final_over_seeds: 2.10
     mean_over_episodes_and_seeds: 1.91
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.01
+    mean_held_out_last: 2.70
   - learner: nfq-delay-line
     delay: 4
     seeds: 10
@@ -3194,8 +3194,8 @@ max_goal_reach:
     std_over_seeds: 1.85
     mean_final_over_seeds: 1.50
     mean_over_episodes_and_seeds: 1.68
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.07
+    mean_held_out_last: 2.61
   - learner: nfq-delay-line
     delay: 5
     seeds: 10
@@ -3204,8 +3204,8 @@ max_goal_reach:
     std_over_seeds: 1.70
     mean_final_over_seeds: 2.00
     mean_over_episodes_and_seeds: 1.92
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.15
+    mean_held_out_last: 2.86
   - learner: nfq-delay-line
     delay: 6
     seeds: 10
@@ -3214,8 +3214,8 @@ max_goal_reach:
     std_over_seeds: 1.16
     mean_final_over_seeds: 1.10
     mean_over_episodes_and_seeds: 1.42
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.44
+    mean_held_out_last: 2.00
   - learner: nfq-delay-line
     delay: 7
     seeds: 10
@@ -3224,8 +3224,8 @@ max_goal_reach:
     std_over_seeds: 1.03
     mean_final_over_seeds: 1.80
     mean_over_episodes_and_seeds: 1.59
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.33
+    mean_held_out_last: 2.42
   - learner: nfq-delay-line
     delay: 8
     seeds: 10
@@ -3234,8 +3234,8 @@ max_goal_reach:
     std_over_seeds: 2.76
     mean_final_over_seeds: 0.90
     mean_over_episodes_and_seeds: 1.43
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.82
+    mean_held_out_last: 1.84
   - learner: nfq-delay-line
     delay: 9
     seeds: 10
@@ -3244,8 +3244,8 @@ max_goal_reach:
     std_over_seeds: 1.37
     mean_final_over_seeds: 1.50
     mean_over_episodes_and_seeds: 1.32
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.82
+    mean_held_out_last: 1.91
   - learner: nfq-delay-line
     delay: 10
     seeds: 10
@@ -3254,8 +3254,8 @@ max_goal_reach:
     std_over_seeds: 1.37
     mean_final_over_seeds: 1.20
     mean_over_episodes_and_seeds: 1.33
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.44
+    mean_held_out_last: 2.30
   - learner: nfq-delay-line
     delay: 11
     seeds: 10
@@ -3264,8 +3264,8 @@ max_goal_reach:
     std_over_seeds: 1.89
     mean_final_over_seeds: 1.40
     mean_over_episodes_and_seeds: 1.12
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.64
+    mean_held_out_last: 1.94
   - learner: nfq-delay-line
     delay: 12
     seeds: 10
@@ -3274,8 +3274,8 @@ max_goal_reach:
     std_over_seeds: 0.95
     mean_final_over_seeds: 1.00
     mean_over_episodes_and_seeds: 0.93
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.08
+    mean_held_out_last: 1.91
   - learner: nfq-delay-line
     delay: 13
     seeds: 10
@@ -3284,8 +3284,8 @@ max_goal_reach:
     std_over_seeds: 0.97
     mean_final_over_seeds: 1.80
     mean_over_episodes_and_seeds: 1.35
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.34
+    mean_held_out_last: 1.75
   - learner: nfq-delay-line
     delay: 14
     seeds: 10
@@ -3294,8 +3294,8 @@ max_goal_reach:
     std_over_seeds: 0.99
     mean_final_over_seeds: 1.70
     mean_over_episodes_and_seeds: 1.80
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.60
+    mean_held_out_last: 2.19
   - learner: nfq-delay-line
     delay: 15
     seeds: 10
@@ -3304,8 +3304,8 @@ max_goal_reach:
     std_over_seeds: 0.67
     mean_final_over_seeds: 2.10
     mean_over_episodes_and_seeds: 1.94
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.34
+    mean_held_out_last: 1.77
   - learner: nfq-delay-line
     delay: 16
     seeds: 10
@@ -3314,8 +3314,8 @@ max_goal_reach:
     std_over_seeds: 0.67
     mean_final_over_seeds: 2.90
     mean_over_episodes_and_seeds: 2.86
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.11
+    mean_held_out_last: 1.97
   - learner: nfq-delay-line
     delay: 17
     seeds: 10
@@ -3324,8 +3324,8 @@ max_goal_reach:
     std_over_seeds: 1.40
     mean_final_over_seeds: 3.20
     mean_over_episodes_and_seeds: 3.98
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.35
+    mean_held_out_last: 2.54
   - learner: nfq-delay-line
     delay: 18
     seeds: 10
@@ -3334,8 +3334,8 @@ max_goal_reach:
     std_over_seeds: 0.92
     mean_final_over_seeds: 3.40
     mean_over_episodes_and_seeds: 3.59
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.55
+    mean_held_out_last: 2.43
   - learner: nfq-delay-line
     delay: 19
     seeds: 10
@@ -3344,8 +3344,8 @@ max_goal_reach:
     std_over_seeds: 0.92
     mean_final_over_seeds: 3.80
     mean_over_episodes_and_seeds: 4.03
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.48
+    mean_held_out_last: 2.58
   - learner: nfq-delay-line
     delay: 20
     seeds: 10
@@ -3354,8 +3354,8 @@ max_goal_reach:
     std_over_seeds: 0.82
     mean_final_over_seeds: 4.90
     mean_over_episodes_and_seeds: 5.12
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.66
+    mean_held_out_last: 2.88
   - learner: nfq-delay-line
     delay: 21
     seeds: 10
@@ -3364,8 +3364,8 @@ max_goal_reach:
     std_over_seeds: 1.10
     mean_final_over_seeds: 3.70
     mean_over_episodes_and_seeds: 4.67
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 5.39
+    mean_held_out_last: 2.75
   - learner: nfq-delay-line
     delay: 22
     seeds: 10
@@ -3374,8 +3374,8 @@ max_goal_reach:
     std_over_seeds: 0.67
     mean_final_over_seeds: 7.80
     mean_over_episodes_and_seeds: 6.27
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 6.48
+    mean_held_out_last: 4.55
   - learner: nfq-delay-line
     delay: 23
     seeds: 10
@@ -3384,8 +3384,8 @@ max_goal_reach:
     std_over_seeds: 1.18
     mean_final_over_seeds: 6.40
     mean_over_episodes_and_seeds: 6.00
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.14
+    mean_held_out_last: 4.51
   - learner: nfq-delay-line
     delay: 24
     seeds: 10
@@ -3394,8 +3394,8 @@ max_goal_reach:
     std_over_seeds: 0.79
     mean_final_over_seeds: 5.00
     mean_over_episodes_and_seeds: 5.04
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.43
+    mean_held_out_last: 5.17
   - learner: nfq-delay-line
     delay: 25
     seeds: 10
@@ -3404,8 +3404,8 @@ max_goal_reach:
     std_over_seeds: 1.07
     mean_final_over_seeds: 4.30
     mean_over_episodes_and_seeds: 4.27
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.70
+    mean_held_out_last: 4.30
   - learner: nfq-delay-line
     delay: 26
     seeds: 10
@@ -3414,8 +3414,8 @@ max_goal_reach:
     std_over_seeds: 0.74
     mean_final_over_seeds: 2.40
     mean_over_episodes_and_seeds: 3.85
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 7.18
+    mean_held_out_last: 2.90
   - learner: nfq-delay-line
     delay: 27
     seeds: 10
@@ -3424,8 +3424,8 @@ max_goal_reach:
     std_over_seeds: 0.52
     mean_final_over_seeds: 1.60
     mean_over_episodes_and_seeds: 2.33
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 4.32
+    mean_held_out_last: 2.71
   - learner: nfq-delay-line
     delay: 28
     seeds: 10
@@ -3434,8 +3434,8 @@ max_goal_reach:
     std_over_seeds: 0.70
     mean_final_over_seeds: 2.60
     mean_over_episodes_and_seeds: 3.29
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.59
+    mean_held_out_last: 2.00
   - learner: nfq-delay-line
     delay: 29
     seeds: 10
@@ -3444,8 +3444,8 @@ max_goal_reach:
     std_over_seeds: 0.74
     mean_final_over_seeds: 2.00
     mean_over_episodes_and_seeds: 2.07
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 3.99
+    mean_held_out_last: 2.69
   - learner: nfq-delay-line
     delay: 30
     seeds: 10
@@ -3454,5 +3454,5 @@ max_goal_reach:
     std_over_seeds: 1.07
     mean_final_over_seeds: 1.80
     mean_over_episodes_and_seeds: 1.52
-    mean_held_out_best: null
-    mean_held_out_last: null
+    mean_held_out_best: 2.62
+    mean_held_out_last: 2.07
