@@ -420,7 +420,6 @@ fn list(exp_dir: &Path) -> Result<()> {
         );
     }
     println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
-    println!("(* configurations a search proposes; m reservoirs measured or memories probed, not cached cells)");
     // Declared learning experiments no thesis target reads run under their own name.
     let used: BTreeSet<&str> = targets::TARGETS
         .iter()
@@ -446,7 +445,7 @@ fn list(exp_dir: &Path) -> Result<()> {
         );
     }
     println!(
-        "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds;\n -: needs a search's results adopted first, see `cargo xtask adopt`)\n\nexperiments:"
+        "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds;\n m: reservoirs measured or memories probed when the tables are written, not cached;\n -: needs a search's results adopted first, see `cargo xtask adopt`)\n\nexperiments:"
     );
     for e in all.values() {
         println!("  {:<20} {}", e.name, e.description);
