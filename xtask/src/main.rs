@@ -80,6 +80,13 @@ enum Command {
         /// Where to write the plan (default: results/plans/<target>-<profile>.json).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Only these learners (comma-separated; a trailing `*` matches a prefix,
+        /// e.g. `nfq-augmented*`), to run some cells of a long sweep first.
+        #[arg(long, value_delimiter = ',')]
+        learners: Vec<String>,
+        /// Only these delays (comma-separated).
+        #[arg(long, value_delimiter = ',')]
+        delays: Vec<usize>,
     },
     /// Print the performance figures: micro benchmarks, whole runs, an 8-cell sweep.
     Bench,
@@ -219,7 +226,20 @@ fn main() -> Result<()> {
             )
         }
         Command::List => list(&cli.experiments),
-        Command::Plan { target, profile, out } => plan(&cli.experiments, &cli.results, &target, &profile, out),
+        Command::Plan {
+            target,
+            profile,
+            out,
+            learners,
+            delays,
+        } => plan(
+            &cli.experiments,
+            &cli.results,
+            &target,
+            &profile,
+            out,
+            &Only { learners, delays },
+        ),
         Command::RunCell { plan, index } => run_cell(&cli.results, &plan, index),
         Command::Gc { dry_run } => gc(&cli.experiments, &cli.results, dry_run),
         Command::Bench => bench::run(&repo()),
@@ -233,7 +253,14 @@ fn main() -> Result<()> {
             time,
             submit,
         } => {
-            let (plan_path, n) = write_plan(&cli.experiments, &cli.results, &target, &profile, None)?;
+            let (plan_path, n) = write_plan(
+                &cli.experiments,
+                &cli.results,
+                &target,
+                &profile,
+                None,
+                &Only::default(),
+            )?;
             let job = slurm::Job {
                 target: &target,
                 profile: &profile,
@@ -453,8 +480,28 @@ fn list(exp_dir: &Path) -> Result<()> {
     Ok(())
 }
 
-fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<PathBuf>) -> Result<()> {
-    let (path, n) = write_plan(exp_dir, results, name, profile, out)?;
+/// Which of a target's missing cells a plan holds (`plan --learners --delays`); empty
+/// lists keep every cell.
+#[derive(Debug, Default)]
+struct Only {
+    learners: Vec<String>,
+    delays: Vec<usize>,
+}
+
+impl Only {
+    fn keeps(&self, c: &Cell) -> bool {
+        let learner = &c.identity.learner;
+        let named = self.learners.is_empty()
+            || self.learners.iter().any(|p| match p.strip_suffix('*') {
+                Some(prefix) => learner.starts_with(prefix),
+                None => learner == p,
+            });
+        named && (self.delays.is_empty() || self.delays.contains(&c.identity.delay))
+    }
+}
+
+fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<PathBuf>, only: &Only) -> Result<()> {
+    let (path, n) = write_plan(exp_dir, results, name, profile, out, only)?;
     println!("{}", path.display());
     eprintln!(
         "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",
@@ -471,6 +518,7 @@ fn write_plan(
     name: &str,
     profile: &str,
     out: Option<PathBuf>,
+    only: &Only,
 ) -> Result<(PathBuf, usize)> {
     let all = experiment::load_all(exp_dir)?;
     let cache = Cache::new(results);
@@ -478,7 +526,7 @@ fn write_plan(
     let mut missing = Vec::new();
     for (_, exps) in buildable(name, &all)? {
         for c in cells_of(&exps, profile)? {
-            if seen.insert(c.key.clone()) && !matches!(cache.lookup(&c), Lookup::Hit(_)) {
+            if only.keeps(&c) && seen.insert(c.key.clone()) && !matches!(cache.lookup(&c), Lookup::Hit(_)) {
                 missing.push(c);
             }
         }

@@ -621,3 +621,42 @@ seeds = 1
     assert!((mean - crit(chosen[0])).abs() < 1e-9, "{mean} vs {chosen:?}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_plan_can_hold_only_some_learners_and_delays() {
+    let dir = fresh("plan-only");
+    let out = dir.join("p.json");
+    let o = out.to_str().unwrap();
+    let cells = |extra: &[&str]| -> Vec<(String, u64)> {
+        let mut args = vec!["plan", "sensitivity", "--profile", "quick", "--out", o];
+        args.extend_from_slice(extra);
+        run(&dir, &args);
+        let plan: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        plan["cells"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| {
+                let id = &c["identity"];
+                (
+                    id["learner"].as_str().unwrap().to_string(),
+                    id["delay"].as_u64().unwrap(),
+                )
+            })
+            .collect()
+    };
+    let all = cells(&[]);
+    let some = cells(&["--learners", "nfq-augmented*,esfq-washout-1", "--delays", "2"]);
+    assert!(!some.is_empty() && some.len() < all.len());
+    assert!(
+        some.iter()
+            .all(|(l, d)| *d == 2 && (l.starts_with("nfq-augmented") || l == "esfq-washout-1")),
+        "{some:?}"
+    );
+    // Every matching cell of the whole plan is in the filtered one.
+    let expected = all
+        .iter()
+        .filter(|(l, d)| *d == 2 && (l.starts_with("nfq-augmented") || l == "esfq-washout-1"))
+        .count();
+    assert_eq!(some.len(), expected);
+}
