@@ -124,7 +124,10 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
         (f.bound, f.oracle) = bounds(job.table_dir)?;
         f.floor = floor(job.table_dir)?;
         used.extend(["upper_bound", "floors"]);
-        if job.name == "fig5.8" {
+        // A zoom on d <= 10 also puts the legend outside every plotting area: on the
+        // near-upright starts the ceiling runs along the top and the curves fill the
+        // middle, and no place inside the chart hides nothing.
+        if job.name == "fig5.8" || job.name == "narrow-starts" {
             f.zoom = Some(10.0);
         }
     }
