@@ -309,7 +309,6 @@ pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
             (l.is_finite() && h.is_finite()).then_some((l, h)),
         ));
     }
-    let x_max = delay.iter().flatten().copied().max().unwrap_or(0) as f64;
     let pairs = ints(&df, "pairs")?.into_iter().flatten().max().unwrap_or(0);
     let f = Effects {
         title: job.title(
@@ -317,7 +316,6 @@ pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
             &format!("{pairs} seed pairs per point"),
         ),
         panels,
-        x_max,
     };
     Ok((render(&f, job.stem)?, vec!["sensitivity"]))
 }
