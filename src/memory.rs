@@ -265,7 +265,13 @@ impl Memory {
         };
         match &self.kind {
             Kind::Reservoir(r) => {
-                let nulls = vec![self.null_action; batch];
+                // The null action is the fed-back action before the first choice; a
+                // reservoir without action feedback reads none.
+                let nulls = if r.input_dim() > m {
+                    vec![self.null_action; batch]
+                } else {
+                    Vec::new()
+                };
                 self.step_reservoir(r, &mut t, starts, &nulls);
             }
             Kind::DelayLine(l) => {

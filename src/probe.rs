@@ -64,6 +64,17 @@ pub struct ProbeResult {
     pub past: Vec<f64>,
 }
 
+impl ProbeResult {
+    /// The decoded quantities by name (`state`, `in_flight`, `past`), in that order.
+    pub fn targets(&self) -> [(&'static str, &[f64]); 3] {
+        [
+            ("state", &self.state),
+            ("in_flight", &self.in_flight),
+            ("past", &self.past),
+        ]
+    }
+}
+
 /// Probe `memory` on `plant` behind `c.delay` cycles under uniformly random forces.
 /// Rows are the cycles from max(washout, K) on, where every target exists within the
 /// episode.
@@ -88,13 +99,14 @@ pub fn probe(memory: &MemoryConfig, plant: &Plant, c: &ProbeConfig) -> Result<Pr
         env.reset(&start);
         scale_into(env.state(), plant.input_scale(), &mut scaled);
         let mut tracker = mem.start(&scaled);
-        let mut history: Vec<Vec<f64>> = vec![scaled.clone()];
+        // The episode's scaled states so far, row-major (one allocation per episode).
+        let mut history: Vec<f64> = scaled.clone();
         for t in 1..=c.cycles {
             let force = forces[rng.random_range(0..forces.len())];
             let region = env.step(force).region;
             scale_into(env.state(), plant.input_scale(), &mut scaled);
             mem.observe(&mut tracker, &scaled, &[force / max_force]);
-            history.push(scaled.clone());
+            history.extend_from_slice(&scaled);
             if region.is_terminal() {
                 break;
             }
@@ -105,7 +117,7 @@ pub fn probe(memory: &MemoryConfig, plant: &Plant, c: &ProbeConfig) -> Result<Pr
             y.extend_from_slice(&scaled);
             y.extend(env.delay().pending().map(|a| a / max_force));
             for k in 1..=k_max {
-                y.extend_from_slice(&history[t - k]);
+                y.extend_from_slice(&history[(t - k) * n..(t - k + 1) * n]);
             }
         }
     }

@@ -27,7 +27,7 @@ pub fn tables(jobs: &[ProbeJob]) -> Result<(DataFrame, DataFrame)> {
     let (mut name, mut delay, mut seed, mut target, mut index, mut r2) =
         (vec![], vec![], vec![], vec![], vec![], vec![]);
     for (j, r) in jobs.iter().zip(&results) {
-        for (t, values) in [("state", &r.state), ("in_flight", &r.in_flight), ("past", &r.past)] {
+        for (t, values) in r.targets() {
             for (i, v) in values.iter().enumerate() {
                 name.push(j.memory_name.clone());
                 delay.push(j.config.delay as i64);
@@ -50,17 +50,10 @@ pub fn tables(jobs: &[ProbeJob]) -> Result<(DataFrame, DataFrame)> {
         {
             k += 1;
         }
-        for (t, get) in [
-            (
-                "state",
-                (|r: &esfq::probe::ProbeResult| r.state.clone()) as fn(&esfq::probe::ProbeResult) -> Vec<f64>,
-            ),
-            ("in_flight", |r| r.in_flight.clone()),
-            ("past", |r| r.past.clone()),
-        ] {
+        for (n, (t, _)) in results[i].targets().into_iter().enumerate() {
             let per_seed: Vec<f64> = results[i..k]
                 .iter()
-                .map(|r| mean(&get(r)))
+                .map(|r| mean(r.targets()[n].1))
                 .filter(|v| v.is_finite())
                 .collect();
             if per_seed.is_empty() {

@@ -161,21 +161,10 @@ impl Capacity {
             // (parameter, value, params) of each member of this entry.
             let mut members: Vec<(String, f64, ReservoirParams)> = Vec::new();
             if let Some(search) = &r.searched {
-                let file = dir.join("searched").join(format!("{search}-{profile}.toml"));
-                if !file.exists() {
-                    bail!(
-                        "{experiment}: reservoir `{}` reads {}, which does not exist: run `cargo xtask adopt {search} --profile {profile}`",
-                        r.name,
-                        file.display()
-                    );
-                }
-                for (d, settings) in Searched::read(&file)?.by_delay {
+                let who = format!("{experiment}: reservoir `{}`", r.name);
+                for (d, settings) in Searched::adopted(dir, search, profile, &who)?.by_delay {
                     let mut t = r.reservoir.clone();
-                    for (k, v) in settings {
-                        if let Some(k) = k.strip_prefix("memory.") {
-                            t.insert(k.to_string(), v);
-                        }
-                    }
+                    Searched::merge_memory(&mut t, &settings);
                     members.push(("delay".into(), d as f64, params(&t, None)?));
                 }
             } else if let Some((k, values)) = r.vary.iter().next() {

@@ -92,37 +92,54 @@ impl Experiment {
             .to_string();
         let decl: FileDecl = toml::from_str(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
         let description = decl.description.clone();
-        if decl.capacity.is_none() && !decl.reservoir.is_empty() {
+        // A file is one kind of experiment; its tables say which, and a mixture (or a
+        // table without its kind's header, such as [[reservoir]] without [capacity])
+        // is named rather than half ignored.
+        let kinds: Vec<&str> = [
+            (
+                decl.search.is_some() || !decl.parameter.is_empty(),
+                "[search]/[[parameter]]",
+            ),
+            (
+                decl.capacity.is_some() || !decl.reservoir.is_empty(),
+                "[capacity]/[[reservoir]]",
+            ),
+            (decl.probe.is_some() || !decl.memory.is_empty(), "[probe]/[[memory]]"),
+            (!decl.matrix.is_empty(), "[[matrix]]"),
+            (
+                decl.base.is_some() || !decl.learner.is_empty() || !decl.profile.is_empty(),
+                "[base]/[[learner]]/[profile.*]",
+            ),
+        ]
+        .into_iter()
+        .filter_map(|(declared, kind)| declared.then_some(kind))
+        .collect();
+        if kinds.len() > 1 {
             bail!(
-                "{}: [[reservoir]] entries need a [capacity] table (the measurement protocol)",
-                path.display()
+                "{}: a file declares one kind of experiment, this one {}",
+                path.display(),
+                kinds.join(" and ")
             );
         }
         let body = if let Some(search) = decl.search {
             space::search(path, &text, search, decl.parameter)?
-        } else if let Some(capacity) = decl.capacity {
-            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() || !decl.matrix.is_empty() {
-                bail!(
-                    "{}: a file declares either [capacity]/[[reservoir]] or [base]/[[learner]]/[profile.*]/[[matrix]], not both",
+        } else if !decl.reservoir.is_empty() || decl.capacity.is_some() {
+            let capacity = decl.capacity.ok_or_else(|| {
+                anyhow!(
+                    "{}: [[reservoir]] entries need a [capacity] table (the measurement protocol)",
                     path.display()
-                );
-            }
+                )
+            })?;
             Body::Capacity(Capacity::new(path, capacity, decl.reservoir, &PROFILES)?)
-        } else if let Some(probe) = decl.probe {
-            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() || !decl.matrix.is_empty() {
-                bail!(
-                    "{}: a file declares either [probe]/[[memory]] or [base]/[[learner]]/[profile.*]/[[matrix]], not both",
+        } else if !decl.memory.is_empty() || decl.probe.is_some() {
+            let probe = decl.probe.ok_or_else(|| {
+                anyhow!(
+                    "{}: [[memory]] entries need a [probe] table (the probe protocol)",
                     path.display()
-                );
-            }
+                )
+            })?;
             Body::Probes(Probes::new(path, probe, decl.memory, &PROFILES)?)
         } else if !decl.matrix.is_empty() {
-            if !decl.learner.is_empty() || decl.base.is_some() || !decl.profile.is_empty() {
-                bail!(
-                    "{}: a file declares either [[matrix]] or [base]/[[learner]]/[profile.*], not both",
-                    path.display()
-                );
-            }
             for m in &decl.matrix {
                 m.reservoir
                     .validate_at("matrix.reservoir")

@@ -112,18 +112,9 @@ impl Probes {
         let plant = plant(&self.decl.plant)?;
         let mut out = Vec::new();
         for m in &self.memories {
+            let who = format!("{experiment}: memory `{}`", m.name);
             let searched = match &m.searched {
-                Some(search) => {
-                    let file = dir.join("searched").join(format!("{search}-{profile}.toml"));
-                    if !file.exists() {
-                        bail!(
-                            "{experiment}: memory `{}` reads {}, which does not exist: run `cargo xtask adopt {search} --profile {profile}`",
-                            m.name,
-                            file.display()
-                        );
-                    }
-                    Some(Searched::read(&file)?)
-                }
+                Some(search) => Some(Searched::adopted(dir, search, profile, &who)?),
                 None => None,
             };
             for &delay in &p.delays {
@@ -131,11 +122,7 @@ impl Probes {
                     Some(s) => {
                         let mut t = m.memory.clone();
                         t.insert("kind".into(), Value::String("reservoir".into()));
-                        for (k, v) in s.nearest(delay).1 {
-                            if let Some(k) = k.strip_prefix("memory.") {
-                                t.insert(k.to_string(), v.clone());
-                            }
-                        }
+                        Searched::merge_memory(&mut t, s.nearest(delay).1);
                         memory(&t)?
                     }
                     None => memory(&m.memory)?,

@@ -42,6 +42,29 @@ impl Searched {
         Ok(Searched { by_delay })
     }
 
+    /// The adopted search `search` of `profile` in `exp_dir/searched/`, for the entry
+    /// `who` of a non-learning experiment, or an error saying how to make it.
+    pub fn adopted(exp_dir: &Path, search: &str, profile: &str, who: &str) -> Result<Searched> {
+        let file = exp_dir.join("searched").join(format!("{search}-{profile}.toml"));
+        if !file.exists() {
+            bail!(
+                "{who} reads {}, which does not exist: run `cargo xtask adopt {search} --profile {profile}`",
+                file.display()
+            );
+        }
+        Searched::read(&file)
+    }
+
+    /// `settings`' reservoir keys (`memory.*`, without the prefix) merged over `into`,
+    /// a reservoir parameter table.
+    pub fn merge_memory(into: &mut Table, settings: &Table) {
+        for (k, v) in settings {
+            if let Some(k) = k.strip_prefix("memory.") {
+                into.insert(k.to_string(), v.clone());
+            }
+        }
+    }
+
     /// The settings searched at the delay nearest to `delay` (ties: the smaller).
     pub fn nearest(&self, delay: usize) -> (usize, &Table) {
         self.by_delay

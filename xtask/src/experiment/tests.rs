@@ -485,6 +485,17 @@ fn a_bad_capacity_experiment_names_the_file_and_what_is_wrong() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("[capacity]"), "{e}");
+    let orphan = "description = \"x\"\n[[memory]]\nname = \"a\"\n";
+    let e = Experiment::load(&write("probe-orphan", orphan))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("[probe]"), "{e}");
+    // Two kinds in one file are named, not half ignored.
+    let mixed = format!("{CAPACITY}\n[probe]\n");
+    let e = Experiment::load(&write("capacity-mixed", &mixed))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("[capacity]/[[reservoir]] and [probe]/[[memory]]"), "{e}");
 }
 
 #[test]

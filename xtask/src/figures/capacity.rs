@@ -103,14 +103,7 @@ impl Figure for Capacity {
                     .map(|&(x, y, s)| PathElement::new(vec![(x, (y - s).max(0.5)), (x, y + s)], c.stroke_width(1))),
             )?;
         }
-        // The log axes are not `legend`'s linear ones; the same box style.
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .label_font(("sans-serif", 15))
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         Ok(())
     }
 }
