@@ -62,6 +62,18 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
     match target.name {
         "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision"
         | "narrow-starts" => by_delay(&mut out, target.name, dir)?,
+        // Fig 5.7, 5.8 and 5.10's numbers under the second reading (its fig 5.9 curves
+        // are in its learning_curves table, as fig 5.9's are).
+        "second-reading" => {
+            by_delay(&mut out, target.name, dir)?;
+            let df = read_table(dir, "episodes_to_80")?;
+            rows(
+                &mut out,
+                &df,
+                "episodes_to_80",
+                &["learner", "delay", "seeds", "seeds_reached", "mean_first_episode_80"],
+            )?;
+        }
         "fig5.9" | "fig5.11" => {
             let df = read_table(dir, "learning_curves")?;
             let delays: Vec<i64> = df.column("delay")?.i64()?.iter().flatten().collect();
@@ -195,7 +207,7 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
 
 /// fig 5.7, 5.8 and the other per-delay targets: the bounds, intervals and best runs.
 fn by_delay(out: &mut String, name: &str, dir: &Path) -> Result<()> {
-    if matches!(name, "fig5.7" | "fig5.8" | "narrow-starts") {
+    if matches!(name, "fig5.7" | "fig5.8" | "narrow-starts" | "second-reading") {
         let b = read_table(dir, "upper_bound")?;
         rows(
             out,
@@ -241,7 +253,7 @@ fn by_delay(out: &mut String, name: &str, dir: &Path) -> Result<()> {
             ],
         )?;
     }
-    if matches!(name, "fig5.8" | "narrow-starts") {
+    if matches!(name, "fig5.8" | "narrow-starts" | "second-reading") {
         let m = read_table(dir, "bootstrap_means")?;
         rows(
             out,

@@ -12,6 +12,9 @@ pub struct Target {
     pub experiments: &'static [&'static str],
     /// Tables it writes under `results/<target>/<profile>/`.
     pub tables: &'static [Table],
+    /// Targets whose tables its figures also draw (the second reading beside the
+    /// literal one): `reproduce` brings them up to date first, in this order.
+    pub reads: &'static [&'static str],
 }
 
 /// The aggregated tables a target can ask for.
@@ -75,102 +78,119 @@ pub const TARGETS: &[Target] = &[
         description: "mountain car: hill, regions and a learned ridge-ESFQ policy's test run",
         experiments: &["ridge-mountain-car"],
         tables: &[Episodes, PerSeed, Traces],
+        reads: &[],
     },
     Target {
         name: "fig5.2",
         description: "cart-pole: regions and a trained ESFQ policy's test run",
         experiments: &["cartpole-trajectory"],
         tables: &[Episodes, PerSeed, Traces],
+        reads: &[],
     },
     Target {
         name: "fig5.3",
         description: "reservoir weight matrices, 20 units: normal vs orthogonalised",
         experiments: &["reservoir-matrices"],
         tables: &[Matrices],
+        reads: &[],
     },
     Target {
         name: "hpo",
         description: "the hyper-parameter search: model-based (SMAC-style) vs random, per delay",
         experiments: &["hpo"],
         tables: &[Evaluations],
+        reads: &[],
     },
     Target {
         name: "fig5.4",
         description: "correlations of the searched hyper-parameters and the delay",
         experiments: &["hpo"],
         tables: &[Evaluations],
+        reads: &[],
     },
     Target {
         name: "fig5.5",
         description: "histograms of the searched parameters of successful configurations",
         experiments: &["hpo"],
         tables: &[Evaluations],
+        reads: &[],
     },
     Target {
         name: "fig5.6",
         description: "goal reach against each searched parameter",
         experiments: &["hpo"],
         tables: &[Evaluations],
+        reads: &[],
     },
     Target {
         name: "tab5.1",
         description: "the hyper-parameter search space",
         experiments: &["hpo"],
         tables: &[SearchSpace],
+        reads: &[],
     },
     Target {
         name: "fig5.7",
         description: "maximum goal reach against delay: ESFQ vs delay-line NFQ and baselines",
         experiments: &["esfq-vs-nfq"],
         tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors],
+        reads: &[],
     },
     Target {
         name: "fig5.8",
         description: "mean ± std over seeds of the maximum goal reach against delay",
         experiments: &["esfq-vs-nfq"],
         tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors, Bootstrap],
+        reads: &[],
     },
     Target {
         name: "fig5.9",
         description: "learning curves at delay 27, mean ± std over seeds",
         experiments: &["esfq-vs-nfq"],
         tables: &[Episodes, LearningCurves, UpperBound],
+        reads: &[],
     },
     Target {
         name: "fig5.10",
         description: "episodes to reach 80 % goal reach against delay",
         experiments: &["esfq-vs-nfq"],
         tables: &[Episodes, PerSeed, EpisodesTo80, Floors],
+        reads: &[],
     },
     Target {
         name: "fig5.11",
         description: "ridge ESFQ on the mountain car, delay 2 (thesis 5.5.1)",
         experiments: &["ridge-mountain-car"],
         tables: &[Episodes, PerSeed, LearningCurves, EpisodesTo80, Traces, Floors],
+        reads: &[],
     },
     Target {
         name: "ridge-pendulum",
         description: "ridge vs MLP readout on the cart-pole (thesis 5.5.2)",
         experiments: &["ridge-pendulum"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, GridChoice],
+        reads: &[],
     },
     Target {
         name: "large-reservoir",
         description: "ridge readout on reservoirs of 20-1000 units (thesis 5.5.3)",
         experiments: &["large-reservoir"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, GridChoice],
+        reads: &[],
     },
     Target {
         name: "input-scaling",
         description: "ESFQ against the input scaling of W_in (not in the thesis)",
         experiments: &["input-scaling"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+        reads: &[],
     },
     Target {
         name: "narrow-starts",
         description: "ESFQ vs NFQ from near-upright starts, where no start is lost during the delay",
         experiments: &["narrow-starts"],
         tables: &[Episodes, PerSeed, MaxGoalReach, UpperBound, Floors, Bootstrap],
+        reads: &[],
     },
     Target {
         name: "nfq-sanity",
@@ -184,42 +204,66 @@ pub const TARGETS: &[Target] = &[
             PairedDifferences,
             Floors,
         ],
+        reads: &[],
     },
     Target {
         name: "exploration",
         description: "augmented-state NFQ with and without epsilon-greedy exploration (not in the thesis)",
         experiments: &["exploration"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves],
+        reads: &[],
     },
     Target {
         name: "precision",
         description: "the MLP readout's f32 kernel against its f64 reference path (not in the thesis)",
         experiments: &["precision"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, PairedDifferences],
+        reads: &[],
     },
     Target {
         name: "memory-capacity",
         description: "short-term memory capacity of the default, searched and varied reservoirs (Jaeger 2001; not in the thesis)",
         experiments: &["memory-capacity"],
         tables: &[MemoryCapacity],
+        reads: &[],
     },
     Target {
         name: "probes",
         description: "what each memory's features hold of the delayed plant's hidden state: linear decoders' R² (not in the thesis)",
         experiments: &["probes"],
         tables: &[Probes],
+        reads: &[],
     },
     Target {
         name: "nfq-reference",
         description: "CLSquare's NFQ cart-pole demo as its public configuration allows (hint-to-goal, goal not terminal; not in the thesis)",
         experiments: &["nfq-reference"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, EpisodesTo80, Floors],
+        reads: &[],
     },
     Target {
         name: "sensitivity",
         description: "each reading the thesis leaves open, one factor at a time, against the literal one (not in the thesis)",
         experiments: &["sensitivity"],
         tables: &[Episodes, PerSeed, MaxGoalReach, Sensitivity],
+        reads: &[],
+    },
+    Target {
+        name: "second-reading",
+        description: "fig 5.7-5.10 under the readings the sensitivity study's rule picked, beside the literal reading (not in the thesis)",
+        experiments: &["second-reading"],
+        // Fig 5.7-5.10's tables under this reading (its own ceiling and floors, since
+        // the delay queue's reading moves them); the episodes stay in the cells.
+        tables: &[
+            PerSeed,
+            MaxGoalReach,
+            LearningCurves,
+            EpisodesTo80,
+            UpperBound,
+            Floors,
+            Bootstrap,
+        ],
+        reads: &["fig5.7", "fig5.8"],
     },
 ];
 
@@ -237,6 +281,7 @@ pub fn generic(name: &str, description: &str) -> Target {
         description: Box::leak(description.to_string().into_boxed_str()),
         experiments: Box::leak(vec![name].into_boxed_slice()),
         tables: GENERIC_TABLES,
+        reads: &[],
     }
 }
 
@@ -252,14 +297,48 @@ pub fn names() -> String {
     n.join(", ")
 }
 
-/// Look a target up; `all` is every target.
+/// Look a target up, after the targets it reads (`Target::reads`); `all` is every
+/// target, in an order where every target comes after those it reads.
 pub fn resolve(name: &str) -> anyhow::Result<Vec<Target>> {
     if name == "all" {
         return Ok(TARGETS.to_vec());
     }
-    TARGETS
+    let find = |n: &str| {
+        TARGETS
+            .iter()
+            .find(|t| t.name == n)
+            .copied()
+            .ok_or_else(|| anyhow::anyhow!("unknown target `{n}` (allowed: {})", names()))
+    };
+    let target = find(name)?;
+    let mut out = target
+        .reads
         .iter()
-        .find(|t| t.name == name)
-        .map(|t| vec![*t])
-        .ok_or_else(|| anyhow::anyhow!("unknown target `{name}` (allowed: {})", names()))
+        .map(|r| find(r))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    out.push(target);
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_target_comes_after_the_targets_it_reads_and_resolves_after_them() {
+        for (i, t) in TARGETS.iter().enumerate() {
+            for r in t.reads {
+                let at = TARGETS.iter().position(|u| u.name == *r);
+                assert!(
+                    at.is_some_and(|at| at < i),
+                    "{} reads {r}, which must be listed before it",
+                    t.name
+                );
+            }
+        }
+        let names: Vec<&str> = resolve("second-reading").unwrap().iter().map(|t| t.name).collect();
+        assert_eq!(names, ["fig5.7", "fig5.8", "second-reading"]);
+        let one: Vec<&str> = resolve("fig5.8").unwrap().iter().map(|t| t.name).collect();
+        assert_eq!(one, ["fig5.8"]);
+    }
 }

@@ -235,7 +235,7 @@ fn list_counts_cells_per_profile() {
     let text = String::from_utf8(out.stdout).unwrap();
     let fig57 = text.lines().find(|l| l.starts_with("fig5.7 ")).expect("fig5.7 listed");
     let counts: Vec<&str> = fig57.split_whitespace().skip(1).take(3).collect();
-    assert_eq!(counts, ["14", "72", "2170"], "{fig57}");
+    assert_eq!(counts, ["14", "72", "2790"], "{fig57}");
     let hpo = text.lines().find(|l| l.starts_with("hpo ")).expect("hpo listed");
     assert!(hpo.contains(" 8* ") && hpo.contains(" 288* "), "{hpo}");
     // The memory-capacity target counts the reservoirs it measures, per profile.

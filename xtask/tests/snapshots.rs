@@ -69,6 +69,7 @@ snapshot_tests! {
     exploration => "exploration",
     nfq_reference => "nfq-reference",
     sensitivity => "sensitivity",
+    second_reading => "second-reading",
     memory_capacity => "memory-capacity",
     probes => "probes",
     hpo => "hpo",

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use super::capacity::{Capacity, SizeSeries};
-use super::charts::{BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, ToEighty};
+use super::charts::{ByDelay, BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, Stacked, ToEighty};
 use super::matrices::Matrices;
 use super::probes::{ProbeSeries, Probes};
 use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
@@ -318,6 +318,107 @@ pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
         panels,
     };
     Ok((render(&f, job.stem)?, vec!["sensitivity"]))
+}
+
+/// The second reading (issue 18), in four figures: fig 5.8's means with their
+/// intervals (`second-reading-<profile>`) and fig 5.7's best runs
+/// (`second-reading-max-<profile>`), each under the literal reading (fig 5.8's and fig
+/// 5.7's own tables, same profile) above the second, each reading with its own ceiling,
+/// oracle and floor; and under the second reading fig 5.9's learning curves
+/// (`-curves-`) and fig 5.10's episodes to 80 % (`-to80-`).
+pub(super) fn second_reading(job: &Job) -> Result<Drawn> {
+    /// Two fig 5.8 or fig 5.7 panels stacked: 1000 wide, 560 per panel and a title.
+    const STACKED: (u32, u32) = (1000, 1160);
+    let literal8 = sibling(job, "fig5.8");
+    let literal7 = sibling(job, "fig5.7");
+    let mean_row = |dir: &Path, reading: &str| -> Result<ByDelay> {
+        let df = read_table(dir, "bootstrap_means")?;
+        let mut f = by_delay(
+            &df,
+            "mean_max_goal_reach_pct",
+            Bars::Interval("ci95_low", "ci95_high"),
+            format!(
+                "{reading} · mean over seeds, 95 % bootstrap-t interval · {}",
+                seeds_label(&df)?
+            ),
+            "max over episodes of goal reach [%]",
+        )?;
+        (f.bound, f.oracle) = bounds(dir)?;
+        f.floor = floor(dir)?;
+        f.zoom = Some(10.0);
+        Ok(f)
+    };
+    let max_row = |dir: &Path, reading: &str| -> Result<ByDelay> {
+        let df = read_table(dir, "max_goal_reach")?;
+        let mut f = by_delay(
+            &df,
+            "max_over_seeds",
+            Bars::None,
+            format!("{reading} · best run over seeds · {}", seeds_label(&df)?),
+            "max over seeds and episodes of goal reach [%]",
+        )?;
+        (f.bound, f.oracle) = bounds(dir)?;
+        f.floor = floor(dir)?;
+        f.thesis = Some((90.0, THESIS_90));
+        f.zoom = Some(10.0);
+        Ok(f)
+    };
+    let means = Stacked {
+        title: format!("second-reading · fig 5.8 under both readings · profile {}", job.profile),
+        rows: vec![
+            mean_row(&literal8, "literal reading")?,
+            mean_row(job.table_dir, "second reading")?,
+        ],
+    };
+    let mut files = render_sized(&means, job.stem, STACKED)?;
+    let best = Stacked {
+        title: format!("second-reading · fig 5.7 under both readings · profile {}", job.profile),
+        rows: vec![
+            max_row(&literal7, "literal reading")?,
+            max_row(job.table_dir, "second reading")?,
+        ],
+    };
+    let max_stem = job.out_dir.join(format!("{}-max-{}", job.name, job.profile));
+    files.extend(render_sized(&best, &max_stem, STACKED)?);
+    let curves_stem = job.out_dir.join(format!("{}-curves-{}", job.name, job.profile));
+    files.extend(
+        fig5_9(&Job {
+            stem: &curves_stem,
+            ..*job
+        })?
+        .0,
+    );
+    let to80_stem = job.out_dir.join(format!("{}-to80-{}", job.name, job.profile));
+    files.extend(
+        fig5_10(&Job {
+            stem: &to80_stem,
+            ..*job
+        })?
+        .0,
+    );
+    Ok((
+        files,
+        vec![
+            "bootstrap_means",
+            "max_goal_reach",
+            "upper_bound",
+            "floors",
+            "learning_curves",
+            "per_seed",
+            "episodes_to_80",
+            "@fig5.8/bootstrap_means",
+            "@fig5.8/upper_bound",
+            "@fig5.8/floors",
+            "@fig5.7/max_goal_reach",
+            "@fig5.7/upper_bound",
+            "@fig5.7/floors",
+        ],
+    ))
+}
+
+/// The table folder of another target at the same profile (`results/<target>/<profile>`).
+fn sibling(job: &Job, target: &str) -> PathBuf {
+    sibling_dir(job.table_dir, target)
 }
 
 /// A declared experiment run under its own name: goal reach against delay (mean over

@@ -91,6 +91,11 @@ pub(super) fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
 }
 
 pub(super) fn render(fig: &impl Figure, stem: &Path) -> Result<Vec<PathBuf>> {
+    render_sized(fig, stem, SIZE)
+}
+
+/// As [`render`], at `size` pixels (a figure of stacked panels is taller).
+pub(super) fn render_sized(fig: &impl Figure, stem: &Path, size: (u32, u32)) -> Result<Vec<PathBuf>> {
     register_font();
     if let Some(dir) = stem.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -98,13 +103,13 @@ pub(super) fn render(fig: &impl Figure, stem: &Path) -> Result<Vec<PathBuf>> {
     let png = with_suffix(stem, "png");
     let svg = with_suffix(stem, "svg");
     {
-        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
+        let root = BitMapBackend::new(&png, size).into_drawing_area();
         root.fill(&WHITE)?;
         fig.draw(&root)?;
         root.present()?;
     }
     {
-        let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        let root = SVGBackend::new(&svg, size).into_drawing_area();
         root.fill(&WHITE)?;
         fig.draw(&root)?;
         root.present()?;

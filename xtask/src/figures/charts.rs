@@ -633,3 +633,24 @@ impl Figure for Effects {
         Ok(())
     }
 }
+
+/// Figures one above the other under one title: fig 5.7 or 5.8 under the literal
+/// reading above the same under the second, so that the readings share the x axis,
+/// the learners' colours and the reader's eye.
+pub(super) struct Stacked<F> {
+    pub(super) title: String,
+    pub(super) rows: Vec<F>,
+}
+
+impl<F: Figure> Figure for Stacked<F> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let area = root.titled(&self.title, ("sans-serif", 22))?;
+        for (row, part) in self.rows.iter().zip(area.split_evenly((self.rows.len().max(1), 1))) {
+            row.draw(&part)?;
+        }
+        Ok(())
+    }
+}

@@ -37,7 +37,11 @@ pub use columns::{curve_delay, read_table};
 fn sidecar(stem: &Path, target: &Target, profile: &str, table_dir: &Path, tables: &[&str]) -> Result<PathBuf> {
     let mut used = Vec::new();
     for t in tables {
-        let p = table_dir.join(format!("{t}.parquet"));
+        // `@<target>/<table>`: another target's table at the same profile.
+        let p = match t.strip_prefix('@').and_then(|t| t.split_once('/')) {
+            Some((target, name)) => sibling_dir(table_dir, target).join(format!("{name}.parquet")),
+            None => table_dir.join(format!("{t}.parquet")),
+        };
         let bytes = std::fs::read(&p).with_context(|| format!("reading {}", p.display()))?;
         used.push(serde_json::json!({ "path": p.strip_prefix(crate::repo()).unwrap_or(&p), "blake3": blake3::hash(&bytes).to_hex().to_string() }));
     }
@@ -51,6 +55,14 @@ fn sidecar(stem: &Path, target: &Target, profile: &str, table_dir: &Path, tables
     let path = with_suffix(stem, "json");
     std::fs::write(&path, serde_json::to_string_pretty(&json)?)?;
     Ok(path)
+}
+
+/// The table folder of `target` at the profile of `table_dir`
+/// (`results/<target>/<profile>` beside `results/<this target>/<profile>`).
+fn sibling_dir(table_dir: &Path, target: &str) -> PathBuf {
+    let profile = table_dir.file_name().unwrap_or_default();
+    let results = table_dir.parent().and_then(Path::parent).unwrap_or(Path::new("."));
+    results.join(target).join(profile)
 }
 
 /// Whether a target has a drawing function.
@@ -77,6 +89,7 @@ pub fn has_figure(name: &str) -> bool {
             | "memory-capacity"
             | "probes"
             | "sensitivity"
+            | "second-reading"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -103,6 +116,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "precision" | "nfq-sanity" | "exploration" => build::curve_panels(&job)?,
         "nfq-reference" => build::nfq_reference(&job)?,
         "sensitivity" => build::sensitivity(&job)?,
+        "second-reading" => build::second_reading(&job)?,
         "memory-capacity" => build::memory_capacity(&job)?,
         "probes" => build::probes(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
@@ -268,9 +282,17 @@ mod tests {
 
     #[test]
     fn every_listed_figure_draws_from_small_tables_at_the_declared_size() {
+        // results/<target>/<profile>, as on disk: the second reading also draws the
+        // tables of fig 5.7 and 5.8 at the same profile.
         let dir = std::env::temp_dir().join(format!("xtask-fig-{}", std::process::id()));
-        let (tdir, fdir) = (dir.join("tables"), dir.join("figures"));
-        tables(&tdir);
+        let (tdir, fdir) = (dir.join("this").join("test"), dir.join("figures"));
+        for t in [
+            &tdir,
+            &dir.join("fig5.7").join("test"),
+            &dir.join("fig5.8").join("test"),
+        ] {
+            tables(t);
+        }
         for t in TARGETS.iter().filter(|t| has_figure(t.name)) {
             let files = draw(t, "test", &tdir, &fdir).unwrap_or_else(|e| panic!("{}: {e:#}", t.name));
             if t.name == "tab5.1" {
@@ -281,12 +303,28 @@ mod tests {
                 );
                 continue;
             }
-            assert_eq!(png_size(&files[0]), SIZE, "{}", t.name);
+            // Two readings stacked: twice the panel height and a title.
+            let size = if t.name == "second-reading" { (1000, 1160) } else { SIZE };
+            assert_eq!(png_size(&files[0]), size, "{}", t.name);
             let svg = std::fs::read_to_string(&files[1]).unwrap();
             assert!(svg.contains("<svg") && svg.len() > 1000, "{}", t.name);
-            let side: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&files[2]).unwrap()).unwrap();
+            let side: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(files.last().unwrap()).unwrap()).unwrap();
             assert_eq!(side["figure"], t.name);
             assert!(!side["tables"].as_array().unwrap().is_empty());
+            if t.name == "second-reading" {
+                let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+                for part in [
+                    "second-reading-max-test.png",
+                    "second-reading-curves-test.png",
+                    "second-reading-to80-test.png",
+                ] {
+                    assert!(names.iter().any(|n| n.ends_with(part)), "{part}: {names:?}");
+                }
+                // The literal reading's tables are named in the sidecar by their path.
+                let used = side["tables"].to_string();
+                assert!(used.contains("fig5.8/test/bootstrap_means.parquet"), "{used}");
+            }
         }
     }
 

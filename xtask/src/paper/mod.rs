@@ -19,6 +19,10 @@
 //!   Markdown table of VALUE, one row per ROW_KEY and one column per COLUMN_KEY; VALUE
 //!   may be `COL[LOW,HIGH]` (with its interval) or `COL±SD`, and with COLUMN_KEY `-` a
 //!   comma-separated list of such columns, side by side;
+//! - `{{claims-under READING PROFILE}}`: the claims of fig 5.7–5.10 judged again on
+//!   the tables of READING, a target that runs `esfq-vs-nfq.toml` under another reading
+//!   (`second-reading`), beside their literal verdicts; `{{verdict-under READING ID
+//!   PROFILE}}`: one of them, for the text;
 //! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked;
 //! - `{{second-reading TARGET/PROFILE}}`: the factors [`reading::choose`] picks from
 //!   that `sensitivity` table (issue 18's declared rule), as a sentence.

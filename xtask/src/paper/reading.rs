@@ -37,6 +37,11 @@ const EXCLUSIVE: [[&str; 2]; 1] = [["queue-wait", "queue-first-choice"]];
 /// Without a factor that passes, CLSquare's demo reading (issue 18's reference).
 pub const FALLBACK: [&str; 2] = ["hint-to-goal", "goal-not-terminal"];
 
+/// The second reading as `experiments/second-reading.toml` declares it: what
+/// [`choose`] picked from the full sweep's table. [`describe`] fails on the full table
+/// if the rule picks anything else, and a test checks the experiment file against it.
+pub const DECLARED: [&str; 4] = ["hint-to-goal", "queue-first-choice", "mlp-reinit", "mlp-autoscale"];
+
 /// One row of the `sensitivity` table the rule reads: a factor's paired effect on
 /// the judge at one delay.
 #[derive(Debug, Clone)]
@@ -116,6 +121,14 @@ pub fn describe(r: &Results, target: &str, profile: &str) -> Result<String> {
         });
     }
     let reading = choose(&effects)?;
+    // The experiment was declared from the full sweep; it must still be what the rule picks.
+    if profile == "full" && reading.factors != DECLARED {
+        bail!(
+            "{target}/{profile}: the rule picks {:?}, but experiments/second-reading.toml declares {DECLARED:?} \
+             (reading::DECLARED): declare the rule's choice there and rerun it",
+            reading.factors
+        );
+    }
     let names = reading
         .factors
         .iter()
@@ -199,6 +212,49 @@ mod tests {
         e.retain(|x| !(x.factor == "mlp-reinit" && x.delay == 3));
         let err = choose(&e).unwrap_err().to_string();
         assert!(err.contains("mlp-reinit") && err.contains("finish the sweep"), "{err}");
+    }
+
+    /// The run config of `cell` as a TOML table, its seed removed.
+    fn unseeded(c: &esfq::config::RunConfig) -> toml::Table {
+        let mut t = toml::Table::try_from(c).unwrap();
+        t.remove("seed");
+        t
+    }
+
+    #[test]
+    fn the_second_reading_experiment_is_fig5_7s_with_exactly_the_declared_factors() {
+        use crate::experiment::{Experiment, merge};
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments");
+        let literal = Experiment::load(&dir.join("esfq-vs-nfq.toml")).unwrap();
+        let second = Experiment::load(&dir.join("second-reading.toml")).unwrap();
+        // The factors as the sensitivity study declares them.
+        let text = std::fs::read_to_string(dir.join("sensitivity.toml")).unwrap();
+        let file: toml::Table = toml::from_str(&text).unwrap();
+        let factors = file["factor"].as_table().unwrap();
+        for profile in crate::experiment::PROFILES {
+            let (l, s) = (literal.cells(profile).unwrap(), second.cells(profile).unwrap());
+            assert_eq!(l.len(), s.len(), "{profile}");
+            for (a, b) in l.iter().zip(&s) {
+                assert_eq!(
+                    (&a.identity.learner, a.identity.delay, a.identity.seed),
+                    (&b.identity.learner, b.identity.delay, b.identity.seed)
+                );
+                let mut expected = unseeded(&a.config);
+                for f in DECLARED {
+                    merge(&mut expected, factors[f].as_table().unwrap());
+                }
+                // Through the library's parser, so that defaults compare as defaults.
+                let expected = esfq::config::RunConfig::from_toml(&toml::to_string(&expected).unwrap()).unwrap();
+                assert_eq!(
+                    unseeded(&expected),
+                    unseeded(&b.config),
+                    "{profile}: {}",
+                    b.identity.label()
+                );
+            }
+        }
+        // And the declared reading is one the rule can pick: candidates, one queue reading.
+        assert!(DECLARED.iter().all(|f| CANDIDATES.contains(f)));
     }
 
     #[test]

@@ -12,6 +12,10 @@ use crate::figures::read_table;
 /// The result tables under one `results/` folder.
 pub struct Results {
     dir: PathBuf,
+    /// (target, the target whose tables are read in its place): a reading of the
+    /// thesis' experiment declared as a target of its own (`second-reading`) stands
+    /// in for fig 5.7–5.10, so that the claims are judged under it unchanged.
+    instead: Vec<(String, String)>,
 }
 
 /// One loaded table with row lookups.
@@ -22,11 +26,32 @@ pub struct Tab {
 
 impl Results {
     pub fn new(dir: &Path) -> Results {
-        Results { dir: dir.to_path_buf() }
+        Results {
+            dir: dir.to_path_buf(),
+            instead: Vec::new(),
+        }
+    }
+
+    /// The same results with the tables of each of `targets` read from `reading`'s
+    /// (which must write every table those targets' claims read).
+    pub fn under(&self, reading: &str, targets: &[&str]) -> Results {
+        Results {
+            dir: self.dir.clone(),
+            instead: targets.iter().map(|t| (t.to_string(), reading.to_string())).collect(),
+        }
+    }
+
+    /// The target whose folder holds `target`'s tables here.
+    fn source<'a>(&'a self, target: &'a str) -> &'a str {
+        self.instead
+            .iter()
+            .find(|(t, _)| t == target)
+            .map_or(target, |(_, r)| r.as_str())
     }
 
     /// `results/<target>/<profile>/<name>.parquet`.
     pub fn table(&self, target: &str, profile: &str, name: &str) -> Result<Tab> {
+        let target = self.source(target);
         let dir = self.dir.join(target).join(profile);
         Ok(Tab {
             df: read_table(&dir, name)?,
@@ -37,7 +62,7 @@ impl Results {
     /// As [`Results::table`], or None where that profile's results have no such table
     /// (tables added since they were aggregated, e.g. `floors`).
     pub fn table_if_any(&self, target: &str, profile: &str, name: &str) -> Result<Option<Tab>> {
-        let dir = self.dir.join(target).join(profile);
+        let dir = self.dir.join(self.source(target)).join(profile);
         if !dir.join(format!("{name}.parquet")).exists() {
             return Ok(None);
         }

@@ -6,7 +6,7 @@
 use anyhow::{Context, Result, anyhow, bail};
 
 use super::Results;
-use super::claims::{claims_table, verdict};
+use super::claims::{claims_table, reading_table, reading_verdict, verdict};
 use super::pivot::pivot;
 use super::profiles::Profiles;
 use super::tables::Tab;
@@ -101,6 +101,8 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
     match words.as_slice() {
         ["claims", profiles @ ..] => claims_table(r, &Profiles::parse(profiles)?),
         ["verdict", id, profiles @ ..] => verdict(r, id, &Profiles::parse(profiles)?),
+        ["claims-under", reading, profile] => reading_table(r, reading, profile),
+        ["verdict-under", reading, id, profile] => reading_verdict(r, reading, id, profile),
         ["assert", path, column, op, bound, filters @ ..] => assert_rows(r, path, column, op, bound, filters),
         [agg @ ("max" | "min" | "mean"), path, column, decimals, filters @ ..] => {
             let (t, rows) = matching(r, path, filters)?;
@@ -141,7 +143,8 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
             Ok(t.f(column, *row)?.map_or("—".into(), |v| format!("{v:.d$}")))
         }
         _ => bail!(
-            "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | figure T P | \
+            "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
+             verdict-under READING ID P | figure T P | \
              value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
              pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V… | second-reading T/P)"
         ),

@@ -17,7 +17,7 @@ mod readouts;
 mod reference;
 mod search;
 
-use anyhow::{Result, anyhow};
+use anyhow::{Result, anyhow, bail};
 
 use super::Results;
 use super::profiles::Profiles;
@@ -81,6 +81,22 @@ const CLAIMS: [Judge; 17] = [
     reference::nfq_reference,
 ];
 
+/// The targets a reading of the thesis' experiment stands in for (`second-reading`):
+/// fig 5.7–5.10, the figures of `esfq-vs-nfq.toml`.
+pub const READING_TARGETS: [&str; 4] = ["fig5.7", "fig5.8", "fig5.9", "fig5.10"];
+
+/// The claims that read only [`READING_TARGETS`]' tables: those a reading of
+/// `esfq-vs-nfq.toml` touches, judged again under it.
+const READING_CLAIMS: [&str; 7] = [
+    "fig5.7-esfq",
+    "fig5.7-nfq",
+    "fig5.8",
+    "fig5.10-esfq",
+    "fig5.10-nfq",
+    "fig5.9",
+    "fig5.9-spread",
+];
+
 /// Every claim of spec §8 measured on the tables `p` names.
 pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     CLAIMS.iter().map(|judge| judge(r, p)).collect()
@@ -103,6 +119,61 @@ pub fn claims_table(r: &Results, p: &Profiles) -> Result<String> {
         ));
     }
     Ok(s)
+}
+
+/// The claims a reading touches ([`READING_CLAIMS`]), judged on `reading`'s tables in
+/// place of fig 5.7–5.10's, beside their verdict under the literal reading, both at
+/// `profile`: a Markdown table.
+pub fn reading_table(r: &Results, reading: &str, profile: &str) -> Result<String> {
+    let p = Profiles::parse(&[profile])?;
+    let literal = claims(r, &p)?;
+    let under = r.under(reading, &READING_TARGETS);
+    let mut s = format!(
+        "| where | claim | literal reading | `{reading}`: ours | `{reading}` | profile |\n|---|---|---|---|---|---|\n"
+    );
+    for id in READING_CLAIMS {
+        let c = judge(&under, id, &p)?;
+        let l = literal
+            .iter()
+            .find(|l| l.id == id)
+            .ok_or_else(|| anyhow!("no claim `{id}`"))?;
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} | `{profile}` |\n",
+            c.section,
+            c.claim,
+            l.verdict.text(),
+            c.ours,
+            c.verdict.text()
+        ));
+    }
+    Ok(s)
+}
+
+/// One claim's verdict under a reading ([`reading_table`]), for the text.
+pub fn reading_verdict(r: &Results, reading: &str, id: &str, profile: &str) -> Result<String> {
+    if !READING_CLAIMS.contains(&id) {
+        bail!(
+            "claim `{id}` is not one a reading touches (those: {})",
+            READING_CLAIMS.join(", ")
+        );
+    }
+    let c = judge(&r.under(reading, &READING_TARGETS), id, &Profiles::parse(&[profile])?)?;
+    Ok(format!(
+        "**Verdict under `{reading}`: {}.** {} (profile `{profile}`; rule: {}.)",
+        c.verdict.text(),
+        c.ours,
+        c.why
+    ))
+}
+
+/// The claim `id` judged on `r`.
+fn judge(r: &Results, id: &str, p: &Profiles) -> Result<Claim> {
+    let all = claims(r, p)?;
+    let ids: Vec<&str> = all.iter().map(|c| c.id).collect::<Vec<_>>();
+    let ids = ids.join(", ");
+    all.into_iter()
+        .find(|c| c.id == id)
+        .ok_or_else(|| anyhow!("no claim `{id}` (claims: {ids})"))
 }
 
 /// One claim's verdict, for the section that discusses it.
