@@ -213,6 +213,44 @@ pub struct Learner {
     hints: usize,
 }
 
+/// A learner's greedy policy driven one decision at a time ([`Learner::actor`]):
+/// [`Actor::start`] at an episode's first state, then [`Actor::choose`] and
+/// [`Actor::observe`] every cycle, as a test episode runs it.
+pub struct Actor<'a> {
+    config: &'a RunConfig,
+    memory: &'a Memory,
+    readout: &'a mut QReadout,
+    actions: Vec<f64>,
+    max_force: f64,
+    tracker: Option<crate::memory::Tracker>,
+    q: Vec<f64>,
+}
+
+impl Actor<'_> {
+    /// The run config of the learner it acts for.
+    pub fn config(&self) -> &RunConfig {
+        self.config
+    }
+
+    /// Begin an episode at the scaled state `scaled`.
+    pub fn start(&mut self, scaled: &[f64]) {
+        self.tracker = Some(self.memory.start(scaled));
+    }
+
+    /// The greedy action's index in the plant's actions (the first of equal Q-values).
+    pub fn choose(&mut self) -> usize {
+        let t = self.tracker.as_ref().expect("Actor::start before choose");
+        self.readout.q_values(t.features(), &mut self.q);
+        greedy(&self.q)
+    }
+
+    /// The next scaled state, after the action of index `action` was chosen.
+    pub fn observe(&mut self, scaled: &[f64], action: usize) {
+        let t = self.tracker.as_mut().expect("Actor::start before observe");
+        self.memory.observe(t, scaled, &[self.actions[action] / self.max_force]);
+    }
+}
+
 struct Interaction {
     length: usize,
     outcome: Outcome,
@@ -517,6 +555,22 @@ impl Learner {
     }
 
     /// The current greedy policy, with the test set and config it is tested under.
+    /// The readout's greedy policy (its current weights) acting one cycle at a time
+    /// on its own memory's features: a learned behaviour for task probes
+    /// (`crate::probe`). The delay and queue start are the run config's.
+    pub fn actor(&mut self) -> Actor<'_> {
+        let na = self.plant.actions().len();
+        Actor {
+            config: &self.config,
+            memory: &self.memory,
+            readout: &mut self.readout,
+            actions: self.plant.actions().to_vec(),
+            max_force: self.max_force,
+            tracker: None,
+            q: vec![0.0; na],
+        }
+    }
+
     fn policy(&mut self) -> (Policy<'_>, &TestSet, &RunConfig) {
         let policy = Policy {
             plant: &self.plant,

@@ -12,6 +12,7 @@ use rand::Rng;
 
 use crate::decode::{Decoder, r_squared};
 use crate::evaluation::scale_into;
+use crate::learner::Actor;
 use crate::memory::{Memory, MemoryConfig};
 use crate::plant::{Delayed, Dynamics, Plant};
 use crate::rng::{Stream, stream};
@@ -51,6 +52,18 @@ impl Default for ProbeConfig {
     }
 }
 
+/// Who chooses the forces of the probed trajectories.
+pub enum Behaviour<'a> {
+    /// Uniformly random forces.
+    Random,
+    /// A learned greedy policy on its own memory's features (the [`Actor`] of a
+    /// learner with its readout's weights set, run on the same plant and delay); with probability
+    /// `epsilon` a uniformly random force instead. Its forces depend on the states
+    /// it saw, so a memory of past states holds some of the forces in flight, which
+    /// under random forces no memory of states can.
+    Learned { actor: Actor<'a>, epsilon: f64 },
+}
+
 /// Cross-validated R² of each decoded quantity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProbeResult {
@@ -79,8 +92,40 @@ impl ProbeResult {
 /// Rows are the cycles from max(washout, K) on, where every target exists within the
 /// episode.
 pub fn probe(memory: &MemoryConfig, plant: &Plant, c: &ProbeConfig) -> Result<ProbeResult> {
+    probe_under(memory, plant, c, &mut Behaviour::Random)
+}
+
+/// As [`probe`], with the forces chosen by `behaviour`. The starts (and a learned
+/// behaviour's ε draws) come from the probe's seed, so every memory probed with the
+/// same seed and behaviour sees the same trajectories.
+pub fn probe_under(
+    memory: &MemoryConfig,
+    plant: &Plant,
+    c: &ProbeConfig,
+    behaviour: &mut Behaviour,
+) -> Result<ProbeResult> {
     if c.folds < 2 {
         return Err(Error::invalid("folds", c.folds, "at least 2"));
+    }
+    if let Behaviour::Learned { actor, epsilon } = behaviour {
+        let lc = actor.config();
+        if lc.delay != c.delay || lc.plant != *plant || lc.null_action != 0.0 {
+            return Err(Error::invalid(
+                "learned behaviour",
+                format!("a run at d = {} on {}", lc.delay, lc.plant.name()),
+                "a run of the probe's plant at its delay, with the null action 0 filling the queue",
+            ));
+        }
+        if lc.delay_queue != crate::plant::QueueStart::NullAction {
+            return Err(Error::invalid(
+                "learned behaviour",
+                "a run under another delay-queue reading",
+                "the literal reading (the probe fills the queue with the null action)",
+            ));
+        }
+        if !(0.0..=1.0).contains(epsilon) {
+            return Err(Error::invalid("epsilon", *epsilon, "in [0, 1]"));
+        }
     }
     let n = plant.state_dim();
     let forces = plant.actions().to_vec();
@@ -99,13 +144,30 @@ pub fn probe(memory: &MemoryConfig, plant: &Plant, c: &ProbeConfig) -> Result<Pr
         env.reset(&start);
         scale_into(env.state(), plant.input_scale(), &mut scaled);
         let mut tracker = mem.start(&scaled);
+        if let Behaviour::Learned { actor, .. } = behaviour {
+            actor.start(&scaled);
+        }
         // The episode's scaled states so far, row-major (one allocation per episode).
         let mut history: Vec<f64> = scaled.clone();
         for t in 1..=c.cycles {
-            let force = forces[rng.random_range(0..forces.len())];
+            let a = match behaviour {
+                Behaviour::Random => rng.random_range(0..forces.len()),
+                Behaviour::Learned { actor, epsilon } => {
+                    let greedy = actor.choose();
+                    if *epsilon > 0.0 && rng.random::<f64>() < *epsilon {
+                        rng.random_range(0..forces.len())
+                    } else {
+                        greedy
+                    }
+                }
+            };
+            let force = forces[a];
             let region = env.step(force).region;
             scale_into(env.state(), plant.input_scale(), &mut scaled);
             mem.observe(&mut tracker, &scaled, &[force / max_force]);
+            if let Behaviour::Learned { actor, .. } = behaviour {
+                actor.observe(&scaled, a);
+            }
             history.extend_from_slice(&scaled);
             if region.is_terminal() {
                 break;
@@ -187,6 +249,62 @@ mod tests {
         for r in p.state.iter().chain(&p.in_flight) {
             assert!((r - 1.0).abs() < 1e-6, "{p:?}");
         }
+    }
+
+    /// A learner whose policy is bang-bang on the pole angle: a memoryless linear
+    /// readout with Q(a₀) = θ and Q(a₁) = −θ (scaled), so the greedy force depends on
+    /// θ only and the force in flight is a function of the last state.
+    fn bang_bang(delay: usize) -> crate::learner::Learner {
+        let c = crate::config::RunConfig::from_toml(&format!(
+            "delay = {delay}\nmemory = {{ kind = \"delay_line\", length = 0 }}\nreadout = {{ kind = \"ridge\" }}\n[plant]\nkind = \"cartpole\"\n"
+        ))
+        .unwrap();
+        let mut l = crate::learner::Learner::new(&c).unwrap();
+        // actions × (4 features + bias); θ is the first state variable.
+        let mut w = vec![0.0; 2 * 5];
+        w[0] = 1.0;
+        w[5] = -1.0;
+        l.set_readout_weights(&w).unwrap();
+        l
+    }
+
+    #[test]
+    fn under_a_learned_policy_a_memory_of_states_holds_the_force_in_flight() {
+        let c = ProbeConfig {
+            episodes: 40,
+            ..config(1)
+        };
+        let memory = MemoryConfig::DelayLine { length: Some(1) };
+        let random = probe(&memory, &cartpole(), &c).unwrap();
+        let mut l = bang_bang(1);
+        let learned = probe_under(
+            &memory,
+            &cartpole(),
+            &c,
+            &mut Behaviour::Learned {
+                actor: l.actor(),
+                epsilon: 0.0,
+            },
+        )
+        .unwrap();
+        // Random forces are independent of every state; the policy's follow θ.
+        assert!(random.in_flight[0] < 0.05, "{random:?}");
+        assert!(learned.in_flight[0] > 0.3, "{learned:?}");
+        assert_ne!(random.rows, learned.rows);
+        // A run at another delay cannot be the behaviour of this probe.
+        let mut other = bang_bang(2);
+        let e = probe_under(
+            &memory,
+            &cartpole(),
+            &c,
+            &mut Behaviour::Learned {
+                actor: other.actor(),
+                epsilon: 0.0,
+            },
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("learned behaviour") && e.contains("d = 2"), "{e}");
     }
 
     #[test]

@@ -641,6 +641,7 @@ pub fn write_tables(
     tables: &[Table],
     cells: &[(Cell, RunRecord)],
     experiments: &[&Experiment],
+    cache: &crate::cache::Cache,
 ) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
     let any_grid = experiments.iter().any(|e| !e.grids().is_empty());
@@ -741,7 +742,7 @@ pub fn write_tables(
                 for e in experiments {
                     jobs.extend(e.probe_jobs(profile)?);
                 }
-                let (mut long, mut summary) = crate::probes::tables(&jobs)?;
+                let (mut long, mut summary) = crate::probes::tables(&jobs, cache)?;
                 written.extend(write(dir, "probes", &mut long)?);
                 written.extend(write(dir, "probe_summary", &mut summary)?);
             }

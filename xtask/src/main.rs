@@ -377,7 +377,7 @@ fn reproduce(
             written.extend(hpo::write(&dir, &best, profile, &searches)?);
         }
         written.extend(
-            aggregate::write_tables(&dir, profile, target.tables, &loaded, exps)
+            aggregate::write_tables(&dir, profile, target.tables, &loaded, exps, &cache)
                 .with_context(|| format!("aggregating {}", target.name))?,
         );
         eprintln!(

@@ -154,7 +154,7 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
                 &mut out,
                 &df,
                 "probe_summary",
-                &["memory", "delay", "target", "seeds", "mean_r2", "std_r2"],
+                &["memory", "behaviour", "delay", "target", "seeds", "mean_r2", "std_r2"],
             )?;
         }
         "memory-capacity" => {

@@ -232,7 +232,8 @@ pub const TARGETS: &[Target] = &[
         description: "what each memory's features hold of the delayed plant's hidden state: linear decoders' R² (not in the thesis)",
         experiments: &["probes"],
         tables: &[Probes],
-        reads: &[],
+        // The learned behaviour's runs are fig 5.7's cells.
+        reads: &["fig5.7"],
     },
     Target {
         name: "nfq-reference",

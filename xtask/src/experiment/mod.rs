@@ -38,7 +38,7 @@ pub use decl::MatrixDecl;
 pub use factors::FactorMember;
 pub use grid::Grid;
 pub use learning::Learning;
-pub use probes::{ProbeJob, Probes};
+pub use probes::{BehaviourJob, ProbeJob, Probes};
 pub use searched::Searched;
 pub use space::{ParameterDecl, ParameterKind, SearchProfile};
 

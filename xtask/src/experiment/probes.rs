@@ -12,7 +12,8 @@ use toml::{Table, Value};
 use esfq::memory::MemoryConfig;
 use esfq::probe::ProbeConfig;
 
-use super::cells::Identity;
+use super::Experiment;
+use super::cells::{Cell, Identity};
 use super::searched::Searched;
 
 /// `[probe]`: the protocol and its profiles.
@@ -35,6 +36,24 @@ pub struct ProbeDecl {
     /// `[probe.profile.<name>]`, one per profile.
     #[serde(default)]
     pub profile: BTreeMap<String, ProbeProfile>,
+    /// `[probe.learned]`: every memory is also probed on the trajectories of a
+    /// learned policy.
+    pub learned: Option<LearnedDecl>,
+}
+
+/// `[probe.learned]`: a second behaviour, the best episode's greedy policy of a
+/// learning experiment's run at the same delay and seed index (its held-out record
+/// stores the readout's weights), from that experiment's profile of the probe's name.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LearnedDecl {
+    /// The learning experiment (file stem), e.g. `esfq-vs-nfq`.
+    pub experiment: String,
+    /// Its learner whose policy acts.
+    pub learner: String,
+    /// The probability of a uniformly random force instead of the policy's.
+    #[serde(default)]
+    pub epsilon: f64,
 }
 
 /// `[probe.profile.<name>]`.
@@ -69,6 +88,30 @@ pub struct ProbeJob {
     pub plant: esfq::plant::Plant,
     pub config: ProbeConfig,
     pub seed_index: u64,
+    pub behaviour: BehaviourJob,
+}
+
+/// Who chooses the forces of a probe's trajectories.
+#[derive(Debug, Clone)]
+pub enum BehaviourJob {
+    /// Uniformly random forces.
+    Random,
+    /// The best episode's policy of `cell` (a cached learning run), ε-greedy.
+    Learned {
+        learner: String,
+        cell: Box<Cell>,
+        epsilon: f64,
+    },
+}
+
+impl BehaviourJob {
+    /// Its name in the tables: `random`, or the learner whose policy acts.
+    pub fn name(&self) -> &str {
+        match self {
+            BehaviourJob::Random => "random",
+            BehaviourJob::Learned { learner, .. } => learner,
+        }
+    }
 }
 
 /// A validated probe experiment.
@@ -93,6 +136,11 @@ impl Probes {
             bail!("{at}: a [probe] experiment needs at least one [[memory]]");
         }
         plant(&decl.plant).map_err(|e| anyhow!("{at}: probe.plant: {e}"))?;
+        if let Some(l) = &decl.learned
+            && !(0.0..=1.0).contains(&l.epsilon)
+        {
+            bail!("{at}: probe.learned.epsilon = {}: allowed values are 0 to 1", l.epsilon);
+        }
         for m in &memories {
             if m.searched.is_none() {
                 memory(&m.memory).map_err(|e| anyhow!("{at}: memory `{}`: {e}", m.name))?;
@@ -110,8 +158,13 @@ impl Probes {
             .ok_or_else(|| anyhow!("{experiment}: no [probe.profile.{profile}]"))?;
         let defaults = ProbeConfig::default();
         let plant = plant(&self.decl.plant)?;
+        let behaviours = self.behaviours(experiment, dir, profile, &p.delays, p.seeds)?;
         let mut out = Vec::new();
-        for m in &self.memories {
+        for (m, (behaviour, by_job)) in self
+            .memories
+            .iter()
+            .flat_map(|m| behaviours.iter().map(move |b| (m, b)))
+        {
             let who = format!("{experiment}: memory `{}`", m.name);
             let searched = match &m.searched {
                 Some(search) => Some(Searched::adopted(dir, search, profile, &who)?),
@@ -138,7 +191,16 @@ impl Probes {
                         seed: seed_index,
                     }
                     .run_seed();
+                    let behaviour = match behaviour {
+                        None => BehaviourJob::Random,
+                        Some((learner, epsilon)) => BehaviourJob::Learned {
+                            learner: learner.clone(),
+                            cell: Box::new(by_job[&(delay, seed_index)].clone()),
+                            epsilon: *epsilon,
+                        },
+                    };
                     out.push(ProbeJob {
+                        behaviour,
                         memory_name: m.name.clone(),
                         memory: config.clone(),
                         plant: plant.clone(),
@@ -156,6 +218,52 @@ impl Probes {
                 }
             }
         }
+        Ok(out)
+    }
+}
+
+/// A behaviour (None: random; else the learner and ε) and its learning run per
+/// (delay, seed index).
+type Behaviours = (Option<(String, f64)>, BTreeMap<(usize, u64), Cell>);
+
+impl Probes {
+    /// The behaviours of `profile`: random forces, and the declared learned policy
+    /// with its learning run per (delay, seed index), from the learning experiment's
+    /// profile of the same name (every probed delay and seed must be there).
+    fn behaviours(
+        &self,
+        experiment: &str,
+        dir: &Path,
+        profile: &str,
+        delays: &[usize],
+        seeds: u64,
+    ) -> Result<Vec<Behaviours>> {
+        let mut out: Vec<Behaviours> = vec![(None, BTreeMap::new())];
+        let Some(l) = &self.decl.learned else {
+            return Ok(out);
+        };
+        let path = dir.join(format!("{}.toml", l.experiment));
+        let source = Experiment::load(&path)
+            .map_err(|e| anyhow!("{experiment}: probe.learned.experiment = \"{}\": {e:#}", l.experiment))?;
+        let cells = source.cells(profile)?;
+        let mut by_job = BTreeMap::new();
+        for &delay in delays {
+            for seed in 0..seeds {
+                let cell = cells
+                    .iter()
+                    .find(|c| c.identity.learner == l.learner && c.identity.delay == delay && c.identity.seed == seed)
+                    .ok_or_else(|| {
+                        anyhow!(
+                            "{experiment}: probe.learned: {} profile `{profile}` has no cell of learner `{}` at d = {delay}, seed {seed} \
+                             (its profile must cover every probed delay and seed)",
+                            path.display(),
+                            l.learner
+                        )
+                    })?;
+                by_job.insert((delay, seed), cell.clone());
+            }
+        }
+        out.push((Some((l.learner.clone(), l.epsilon)), by_job));
         Ok(out)
     }
 }

@@ -533,3 +533,55 @@ memory = { kind = "augmented_state" }
     let err = format!("{:#}", Experiment::load(&write("probes-bad", &bad)).unwrap_err());
     assert!(err.contains("probes-bad.toml") && err.contains("memory `a`"), "{err}");
 }
+
+#[test]
+fn a_learned_behaviour_probes_every_memory_again_on_the_named_runs_policy() {
+    // GOOD's full profile runs learners esfq and nfq at delays 1 and 2, seeds 0 and 1.
+    let learning = write_in("probes-learned", "runs", GOOD);
+    let probe = |delays: &str| {
+        format!(
+            r#"description = "p"
+[probe]
+episodes = 20
+[probe.learned]
+experiment = "runs"
+learner = "nfq"
+[probe.profile.full]
+delays = {delays}
+seeds = 1
+[probe.profile.default]
+delays = [1]
+seeds = 1
+[probe.profile.quick]
+delays = [1]
+seeds = 1
+
+[[memory]]
+name = "r"
+memory = {{ kind = "reservoir" }}
+"#
+        )
+    };
+    let e = Experiment::load(&write_in("probes-learned", "p", &probe("[1]"))).unwrap();
+    let jobs = e.probe_jobs("full").unwrap();
+    let names: Vec<&str> = jobs.iter().map(|j| j.behaviour.name()).collect();
+    assert_eq!(names, ["random", "nfq"]);
+    let runs = Experiment::load(&learning).unwrap().cells("full").unwrap();
+    let BehaviourJob::Learned { cell, epsilon, .. } = &jobs[1].behaviour else {
+        panic!("learned")
+    };
+    let expected = runs
+        .iter()
+        .find(|c| c.identity.learner == "nfq" && c.identity.delay == 1 && c.identity.seed == 0)
+        .unwrap();
+    assert_eq!((&cell.key, *epsilon), (&expected.key, 0.0));
+    // Both behaviours start from the same seed: the memory's draw is the same.
+    assert_eq!(jobs[0].config.seed, jobs[1].config.seed);
+    // A probed delay the runs do not cover is named.
+    let e = Experiment::load(&write_in("probes-learned", "q", &probe("[1, 7]"))).unwrap();
+    let err = format!("{:#}", e.probe_jobs("full").unwrap_err());
+    assert!(
+        err.contains("d = 7") && err.contains("runs.toml") && err.contains("`nfq`"),
+        "{err}"
+    );
+}

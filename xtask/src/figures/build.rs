@@ -245,37 +245,30 @@ pub(super) fn curve_panels(job: &Job) -> Result<Drawn> {
 /// share of our test's cycles spent in the goal.
 pub(super) fn nfq_reference(job: &Job) -> Result<Drawn> {
     let df = read_table(job.table_dir, "learning_curves")?;
+    // Each seed's curve under the mean: one seed of ten learned, and a mean ± std
+    // over ten seeds hides which.
+    let episodes = read_table(job.table_dir, "episodes")?;
     let seeds = seeds_label(&df)?;
-    let mut panels = vec![curves_of(
-        &df,
-        None,
-        "our test: in the goal at the end".into(),
-        "goal_reach_pct",
-    )?];
-    if df.column("mean_second_goal_reach_pct").is_ok() {
-        panels.push(curves_of(
-            &df,
-            None,
-            "CLSquare's test: in the goal at the end".into(),
-            "second_goal_reach_pct",
-        )?);
-    }
-    if df.column("mean_goal_time_pct").is_ok() {
-        panels.push(curves_of(
-            &df,
-            None,
-            "our test: share of cycles in the goal".into(),
-            "goal_time_pct",
-        )?);
-    }
-    for (i, p) in panels.iter_mut().enumerate() {
-        p.legend = i == 0;
+    let mut panels = Vec::new();
+    for (title, measure) in [
+        ("our test: in the goal at the end", "goal_reach_pct"),
+        ("CLSquare's test: in the goal at the end", "second_goal_reach_pct"),
+        ("our test: share of cycles in the goal", "goal_time_pct"),
+    ] {
+        // The first always; the others where the runs record them.
+        if !panels.is_empty() && df.column(&format!("mean_{measure}")).is_err() {
+            continue;
+        }
+        let mut p = curves_of(&df, None, title.into(), measure)?;
+        p.legend = panels.is_empty();
+        p.seeds = per_seed_curves(&episodes, measure)?;
+        panels.push(p);
     }
     let f = CurvePanels {
-        title: job.title("CLSquare's NFQ cart-pole demo, mean ± std", &seeds),
+        title: job.title("CLSquare's NFQ cart-pole demo, mean ± std and each seed", &seeds),
         panels,
     };
-    Ok((render(&f, job.stem)?, vec!["learning_curves"]))
+    Ok((render(&f, job.stem)?, vec!["learning_curves", "episodes"]))
 }
 
 /// The sensitivity study (issue 18): per learner, each factor's paired effect on the
@@ -690,15 +683,34 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
 
 /// Task probes (issue 19): R² of the state, the forces in flight and past states per
 /// memory against the delay.
+/// The task probes: a figure per behaviour, random forces (`probes-<profile>`) and,
+/// where the experiment declares one, the learned policy (`probes-learned-<profile>`).
 pub(super) fn probes(job: &Job) -> Result<Drawn> {
     let df = read_table(job.table_dir, "probe_summary")?;
+    let behaviours: Vec<String> = strings(&df, "behaviour")?;
+    let mut files = probes_of(job, &df, &behaviours, "random", job.stem)?;
+    if let Some(learned) = behaviours.iter().find(|b| *b != "random") {
+        let stem = job.out_dir.join(format!("{}-learned-{}", job.name, job.profile));
+        files.extend(probes_of(job, &df, &behaviours, learned, &stem)?);
+    }
+    Ok((files, vec!["probe_summary"]))
+}
+
+/// One probes figure: the rows of `probe_summary` under `behaviour`.
+fn probes_of(
+    job: &Job,
+    df: &polars::prelude::DataFrame,
+    behaviours: &[String],
+    behaviour: &str,
+    stem: &Path,
+) -> Result<Vec<PathBuf>> {
     let (memory, delay, target, mean, std, seeds) = (
-        strings(&df, "memory")?,
-        ints(&df, "delay")?,
-        strings(&df, "target")?,
-        floats(&df, "mean_r2")?,
-        floats(&df, "std_r2")?,
-        ints(&df, "seeds")?,
+        strings(df, "memory")?,
+        ints(df, "delay")?,
+        strings(df, "target")?,
+        floats(df, "mean_r2")?,
+        floats(df, "std_r2")?,
+        ints(df, "seeds")?,
     );
     let mut panels: Vec<(String, Vec<ProbeSeries>)> = [
         ("in_flight", "the forces in flight (mean over the d slots)"),
@@ -713,6 +725,9 @@ pub(super) fn probes(job: &Job) -> Result<Drawn> {
         let Some(p) = order.iter().position(|t| *t == target[i]) else {
             continue;
         };
+        if behaviours[i] != behaviour {
+            continue;
+        }
         let point = (
             delay[i].unwrap_or(0) as f64,
             mean[i].unwrap_or(f64::NAN),
@@ -725,12 +740,14 @@ pub(super) fn probes(job: &Job) -> Result<Drawn> {
         }
     }
     let n = seeds.iter().flatten().copied().max().unwrap_or(0);
+    let what = if behaviour == "random" {
+        "what a linear decoder reads from each memory, random ±10 N behaviour".to_string()
+    } else {
+        format!("what a linear decoder reads from each memory, behaviour: {behaviour}'s learned policy")
+    };
     let f = Probes {
-        title: job.title(
-            "what a linear decoder reads from each memory, random ±10 N behaviour",
-            &format!("{n} seeds per point"),
-        ),
+        title: job.title(&what, &format!("{n} seeds per point")),
         panels,
     };
-    Ok((render(&f, job.stem)?, vec!["probe_summary"]))
+    render(&f, stem)
 }

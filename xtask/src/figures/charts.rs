@@ -327,6 +327,9 @@ pub(super) struct Curves {
     pub(super) ceiling: Option<f64>,
     /// What the y axis measures.
     pub(super) y_desc: &'static str,
+    /// One thin line per seed, (episode, value), under the mean: where a mean ± std
+    /// would hide that one seed learned and the others did not.
+    pub(super) seeds: Vec<Vec<(f64, f64)>>,
 }
 
 impl Figure for Curves {
@@ -342,6 +345,14 @@ impl Figure for Curves {
             self.y_desc,
         )?;
         let colours = learner_colours(&self.series.keys().collect::<Vec<_>>());
+        let thin = RGBColor(120, 120, 120).mix(0.45);
+        for (k, pts) in self.seeds.iter().enumerate() {
+            let line = chart.draw_series(LineSeries::new(pts.iter().copied(), thin.stroke_width(1)))?;
+            if k == 0 {
+                line.label("one seed each")
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], thin.stroke_width(1)));
+            }
+        }
         for ((learner, pts), c) in self.series.iter().zip(colours) {
             let upper = pts.iter().map(|p| (p.0, (p.1 + p.2).min(100.0)));
             let lower = pts.iter().rev().map(|p| (p.0, (p.1 - p.2).max(0.0)));

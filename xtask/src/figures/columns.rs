@@ -251,12 +251,36 @@ pub(super) fn curves_of(df: &DataFrame, delay: Option<i64>, title: String, measu
         y_max: 105.0,
         legend: true,
         ceiling: None,
+        seeds: Vec::new(),
         y_desc: if measure.ends_with("goal_time_pct") {
             "test cycles inside the goal [%]"
         } else {
             "goal reach on the test starts [%]"
         },
     })
+}
+
+/// Per seed, the (episode, `measure`) points of an `episodes` table (one learner), by
+/// seed; rows without the measure are skipped.
+pub(super) fn per_seed_curves(episodes: &DataFrame, measure: &str) -> Result<Vec<Vec<(f64, f64)>>> {
+    let (seed, ep, v) = (
+        ints(episodes, "seed")?,
+        ints(episodes, "episode")?,
+        floats(episodes, measure)?,
+    );
+    let mut by: BTreeMap<i64, Vec<(f64, f64)>> = BTreeMap::new();
+    for i in 0..seed.len() {
+        if let (Some(s), Some(e), Some(v)) = (seed[i], ep[i], v[i]) {
+            by.entry(s).or_default().push((e as f64, v));
+        }
+    }
+    Ok(by
+        .into_values()
+        .map(|mut pts| {
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            pts
+        })
+        .collect())
 }
 
 #[cfg(test)]

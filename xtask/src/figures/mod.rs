@@ -171,6 +171,13 @@ mod tests {
         )
         .unwrap();
         write(dir, "learning_curves", &mut curves).unwrap();
+        let mut episodes = df!(
+            "experiment" => vec!["e".to_string(); 4], "learner" => vec!["nfq".to_string(); 4],
+            "delay" => [0i64, 0, 0, 0], "seed" => [0i64, 0, 1, 1], "episode" => [1i64, 2, 1, 2],
+            "goal_reach_pct" => [0.0, 40.0, 0.0, 5.0],
+        )
+        .unwrap();
+        write(dir, "episodes", &mut episodes).unwrap();
         let mut per_seed = df!(
             "experiment" => vec!["e".to_string(); 4], "learner" => learners(), "delay" => [1i64, 27, 1, 27],
             "seed" => [0i64, 0, 0, 0], "max_goal_reach_pct" => [90.0, 40.0, 85.0, 10.0],
@@ -272,6 +279,7 @@ mod tests {
         write(dir, "memory_capacity_k", &mut mc_k).unwrap();
         let mut probes = df!(
             "memory" => ["reservoir", "reservoir", "augmented-state"].map(String::from).to_vec(),
+            "behaviour" => ["random", "random", "nfq-augmented"].map(String::from).to_vec(),
             "delay" => [1i64, 3, 1], "target" => ["in_flight", "in_flight", "state"].map(String::from).to_vec(),
             "seeds" => [2i64, 2, 2], "mean_r2" => [0.1, -0.5, 1.0], "std_r2" => [0.05, 0.1, 0.0],
             "mean_rows" => [100.0, 90.0, 300.0],
