@@ -554,7 +554,6 @@ impl Learner {
         evaluate(&mut policy, tests, &config.costs)
     }
 
-    /// The current greedy policy, with the test set and config it is tested under.
     /// The readout's greedy policy (its current weights) acting one cycle at a time
     /// on its own memory's features: a learned behaviour for task probes
     /// (`crate::probe`). The delay and queue start are the run config's.
@@ -571,6 +570,7 @@ impl Learner {
         }
     }
 
+    /// The current greedy policy, with the test set and config it is tested under.
     fn policy(&mut self) -> (Policy<'_>, &TestSet, &RunConfig) {
         let policy = Policy {
             plant: &self.plant,

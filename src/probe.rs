@@ -1,6 +1,7 @@
 //! Task probes (issue 19): can what a delayed plant hides be read out of a memory's
 //! features at all? Trajectories of the delayed plant under a fixed behaviour (uniformly
-//! random forces) are fed to a memory, and cross-validated linear decoders
+//! random forces, or a learned greedy policy, [`Behaviour`]) are fed to a memory, and
+//! cross-validated linear decoders
 //! ([`crate::decode`]) are fitted from its features to what the Markov state needs:
 //! the current scaled plant state s_t, each force still in flight (chosen, not yet
 //! applied, the part the plant does not show) and past states s_{t−k}. The augmented
@@ -109,18 +110,32 @@ pub fn probe_under(
     }
     if let Behaviour::Learned { actor, epsilon } = behaviour {
         let lc = actor.config();
-        if lc.delay != c.delay || lc.plant != *plant || lc.null_action != 0.0 {
+        if lc.delay != c.delay {
             return Err(Error::invalid(
-                "learned behaviour",
-                format!("a run at d = {} on {}", lc.delay, lc.plant.name()),
-                "a run of the probe's plant at its delay, with the null action 0 filling the queue",
+                "learned behaviour: delay",
+                format!("a run at d = {}", lc.delay),
+                &format!("a run at the probe's d = {}", c.delay),
             ));
         }
-        if lc.delay_queue != crate::plant::QueueStart::NullAction {
+        if lc.plant != *plant {
             return Err(Error::invalid(
-                "learned behaviour",
-                "a run under another delay-queue reading",
-                "the literal reading (the probe fills the queue with the null action)",
+                "learned behaviour: plant",
+                format!("{:?}", lc.plant),
+                &format!("the probe's plant, {plant:?}"),
+            ));
+        }
+        if lc.null_action != 0.0 || lc.delay_queue != crate::plant::QueueStart::NullAction {
+            return Err(Error::invalid(
+                "learned behaviour: delay queue",
+                format!("null action {} with queue reading {:?}", lc.null_action, lc.delay_queue),
+                "the literal reading with null action 0, as the probe fills its queue",
+            ));
+        }
+        if lc.goal != crate::plant::GoalReading::Terminal {
+            return Err(Error::invalid(
+                "learned behaviour: goal",
+                "a run whose goal is not terminal",
+                "a run under the terminal goal, as the probe ends an episode in the goal",
             ));
         }
         if !(0.0..=1.0).contains(epsilon) {
@@ -304,7 +319,7 @@ mod tests {
         )
         .unwrap_err()
         .to_string();
-        assert!(e.contains("learned behaviour") && e.contains("d = 2"), "{e}");
+        assert!(e.contains("learned behaviour: delay") && e.contains("d = 2"), "{e}");
     }
 
     #[test]

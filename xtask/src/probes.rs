@@ -1,6 +1,7 @@
 //! The `probes` tables: every declared memory probed by `esfq::probe` (issue 19) per
-//! delay and behaviour seed, then summarised over the seeds. Probes run in parallel,
-//! each a pure function of its seed, and are collected in declaration order.
+//! behaviour, delay and behaviour seed, then summarised over the seeds. Probes run in
+//! parallel, each a pure function of its seed and, under a learned behaviour, of the
+//! cached run whose policy acts; they are collected in declaration order.
 
 use anyhow::{Context, Result, anyhow, bail};
 use polars::prelude::*;
@@ -13,11 +14,12 @@ use crate::cache::{Cache, Lookup};
 use crate::experiment::{BehaviourJob, ProbeJob};
 use crate::stats::{mean, sample_std};
 
-/// (`probes`, `probe_summary`): one row per (memory, delay, seed, target, index) with
-/// the cross-validated R² (target `state` indexes the state variables from 1,
-/// `in_flight` the forces in flight from the one to act next, `past` the k of s_{t−k});
-/// and per (memory, delay, target) the mean over seeds and indices with the seeds' std
-/// of the per-seed means, plus the rows decoded from.
+/// (`probes`, `probe_summary`): one row per (memory, behaviour, delay, seed, target,
+/// index) with the cross-validated R² (target `state` indexes the state variables from
+/// 1, `in_flight` the forces in flight from the one to act next, `past` the k of
+/// s_{t−k}); and per (memory, behaviour, delay, target) the mean over seeds and indices
+/// with the seeds' std of the per-seed means, plus the rows decoded from. `behaviour` is
+/// `random` or the learner whose policy acts.
 pub fn tables(jobs: &[ProbeJob], cache: &Cache) -> Result<(DataFrame, DataFrame)> {
     let results: Vec<_> = jobs
         .par_iter()
@@ -100,8 +102,10 @@ fn run(j: &ProbeJob, cache: &Cache) -> Result<esfq::probe::ProbeResult> {
             let record = match cache.lookup(cell) {
                 Lookup::Hit(f) => f.record,
                 Lookup::Missing => bail!(
-                    "the behaviour's run {} is not cached: reproduce its experiment's target at this profile first",
-                    cell.identity.label()
+                    "the behaviour's run {} is not cached: run `cargo xtask reproduce` of a target of experiment `{}` \
+                     at this profile first (for esfq-vs-nfq: fig5.7)",
+                    cell.identity.label(),
+                    cell.identity.experiment
                 ),
                 Lookup::Corrupt(why) => bail!("{}: {why}", cache.path(&cell.key).display()),
             };

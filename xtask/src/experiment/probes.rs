@@ -149,7 +149,8 @@ impl Probes {
         Ok(Probes { decl, memories })
     }
 
-    /// The probes of `profile`: every memory × delay × seed, in that order.
+    /// The probes of `profile`: every memory × behaviour (random, then the learned
+    /// one where declared) × delay × seed, in that order.
     pub fn jobs(&self, experiment: &str, dir: &Path, profile: &str) -> Result<Vec<ProbeJob>> {
         let p = self
             .decl
@@ -246,6 +247,17 @@ impl Probes {
         let source = Experiment::load(&path)
             .map_err(|e| anyhow!("{experiment}: probe.learned.experiment = \"{}\": {e:#}", l.experiment))?;
         let cells = source.cells(profile)?;
+        if !cells.iter().any(|c| c.identity.learner == l.learner) {
+            let mut names: Vec<&str> = cells.iter().map(|c| c.identity.learner.as_str()).collect();
+            names.dedup();
+            bail!(
+                "{experiment}: probe.learned.learner = \"{}\": {} profile `{profile}` runs no such learner (it runs: {})",
+                l.learner,
+                path.display(),
+                names.join(", ")
+            );
+        }
+        let plant = plant(&self.decl.plant)?;
         let mut by_job = BTreeMap::new();
         for &delay in delays {
             for seed in 0..seeds {
@@ -260,6 +272,20 @@ impl Probes {
                             l.learner
                         )
                     })?;
+                // What the probe's trajectories assume of the behaviour's run.
+                let c = &cell.config;
+                if c.plant != plant
+                    || c.null_action != 0.0
+                    || c.delay_queue != esfq::plant::QueueStart::NullAction
+                    || c.goal != esfq::plant::GoalReading::Terminal
+                {
+                    bail!(
+                        "{experiment}: probe.learned: {} `{}` at d = {delay}, seed {seed} runs another plant or reading \
+                         (allowed: probe.plant, null action 0, the literal delay queue and the terminal goal)",
+                        path.display(),
+                        l.learner
+                    );
+                }
                 by_job.insert((delay, seed), cell.clone());
             }
         }

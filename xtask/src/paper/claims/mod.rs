@@ -86,15 +86,16 @@ const CLAIMS: [Judge; 17] = [
 pub const READING_TARGETS: [&str; 4] = ["fig5.7", "fig5.8", "fig5.9", "fig5.10"];
 
 /// The claims that read only [`READING_TARGETS`]' tables: those a reading of
-/// `esfq-vs-nfq.toml` touches, judged again under it.
-const READING_CLAIMS: [&str; 7] = [
-    "fig5.7-esfq",
-    "fig5.7-nfq",
-    "fig5.8",
-    "fig5.10-esfq",
-    "fig5.10-nfq",
-    "fig5.9",
-    "fig5.9-spread",
+/// `esfq-vs-nfq.toml` touches, judged again under it (a test checks each id against
+/// the claim its judge returns).
+const READING_CLAIMS: [(&str, Judge); 7] = [
+    ("fig5.7-esfq", best_run::fig5_7_esfq),
+    ("fig5.7-nfq", best_run::fig5_7_nfq),
+    ("fig5.8", mean_over_seeds::fig5_8),
+    ("fig5.10-esfq", learning_speed::fig5_10_esfq),
+    ("fig5.10-nfq", learning_speed::fig5_10_nfq),
+    ("fig5.9", delay27::fig5_9),
+    ("fig5.9-spread", delay27::fig5_9_spread),
 ];
 
 /// Every claim of spec §8 measured on the tables `p` names.
@@ -126,17 +127,12 @@ pub fn claims_table(r: &Results, p: &Profiles) -> Result<String> {
 /// `profile`: a Markdown table.
 pub fn reading_table(r: &Results, reading: &str, profile: &str) -> Result<String> {
     let p = Profiles::parse(&[profile])?;
-    let literal = claims(r, &p)?;
     let under = r.under(reading, &READING_TARGETS);
     let mut s = format!(
         "| where | claim | literal reading | `{reading}`: ours | `{reading}` | profile |\n|---|---|---|---|---|---|\n"
     );
-    for id in READING_CLAIMS {
-        let c = judge(&under, id, &p)?;
-        let l = literal
-            .iter()
-            .find(|l| l.id == id)
-            .ok_or_else(|| anyhow!("no claim `{id}`"))?;
+    for (_, judge) in READING_CLAIMS {
+        let (l, c) = (judge(r, &p)?, judge(&under, &p)?);
         s.push_str(&format!(
             "| {} | {} | {} | {} | {} | `{profile}` |\n",
             c.section,
@@ -151,29 +147,17 @@ pub fn reading_table(r: &Results, reading: &str, profile: &str) -> Result<String
 
 /// One claim's verdict under a reading ([`reading_table`]), for the text.
 pub fn reading_verdict(r: &Results, reading: &str, id: &str, profile: &str) -> Result<String> {
-    if !READING_CLAIMS.contains(&id) {
-        bail!(
-            "claim `{id}` is not one a reading touches (those: {})",
-            READING_CLAIMS.join(", ")
-        );
-    }
-    let c = judge(&r.under(reading, &READING_TARGETS), id, &Profiles::parse(&[profile])?)?;
+    let Some((_, judge)) = READING_CLAIMS.iter().find(|(i, _)| *i == id) else {
+        let ids: Vec<&str> = READING_CLAIMS.iter().map(|(i, _)| *i).collect();
+        bail!("claim `{id}` is not one a reading touches (those: {})", ids.join(", "));
+    };
+    let c = judge(&r.under(reading, &READING_TARGETS), &Profiles::parse(&[profile])?)?;
     Ok(format!(
         "**Verdict under `{reading}`: {}.** {} (profile `{profile}`; rule: {}.)",
         c.verdict.text(),
         c.ours,
         c.why
     ))
-}
-
-/// The claim `id` judged on `r`.
-fn judge(r: &Results, id: &str, p: &Profiles) -> Result<Claim> {
-    let all = claims(r, p)?;
-    let ids: Vec<&str> = all.iter().map(|c| c.id).collect::<Vec<_>>();
-    let ids = ids.join(", ");
-    all.into_iter()
-        .find(|c| c.id == id)
-        .ok_or_else(|| anyhow!("no claim `{id}` (claims: {ids})"))
 }
 
 /// One claim's verdict, for the section that discusses it.
@@ -312,6 +296,22 @@ fn all_some_none(held: usize, of: usize) -> Verdict {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The reading claims' ids name the claims their judges return, on the committed
+    /// full results (which every profile's judges read alike).
+    #[test]
+    fn each_reading_claim_id_is_its_judges_claim() {
+        let results = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../results");
+        let r = Results::new(&results);
+        let p = Profiles::parse(&["full"]).unwrap();
+        for (id, judge) in READING_CLAIMS {
+            assert_eq!(judge(&r, &p).unwrap().id, id);
+            assert!(
+                CLAIMS.iter().any(|j| std::ptr::fn_addr_eq(*j, judge)),
+                "{id} is not in CLAIMS"
+            );
+        }
+    }
 
     #[test]
     fn a_learner_at_the_floor_never_learns() {
