@@ -436,6 +436,440 @@ episodes_to_80:
     mean_first_episode_80: null
     min_first_episode_80: null
     max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 0
+    seeds: 10
+    seeds_reached: 1
+    mean_first_episode_80: 89.00
+    min_first_episode_80: 89
+    max_first_episode_80: 89
+  - learner: esfq-extended
+    delay: 1
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 2
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 3
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 4
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 5
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 6
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 7
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 8
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 9
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 10
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 11
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 12
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 13
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 14
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 15
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 16
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 17
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 18
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 19
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 20
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 21
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 22
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 23
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 24
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 25
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 26
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 27
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 28
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 29
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended
+    delay: 30
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 0
+    seeds: 10
+    seeds_reached: 1
+    mean_first_episode_80: 110.00
+    min_first_episode_80: 110
+    max_first_episode_80: 110
+  - learner: esfq-extended-action-feedback
+    delay: 1
+    seeds: 10
+    seeds_reached: 1
+    mean_first_episode_80: 96.00
+    min_first_episode_80: 96
+    max_first_episode_80: 96
+  - learner: esfq-extended-action-feedback
+    delay: 2
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 3
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 4
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 5
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 6
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 7
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 8
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 9
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 10
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 11
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 12
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 13
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 14
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 15
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 16
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 17
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 18
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 19
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 20
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 21
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 22
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 23
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 24
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 25
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 26
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 27
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 28
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 29
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
+  - learner: esfq-extended-action-feedback
+    delay: 30
+    seeds: 10
+    seeds_reached: 0
+    mean_first_episode_80: null
+    min_first_episode_80: null
+    max_first_episode_80: null
   - learner: esfq-searched
     delay: 0
     seeds: 10

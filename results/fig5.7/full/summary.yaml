@@ -965,6 +965,626 @@ max_goal_reach:
     mean_over_episodes_and_seeds: 0.00
     mean_held_out_best: 0.01
     mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 0
+    seeds: 10
+    max_over_seeds: 81.00
+    mean_over_seeds: 44.10
+    std_over_seeds: 25.47
+    mean_final_over_seeds: 7.80
+    mean_over_episodes_and_seeds: 8.03
+    mean_held_out_best: 39.31
+    mean_held_out_last: 7.96
+  - learner: esfq-extended
+    delay: 1
+    seeds: 10
+    max_over_seeds: 16.00
+    mean_over_seeds: 12.90
+    std_over_seeds: 2.33
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 3.90
+    mean_held_out_best: 8.22
+    mean_held_out_last: 4.03
+  - learner: esfq-extended
+    delay: 2
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.90
+    std_over_seeds: 1.29
+    mean_final_over_seeds: 2.70
+    mean_over_episodes_and_seeds: 2.64
+    mean_held_out_best: 4.37
+    mean_held_out_last: 3.03
+  - learner: esfq-extended
+    delay: 3
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.00
+    std_over_seeds: 1.25
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.74
+    mean_held_out_best: 4.32
+    mean_held_out_last: 2.21
+  - learner: esfq-extended
+    delay: 4
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.70
+    std_over_seeds: 0.95
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 1.85
+    mean_held_out_best: 2.15
+    mean_held_out_last: 1.79
+  - learner: esfq-extended
+    delay: 5
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.70
+    std_over_seeds: 0.82
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.77
+    mean_held_out_best: 2.82
+    mean_held_out_last: 1.10
+  - learner: esfq-extended
+    delay: 6
+    seeds: 10
+    max_over_seeds: 6.00
+    mean_over_seeds: 4.90
+    std_over_seeds: 0.57
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 1.13
+    mean_held_out_best: 1.38
+    mean_held_out_last: 1.29
+  - learner: esfq-extended
+    delay: 7
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 3.40
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.57
+    mean_held_out_best: 1.73
+    mean_held_out_last: 0.74
+  - learner: esfq-extended
+    delay: 8
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 2.30
+    std_over_seeds: 0.67
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 0.28
+    mean_held_out_best: 0.47
+    mean_held_out_last: 0.55
+  - learner: esfq-extended
+    delay: 9
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.90
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 0.57
+    mean_held_out_best: 0.36
+    mean_held_out_last: 0.22
+  - learner: esfq-extended
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.57
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.41
+    mean_held_out_last: 0.32
+  - learner: esfq-extended
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.50
+    std_over_seeds: 0.53
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.13
+    mean_held_out_best: 0.23
+    mean_held_out_last: 0.30
+  - learner: esfq-extended
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.17
+    mean_held_out_best: 0.29
+    mean_held_out_last: 0.31
+  - learner: esfq-extended
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.12
+    mean_held_out_last: 0.21
+  - learner: esfq-extended
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.80
+    std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.18
+    mean_held_out_last: 0.32
+  - learner: esfq-extended
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.10
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.16
+    mean_held_out_last: 0.10
+  - learner: esfq-extended
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.06
+    mean_held_out_last: 0.06
+  - learner: esfq-extended
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.40
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.14
+    mean_held_out_last: 0.16
+  - learner: esfq-extended
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.10
+    mean_held_out_last: 0.07
+  - learner: esfq-extended
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.11
+    mean_held_out_best: 0.01
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.10
+    mean_held_out_last: 0.10
+  - learner: esfq-extended
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.48
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.08
+    mean_held_out_last: 0.10
+  - learner: esfq-extended
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.06
+    mean_held_out_last: 0.02
+  - learner: esfq-extended
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.13
+    mean_held_out_last: 0.09
+  - learner: esfq-extended
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.04
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended-action-feedback
+    delay: 0
+    seeds: 10
+    max_over_seeds: 88.00
+    mean_over_seeds: 46.40
+    std_over_seeds: 23.09
+    mean_final_over_seeds: 6.50
+    mean_over_episodes_and_seeds: 7.87
+    mean_held_out_best: 43.20
+    mean_held_out_last: 4.94
+  - learner: esfq-extended-action-feedback
+    delay: 1
+    seeds: 10
+    max_over_seeds: 98.00
+    mean_over_seeds: 43.40
+    std_over_seeds: 30.40
+    mean_final_over_seeds: 13.20
+    mean_over_episodes_and_seeds: 8.86
+    mean_held_out_best: 38.02
+    mean_held_out_last: 10.93
+  - learner: esfq-extended-action-feedback
+    delay: 2
+    seeds: 10
+    max_over_seeds: 31.00
+    mean_over_seeds: 14.40
+    std_over_seeds: 8.15
+    mean_final_over_seeds: 4.20
+    mean_over_episodes_and_seeds: 3.79
+    mean_held_out_best: 9.83
+    mean_held_out_last: 3.11
+  - learner: esfq-extended-action-feedback
+    delay: 3
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 8.90
+    std_over_seeds: 1.52
+    mean_final_over_seeds: 3.10
+    mean_over_episodes_and_seeds: 3.25
+    mean_held_out_best: 4.60
+    mean_held_out_last: 2.11
+  - learner: esfq-extended-action-feedback
+    delay: 4
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 6.80
+    std_over_seeds: 1.32
+    mean_final_over_seeds: 2.30
+    mean_over_episodes_and_seeds: 2.07
+    mean_held_out_best: 2.55
+    mean_held_out_last: 2.21
+  - learner: esfq-extended-action-feedback
+    delay: 5
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.40
+    std_over_seeds: 1.43
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 2.34
+    mean_held_out_best: 2.78
+    mean_held_out_last: 1.89
+  - learner: esfq-extended-action-feedback
+    delay: 6
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.30
+    std_over_seeds: 1.06
+    mean_final_over_seeds: 0.90
+    mean_over_episodes_and_seeds: 1.25
+    mean_held_out_best: 1.80
+    mean_held_out_last: 1.08
+  - learner: esfq-extended-action-feedback
+    delay: 7
+    seeds: 10
+    max_over_seeds: 4.00
+    mean_over_seeds: 4.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.30
+    mean_over_episodes_and_seeds: 0.51
+    mean_held_out_best: 1.61
+    mean_held_out_last: 0.77
+  - learner: esfq-extended-action-feedback
+    delay: 8
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.00
+    std_over_seeds: 0.47
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.30
+    mean_held_out_best: 0.91
+    mean_held_out_last: 0.45
+  - learner: esfq-extended-action-feedback
+    delay: 9
+    seeds: 10
+    max_over_seeds: 3.00
+    mean_over_seeds: 2.10
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.50
+    mean_over_episodes_and_seeds: 0.52
+    mean_held_out_best: 0.37
+    mean_held_out_last: 0.40
+  - learner: esfq-extended-action-feedback
+    delay: 10
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.10
+    std_over_seeds: 0.57
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.04
+    mean_held_out_best: 0.32
+    mean_held_out_last: 0.27
+  - learner: esfq-extended-action-feedback
+    delay: 11
+    seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 1.40
+    std_over_seeds: 0.70
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.16
+    mean_held_out_best: 0.20
+    mean_held_out_last: 0.22
+  - learner: esfq-extended-action-feedback
+    delay: 12
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.20
+    mean_over_episodes_and_seeds: 0.13
+    mean_held_out_best: 0.29
+    mean_held_out_last: 0.18
+  - learner: esfq-extended-action-feedback
+    delay: 13
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.15
+    mean_held_out_last: 0.22
+  - learner: esfq-extended-action-feedback
+    delay: 14
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.90
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.20
+    mean_held_out_last: 0.26
+  - learner: esfq-extended-action-feedback
+    delay: 15
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.14
+    mean_held_out_last: 0.10
+  - learner: esfq-extended-action-feedback
+    delay: 16
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.03
+    mean_held_out_last: 0.12
+  - learner: esfq-extended-action-feedback
+    delay: 17
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.20
+    std_over_seeds: 0.42
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.13
+    mean_held_out_last: 0.17
+  - learner: esfq-extended-action-feedback
+    delay: 18
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.53
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.07
+    mean_held_out_last: 0.05
+  - learner: esfq-extended-action-feedback
+    delay: 19
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.08
+    mean_held_out_best: 0.02
+    mean_held_out_last: 0.01
+  - learner: esfq-extended-action-feedback
+    delay: 20
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.07
+    mean_held_out_last: 0.05
+  - learner: esfq-extended-action-feedback
+    delay: 21
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.60
+    std_over_seeds: 0.52
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.10
+    mean_held_out_last: 0.07
+  - learner: esfq-extended-action-feedback
+    delay: 22
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.05
+    mean_held_out_last: 0.02
+  - learner: esfq-extended-action-feedback
+    delay: 23
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.12
+    mean_held_out_last: 0.05
+  - learner: esfq-extended-action-feedback
+    delay: 24
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended-action-feedback
+    delay: 25
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.05
+    mean_held_out_last: 0.01
+  - learner: esfq-extended-action-feedback
+    delay: 26
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.01
+  - learner: esfq-extended-action-feedback
+    delay: 27
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended-action-feedback
+    delay: 28
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.01
+    mean_held_out_last: 0.00
+  - learner: esfq-extended-action-feedback
+    delay: 29
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
+  - learner: esfq-extended-action-feedback
+    delay: 30
+    seeds: 10
+    max_over_seeds: 0.00
+    mean_over_seeds: 0.00
+    std_over_seeds: 0.00
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.00
+    mean_held_out_last: 0.00
   - learner: esfq-searched
     delay: 0
     seeds: 10
