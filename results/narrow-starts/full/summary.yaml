@@ -694,6 +694,366 @@ bootstrap_means:
     mean_max_goal_reach_pct: 4.10
     ci95_low: 3.25
     ci95_high: 4.59
+  - learner: esfq-extended
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 21.10
+    ci95_low: 16.97
+    ci95_high: 23.36
+  - learner: esfq-extended
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 14.30
+    ci95_low: 10.93
+    ci95_high: 18.80
+  - learner: esfq-extended
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 11.90
+    ci95_low: 9.97
+    ci95_high: 13.35
+  - learner: esfq-extended
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 11.60
+    ci95_low: 8.48
+    ci95_high: 14.44
+  - learner: esfq-extended
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 11.20
+    ci95_low: 8.70
+    ci95_high: 14.66
+  - learner: esfq-extended
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 12.00
+    ci95_low: 10.60
+    ci95_high: 13.78
+  - learner: esfq-extended
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 9.20
+    ci95_low: 8.16
+    ci95_high: 9.98
+  - learner: esfq-extended
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 9.70
+    ci95_low: 8.59
+    ci95_high: 10.40
+  - learner: esfq-extended
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 9.10
+    ci95_low: 8.19
+    ci95_high: 9.93
+  - learner: esfq-extended
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 8.50
+    ci95_low: 7.05
+    ci95_high: 9.56
+  - learner: esfq-extended
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 9.40
+    ci95_low: 8.34
+    ci95_high: 10.51
+  - learner: esfq-extended
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 9.50
+    ci95_low: 8.27
+    ci95_high: 11.33
+  - learner: esfq-extended
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 8.70
+    ci95_low: 7.83
+    ci95_high: 9.79
+  - learner: esfq-extended
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 8.90
+    ci95_low: 8.06
+    ci95_high: 9.53
+  - learner: esfq-extended
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 9.70
+    ci95_low: 8.79
+    ci95_high: 10.78
+  - learner: esfq-extended
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 9.90
+    ci95_low: 9.12
+    ci95_high: 10.81
+  - learner: esfq-extended
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 10.90
+    ci95_low: 10.37
+    ci95_high: 11.46
+  - learner: esfq-extended
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 12.80
+    ci95_low: 11.54
+    ci95_high: 14.74
+  - learner: esfq-extended
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 13.00
+    ci95_low: 12.11
+    ci95_high: 13.54
+  - learner: esfq-extended
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 13.10
+    ci95_low: 11.97
+    ci95_high: 14.05
+  - learner: esfq-extended
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 12.50
+    ci95_low: 11.78
+    ci95_high: 13.85
+  - learner: esfq-extended
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 13.50
+    ci95_low: 12.91
+    ci95_high: 14.65
+  - learner: esfq-extended
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 12.50
+    ci95_low: 11.51
+    ci95_high: 14.10
+  - learner: esfq-extended
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 10.60
+    ci95_low: 9.77
+    ci95_high: 11.70
+  - learner: esfq-extended
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 9.70
+    ci95_low: 9.27
+    ci95_high: 10.26
+  - learner: esfq-extended
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 8.60
+    ci95_low: 8.12
+    ci95_high: 9.93
+  - learner: esfq-extended
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 6.40
+    ci95_low: 6.05
+    ci95_high: 8.00
+  - learner: esfq-extended
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 8.10
+    ci95_low: 8.00
+    ci95_high: 9.00
+  - learner: esfq-extended
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 6.30
+    ci95_low: 5.65
+    ci95_high: 7.05
+  - learner: esfq-extended
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 5.50
+    ci95_low: 4.91
+    ci95_high: 6.65
+  - learner: esfq-extended-action-feedback
+    delay: 1
+    seeds: 10
+    mean_max_goal_reach_pct: 48.80
+    ci95_low: 36.80
+    ci95_high: 71.04
+  - learner: esfq-extended-action-feedback
+    delay: 2
+    seeds: 10
+    mean_max_goal_reach_pct: 30.20
+    ci95_low: 17.73
+    ci95_high: 89.00
+  - learner: esfq-extended-action-feedback
+    delay: 3
+    seeds: 10
+    mean_max_goal_reach_pct: 12.60
+    ci95_low: 10.50
+    ci95_high: 14.87
+  - learner: esfq-extended-action-feedback
+    delay: 4
+    seeds: 10
+    mean_max_goal_reach_pct: 12.80
+    ci95_low: 10.64
+    ci95_high: 15.28
+  - learner: esfq-extended-action-feedback
+    delay: 5
+    seeds: 10
+    mean_max_goal_reach_pct: 9.10
+    ci95_low: 6.27
+    ci95_high: 11.09
+  - learner: esfq-extended-action-feedback
+    delay: 6
+    seeds: 10
+    mean_max_goal_reach_pct: 11.40
+    ci95_low: 8.79
+    ci95_high: 14.70
+  - learner: esfq-extended-action-feedback
+    delay: 7
+    seeds: 10
+    mean_max_goal_reach_pct: 10.80
+    ci95_low: 9.93
+    ci95_high: 11.36
+  - learner: esfq-extended-action-feedback
+    delay: 8
+    seeds: 10
+    mean_max_goal_reach_pct: 10.00
+    ci95_low: 8.71
+    ci95_high: 11.14
+  - learner: esfq-extended-action-feedback
+    delay: 9
+    seeds: 10
+    mean_max_goal_reach_pct: 9.60
+    ci95_low: 8.11
+    ci95_high: 10.84
+  - learner: esfq-extended-action-feedback
+    delay: 10
+    seeds: 10
+    mean_max_goal_reach_pct: 8.70
+    ci95_low: 6.31
+    ci95_high: 10.12
+  - learner: esfq-extended-action-feedback
+    delay: 11
+    seeds: 10
+    mean_max_goal_reach_pct: 8.70
+    ci95_low: 7.44
+    ci95_high: 10.34
+  - learner: esfq-extended-action-feedback
+    delay: 12
+    seeds: 10
+    mean_max_goal_reach_pct: 8.10
+    ci95_low: 7.19
+    ci95_high: 8.95
+  - learner: esfq-extended-action-feedback
+    delay: 13
+    seeds: 10
+    mean_max_goal_reach_pct: 8.70
+    ci95_low: 7.65
+    ci95_high: 9.94
+  - learner: esfq-extended-action-feedback
+    delay: 14
+    seeds: 10
+    mean_max_goal_reach_pct: 8.10
+    ci95_low: 6.89
+    ci95_high: 9.03
+  - learner: esfq-extended-action-feedback
+    delay: 15
+    seeds: 10
+    mean_max_goal_reach_pct: 10.90
+    ci95_low: 9.86
+    ci95_high: 12.49
+  - learner: esfq-extended-action-feedback
+    delay: 16
+    seeds: 10
+    mean_max_goal_reach_pct: 10.40
+    ci95_low: 9.44
+    ci95_high: 11.49
+  - learner: esfq-extended-action-feedback
+    delay: 17
+    seeds: 10
+    mean_max_goal_reach_pct: 11.50
+    ci95_low: 10.70
+    ci95_high: 12.46
+  - learner: esfq-extended-action-feedback
+    delay: 18
+    seeds: 10
+    mean_max_goal_reach_pct: 10.60
+    ci95_low: 9.55
+    ci95_high: 11.73
+  - learner: esfq-extended-action-feedback
+    delay: 19
+    seeds: 10
+    mean_max_goal_reach_pct: 13.10
+    ci95_low: 12.08
+    ci95_high: 15.19
+  - learner: esfq-extended-action-feedback
+    delay: 20
+    seeds: 10
+    mean_max_goal_reach_pct: 12.30
+    ci95_low: 10.29
+    ci95_high: 12.89
+  - learner: esfq-extended-action-feedback
+    delay: 21
+    seeds: 10
+    mean_max_goal_reach_pct: 12.70
+    ci95_low: 11.74
+    ci95_high: 13.47
+  - learner: esfq-extended-action-feedback
+    delay: 22
+    seeds: 10
+    mean_max_goal_reach_pct: 14.40
+    ci95_low: 13.54
+    ci95_high: 15.68
+  - learner: esfq-extended-action-feedback
+    delay: 23
+    seeds: 10
+    mean_max_goal_reach_pct: 13.80
+    ci95_low: 12.69
+    ci95_high: 14.96
+  - learner: esfq-extended-action-feedback
+    delay: 24
+    seeds: 10
+    mean_max_goal_reach_pct: 10.50
+    ci95_low: 9.47
+    ci95_high: 11.10
+  - learner: esfq-extended-action-feedback
+    delay: 25
+    seeds: 10
+    mean_max_goal_reach_pct: 8.90
+    ci95_low: 8.31
+    ci95_high: 9.86
+  - learner: esfq-extended-action-feedback
+    delay: 26
+    seeds: 10
+    mean_max_goal_reach_pct: 8.90
+    ci95_low: 8.18
+    ci95_high: 9.70
+  - learner: esfq-extended-action-feedback
+    delay: 27
+    seeds: 10
+    mean_max_goal_reach_pct: 6.80
+    ci95_low: 6.30
+    ci95_high: 7.41
+  - learner: esfq-extended-action-feedback
+    delay: 28
+    seeds: 10
+    mean_max_goal_reach_pct: 9.10
+    ci95_low: 8.47
+    ci95_high: 9.94
+  - learner: esfq-extended-action-feedback
+    delay: 29
+    seeds: 10
+    mean_max_goal_reach_pct: 6.80
+    ci95_low: 5.80
+    ci95_high: 8.82
+  - learner: esfq-extended-action-feedback
+    delay: 30
+    seeds: 10
+    mean_max_goal_reach_pct: 5.60
+    ci95_low: 4.86
+    ci95_high: 6.14
   - learner: esfq-washout-1
     delay: 1
     seeds: 10
@@ -1595,6 +1955,366 @@ bootstrap_differences:
     difference_pct: -1.30
     ci95_low: -2.37
     ci95_high: -0.45
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 3.70
+    ci95_low: -1.27
+    ci95_high: 7.98
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: 7.00
+    ci95_low: 3.55
+    ci95_high: 11.45
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 5.30
+    ci95_low: 3.26
+    ci95_high: 6.91
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: 5.50
+    ci95_low: 2.17
+    ci95_high: 8.44
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 4.20
+    ci95_low: 1.50
+    ci95_high: 7.59
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: 6.30
+    ci95_low: 4.75
+    ci95_high: 8.11
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: 3.00
+    ci95_low: 1.86
+    ci95_high: 4.00
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: 3.20
+    ci95_low: 0.76
+    ci95_high: 5.05
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: 4.20
+    ci95_low: 2.89
+    ci95_high: 5.34
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 3.60
+    ci95_low: 1.97
+    ci95_high: 4.97
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: 4.10
+    ci95_low: 2.30
+    ci95_high: 5.59
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: 5.20
+    ci95_low: 3.85
+    ci95_high: 6.94
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 4.10
+    ci95_low: 3.01
+    ci95_high: 5.26
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 3.00
+    ci95_low: 2.07
+    ci95_high: 3.94
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: 4.00
+    ci95_low: 3.01
+    ci95_high: 5.08
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: 3.20
+    ci95_low: 2.29
+    ci95_high: 4.15
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: 2.10
+    ci95_low: 1.08
+    ci95_high: 3.27
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: 3.60
+    ci95_low: 2.21
+    ci95_high: 5.37
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: 4.20
+    ci95_low: 3.28
+    ci95_high: 5.06
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 3.10
+    ci95_low: 1.93
+    ci95_high: 4.19
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: 2.60
+    ci95_low: 1.51
+    ci95_high: 3.75
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 0.20
+    ci95_low: -0.52
+    ci95_high: 1.29
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: -1.22
+    ci95_high: 1.58
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: -0.20
+    ci95_low: -1.11
+    ci95_high: 0.94
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: 0.30
+    ci95_low: -0.62
+    ci95_high: 1.14
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: -0.30
+    ci95_low: -0.95
+    ci95_high: 0.52
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 1.00
+    ci95_low: 0.52
+    ci95_high: 1.72
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 0.50
+    ci95_low: 0.09
+    ci95_high: 1.47
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.40
+    ci95_low: -0.41
+    ci95_high: 1.22
+  - learner: esfq-extended
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.10
+    ci95_low: -0.86
+    ci95_high: 1.16
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 1
+    difference_pct: 31.40
+    ci95_low: 19.09
+    ci95_high: 52.56
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 2
+    difference_pct: 22.90
+    ci95_low: 10.48
+    ci95_high: 83.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 3
+    difference_pct: 6.00
+    ci95_low: 3.80
+    ci95_high: 8.29
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 4
+    difference_pct: 6.70
+    ci95_low: 4.24
+    ci95_high: 9.21
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 5
+    difference_pct: 2.10
+    ci95_low: -0.71
+    ci95_high: 4.38
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 6
+    difference_pct: 5.70
+    ci95_low: 3.07
+    ci95_high: 8.92
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 7
+    difference_pct: 4.60
+    ci95_low: 3.61
+    ci95_high: 5.48
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 8
+    difference_pct: 3.50
+    ci95_low: 1.08
+    ci95_high: 5.51
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 9
+    difference_pct: 4.70
+    ci95_low: 3.04
+    ci95_high: 6.18
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 10
+    difference_pct: 3.80
+    ci95_low: 1.69
+    ci95_high: 5.44
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 11
+    difference_pct: 3.40
+    ci95_low: 1.53
+    ci95_high: 5.16
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 12
+    difference_pct: 3.80
+    ci95_low: 2.75
+    ci95_high: 4.80
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 13
+    difference_pct: 4.10
+    ci95_low: 2.93
+    ci95_high: 5.33
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 14
+    difference_pct: 2.20
+    ci95_low: 0.94
+    ci95_high: 3.36
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 15
+    difference_pct: 5.20
+    ci95_low: 4.07
+    ci95_high: 6.70
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 16
+    difference_pct: 3.70
+    ci95_low: 2.66
+    ci95_high: 4.82
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 17
+    difference_pct: 2.70
+    ci95_low: 1.55
+    ci95_high: 3.99
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 18
+    difference_pct: 1.40
+    ci95_low: 0.24
+    ci95_high: 2.67
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 19
+    difference_pct: 4.30
+    ci95_low: 3.16
+    ci95_high: 6.16
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 20
+    difference_pct: 2.30
+    ci95_low: 1.21
+    ci95_high: 3.09
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 21
+    difference_pct: 2.80
+    ci95_low: 1.58
+    ci95_high: 3.79
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 22
+    difference_pct: 1.10
+    ci95_low: 0.17
+    ci95_high: 2.33
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 23
+    difference_pct: 1.30
+    ci95_low: 0.01
+    ci95_high: 2.59
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 24
+    difference_pct: -0.30
+    ci95_low: -1.14
+    ci95_high: 0.54
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 25
+    difference_pct: -0.50
+    ci95_low: -1.42
+    ci95_high: 0.51
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: -0.84
+    ci95_high: 0.88
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 27
+    difference_pct: 1.40
+    ci95_low: 0.80
+    ci95_high: 2.07
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 28
+    difference_pct: 1.50
+    ci95_low: 0.78
+    ci95_high: 2.49
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 29
+    difference_pct: 0.90
+    ci95_low: -0.18
+    ci95_high: 2.54
+  - learner: esfq-extended-action-feedback
+    versus: nfq-delay-line
+    delay: 30
+    difference_pct: 0.20
+    ci95_low: -0.78
+    ci95_high: 1.07
   - learner: esfq-washout-1
     versus: nfq-delay-line
     delay: 1
@@ -2556,6 +3276,606 @@ max_goal_reach:
     mean_over_episodes_and_seeds: 1.22
     mean_held_out_best: 2.25
     mean_held_out_last: 2.01
+  - learner: esfq-extended
+    delay: 1
+    seeds: 10
+    max_over_seeds: 27.00
+    mean_over_seeds: 21.10
+    std_over_seeds: 4.25
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 2.71
+    mean_held_out_best: 20.53
+    mean_held_out_last: 3.89
+  - learner: esfq-extended
+    delay: 2
+    seeds: 10
+    max_over_seeds: 25.00
+    mean_over_seeds: 14.30
+    std_over_seeds: 5.36
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.37
+    mean_held_out_best: 13.18
+    mean_held_out_last: 2.63
+  - learner: esfq-extended
+    delay: 3
+    seeds: 10
+    max_over_seeds: 15.00
+    mean_over_seeds: 11.90
+    std_over_seeds: 2.28
+    mean_final_over_seeds: 1.40
+    mean_over_episodes_and_seeds: 1.97
+    mean_held_out_best: 11.52
+    mean_held_out_last: 2.10
+  - learner: esfq-extended
+    delay: 4
+    seeds: 10
+    max_over_seeds: 17.00
+    mean_over_seeds: 11.60
+    std_over_seeds: 4.12
+    mean_final_over_seeds: 0.70
+    mean_over_episodes_and_seeds: 1.73
+    mean_held_out_best: 11.44
+    mean_held_out_last: 1.97
+  - learner: esfq-extended
+    delay: 5
+    seeds: 10
+    max_over_seeds: 19.00
+    mean_over_seeds: 11.20
+    std_over_seeds: 3.97
+    mean_final_over_seeds: 0.40
+    mean_over_episodes_and_seeds: 1.47
+    mean_held_out_best: 9.76
+    mean_held_out_last: 1.93
+  - learner: esfq-extended
+    delay: 6
+    seeds: 10
+    max_over_seeds: 17.00
+    mean_over_seeds: 12.00
+    std_over_seeds: 2.26
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 1.98
+    mean_held_out_best: 11.11
+    mean_held_out_last: 2.66
+  - learner: esfq-extended
+    delay: 7
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.20
+    std_over_seeds: 1.23
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.83
+    mean_held_out_best: 7.76
+    mean_held_out_last: 2.05
+  - learner: esfq-extended
+    delay: 8
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.70
+    std_over_seeds: 1.25
+    mean_final_over_seeds: 2.40
+    mean_over_episodes_and_seeds: 1.93
+    mean_held_out_best: 7.37
+    mean_held_out_last: 2.49
+  - learner: esfq-extended
+    delay: 9
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.10
+    std_over_seeds: 1.20
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: 6.91
+    mean_held_out_last: 3.43
+  - learner: esfq-extended
+    delay: 10
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.50
+    std_over_seeds: 1.72
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 2.06
+    mean_held_out_best: 6.45
+    mean_held_out_last: 2.35
+  - learner: esfq-extended
+    delay: 11
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 9.40
+    std_over_seeds: 1.51
+    mean_final_over_seeds: 1.80
+    mean_over_episodes_and_seeds: 2.00
+    mean_held_out_best: 6.36
+    mean_held_out_last: 2.77
+  - learner: esfq-extended
+    delay: 12
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 9.50
+    std_over_seeds: 1.96
+    mean_final_over_seeds: 2.80
+    mean_over_episodes_and_seeds: 1.60
+    mean_held_out_best: 6.80
+    mean_held_out_last: 3.69
+  - learner: esfq-extended
+    delay: 13
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.70
+    std_over_seeds: 1.34
+    mean_final_over_seeds: 2.30
+    mean_over_episodes_and_seeds: 2.28
+    mean_held_out_best: 5.99
+    mean_held_out_last: 2.40
+  - learner: esfq-extended
+    delay: 14
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 8.90
+    std_over_seeds: 0.99
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 2.74
+    mean_held_out_best: 5.92
+    mean_held_out_last: 3.19
+  - learner: esfq-extended
+    delay: 15
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 9.70
+    std_over_seeds: 1.34
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 2.81
+    mean_held_out_best: 6.50
+    mean_held_out_last: 3.03
+  - learner: esfq-extended
+    delay: 16
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 9.90
+    std_over_seeds: 1.20
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 3.36
+    mean_held_out_best: 6.08
+    mean_held_out_last: 2.62
+  - learner: esfq-extended
+    delay: 17
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 10.90
+    std_over_seeds: 0.74
+    mean_final_over_seeds: 3.90
+    mean_over_episodes_and_seeds: 3.39
+    mean_held_out_best: 5.76
+    mean_held_out_last: 3.59
+  - learner: esfq-extended
+    delay: 18
+    seeds: 10
+    max_over_seeds: 16.00
+    mean_over_seeds: 12.80
+    std_over_seeds: 2.04
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 4.27
+    mean_held_out_best: 6.70
+    mean_held_out_last: 2.51
+  - learner: esfq-extended
+    delay: 19
+    seeds: 10
+    max_over_seeds: 14.00
+    mean_over_seeds: 13.00
+    std_over_seeds: 0.94
+    mean_final_over_seeds: 3.40
+    mean_over_episodes_and_seeds: 4.63
+    mean_held_out_best: 6.20
+    mean_held_out_last: 2.50
+  - learner: esfq-extended
+    delay: 20
+    seeds: 10
+    max_over_seeds: 15.00
+    mean_over_seeds: 13.10
+    std_over_seeds: 1.45
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 4.64
+    mean_held_out_best: 6.67
+    mean_held_out_last: 2.94
+  - learner: esfq-extended
+    delay: 21
+    seeds: 10
+    max_over_seeds: 15.00
+    mean_over_seeds: 12.50
+    std_over_seeds: 1.27
+    mean_final_over_seeds: 4.10
+    mean_over_episodes_and_seeds: 4.66
+    mean_held_out_best: 7.28
+    mean_held_out_last: 4.23
+  - learner: esfq-extended
+    delay: 22
+    seeds: 10
+    max_over_seeds: 16.00
+    mean_over_seeds: 13.50
+    std_over_seeds: 1.08
+    mean_final_over_seeds: 5.30
+    mean_over_episodes_and_seeds: 5.26
+    mean_held_out_best: 7.87
+    mean_held_out_last: 4.71
+  - learner: esfq-extended
+    delay: 23
+    seeds: 10
+    max_over_seeds: 16.00
+    mean_over_seeds: 12.50
+    std_over_seeds: 1.65
+    mean_final_over_seeds: 5.70
+    mean_over_episodes_and_seeds: 5.21
+    mean_held_out_best: 7.61
+    mean_held_out_last: 4.60
+  - learner: esfq-extended
+    delay: 24
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.60
+    std_over_seeds: 1.26
+    mean_final_over_seeds: 4.70
+    mean_over_episodes_and_seeds: 4.17
+    mean_held_out_best: 8.06
+    mean_held_out_last: 4.80
+  - learner: esfq-extended
+    delay: 25
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.70
+    std_over_seeds: 0.67
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 3.76
+    mean_held_out_best: 8.04
+    mean_held_out_last: 2.81
+  - learner: esfq-extended
+    delay: 26
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 8.60
+    std_over_seeds: 0.84
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 3.65
+    mean_held_out_best: 6.64
+    mean_held_out_last: 4.37
+  - learner: esfq-extended
+    delay: 27
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.40
+    std_over_seeds: 0.70
+    mean_final_over_seeds: 2.30
+    mean_over_episodes_and_seeds: 2.48
+    mean_held_out_best: 4.23
+    mean_held_out_last: 3.04
+  - learner: esfq-extended
+    delay: 28
+    seeds: 10
+    max_over_seeds: 9.00
+    mean_over_seeds: 8.10
+    std_over_seeds: 0.32
+    mean_final_over_seeds: 4.50
+    mean_over_episodes_and_seeds: 3.45
+    mean_held_out_best: 3.09
+    mean_held_out_last: 2.68
+  - learner: esfq-extended
+    delay: 29
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.30
+    std_over_seeds: 0.95
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 2.05
+    mean_held_out_best: 3.38
+    mean_held_out_last: 2.17
+  - learner: esfq-extended
+    delay: 30
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 5.50
+    std_over_seeds: 1.08
+    mean_final_over_seeds: 2.00
+    mean_over_episodes_and_seeds: 1.17
+    mean_held_out_best: 2.45
+    mean_held_out_last: 1.99
+  - learner: esfq-extended-action-feedback
+    delay: 1
+    seeds: 10
+    max_over_seeds: 97.00
+    mean_over_seeds: 48.80
+    std_over_seeds: 21.22
+    mean_final_over_seeds: 14.70
+    mean_over_episodes_and_seeds: 7.08
+    mean_held_out_best: 47.69
+    mean_held_out_last: 14.13
+  - learner: esfq-extended-action-feedback
+    delay: 2
+    seeds: 10
+    max_over_seeds: 89.00
+    mean_over_seeds: 30.20
+    std_over_seeds: 24.52
+    mean_final_over_seeds: 10.40
+    mean_over_episodes_and_seeds: 4.48
+    mean_held_out_best: 28.22
+    mean_held_out_last: 10.75
+  - learner: esfq-extended-action-feedback
+    delay: 3
+    seeds: 10
+    max_over_seeds: 18.00
+    mean_over_seeds: 12.60
+    std_over_seeds: 3.03
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.78
+    mean_held_out_best: 11.08
+    mean_held_out_last: 1.67
+  - learner: esfq-extended-action-feedback
+    delay: 4
+    seeds: 10
+    max_over_seeds: 17.00
+    mean_over_seeds: 12.80
+    std_over_seeds: 3.08
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 1.92
+    mean_held_out_best: 10.49
+    mean_held_out_last: 3.20
+  - learner: esfq-extended-action-feedback
+    delay: 5
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 9.10
+    std_over_seeds: 3.18
+    mean_final_over_seeds: 0.80
+    mean_over_episodes_and_seeds: 1.44
+    mean_held_out_best: 8.18
+    mean_held_out_last: 1.83
+  - learner: esfq-extended-action-feedback
+    delay: 6
+    seeds: 10
+    max_over_seeds: 17.00
+    mean_over_seeds: 11.40
+    std_over_seeds: 3.92
+    mean_final_over_seeds: 1.00
+    mean_over_episodes_and_seeds: 1.68
+    mean_held_out_best: 10.46
+    mean_held_out_last: 2.14
+  - learner: esfq-extended-action-feedback
+    delay: 7
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 10.80
+    std_over_seeds: 0.92
+    mean_final_over_seeds: 1.60
+    mean_over_episodes_and_seeds: 1.67
+    mean_held_out_best: 8.99
+    mean_held_out_last: 2.52
+  - learner: esfq-extended-action-feedback
+    delay: 8
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.00
+    std_over_seeds: 1.70
+    mean_final_over_seeds: 1.60
+    mean_over_episodes_and_seeds: 1.55
+    mean_held_out_best: 8.00
+    mean_held_out_last: 2.76
+  - learner: esfq-extended-action-feedback
+    delay: 9
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 9.60
+    std_over_seeds: 1.84
+    mean_final_over_seeds: 2.20
+    mean_over_episodes_and_seeds: 1.99
+    mean_held_out_best: 7.59
+    mean_held_out_last: 2.98
+  - learner: esfq-extended-action-feedback
+    delay: 10
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.70
+    std_over_seeds: 2.26
+    mean_final_over_seeds: 0.60
+    mean_over_episodes_and_seeds: 1.96
+    mean_held_out_best: 6.62
+    mean_held_out_last: 1.63
+  - learner: esfq-extended-action-feedback
+    delay: 11
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 8.70
+    std_over_seeds: 1.89
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.68
+    mean_held_out_best: 5.95
+    mean_held_out_last: 1.49
+  - learner: esfq-extended-action-feedback
+    delay: 12
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 8.10
+    std_over_seeds: 1.20
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 1.79
+    mean_held_out_best: 5.69
+    mean_held_out_last: 2.57
+  - learner: esfq-extended-action-feedback
+    delay: 13
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.70
+    std_over_seeds: 1.49
+    mean_final_over_seeds: 1.20
+    mean_over_episodes_and_seeds: 1.81
+    mean_held_out_best: 6.29
+    mean_held_out_last: 1.85
+  - learner: esfq-extended-action-feedback
+    delay: 14
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 8.10
+    std_over_seeds: 1.45
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.22
+    mean_held_out_best: 5.30
+    mean_held_out_last: 2.39
+  - learner: esfq-extended-action-feedback
+    delay: 15
+    seeds: 10
+    max_over_seeds: 14.00
+    mean_over_seeds: 10.90
+    std_over_seeds: 1.66
+    mean_final_over_seeds: 3.70
+    mean_over_episodes_and_seeds: 2.66
+    mean_held_out_best: 6.54
+    mean_held_out_last: 2.86
+  - learner: esfq-extended-action-feedback
+    delay: 16
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 10.40
+    std_over_seeds: 1.43
+    mean_final_over_seeds: 3.30
+    mean_over_episodes_and_seeds: 3.39
+    mean_held_out_best: 5.69
+    mean_held_out_last: 2.35
+  - learner: esfq-extended-action-feedback
+    delay: 17
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 11.50
+    std_over_seeds: 1.18
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 3.85
+    mean_held_out_best: 6.30
+    mean_held_out_last: 2.45
+  - learner: esfq-extended-action-feedback
+    delay: 18
+    seeds: 10
+    max_over_seeds: 14.00
+    mean_over_seeds: 10.60
+    std_over_seeds: 1.58
+    mean_final_over_seeds: 2.70
+    mean_over_episodes_and_seeds: 4.02
+    mean_held_out_best: 5.50
+    mean_held_out_last: 3.14
+  - learner: esfq-extended-action-feedback
+    delay: 19
+    seeds: 10
+    max_over_seeds: 17.00
+    mean_over_seeds: 13.10
+    std_over_seeds: 1.79
+    mean_final_over_seeds: 3.60
+    mean_over_episodes_and_seeds: 4.55
+    mean_held_out_best: 6.44
+    mean_held_out_last: 2.99
+  - learner: esfq-extended-action-feedback
+    delay: 20
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 12.30
+    std_over_seeds: 1.06
+    mean_final_over_seeds: 4.40
+    mean_over_episodes_and_seeds: 4.73
+    mean_held_out_best: 6.49
+    mean_held_out_last: 3.53
+  - learner: esfq-extended-action-feedback
+    delay: 21
+    seeds: 10
+    max_over_seeds: 14.00
+    mean_over_seeds: 12.70
+    std_over_seeds: 1.16
+    mean_final_over_seeds: 4.40
+    mean_over_episodes_and_seeds: 4.83
+    mean_held_out_best: 7.25
+    mean_held_out_last: 3.89
+  - learner: esfq-extended-action-feedback
+    delay: 22
+    seeds: 10
+    max_over_seeds: 17.00
+    mean_over_seeds: 14.40
+    std_over_seeds: 1.35
+    mean_final_over_seeds: 6.80
+    mean_over_episodes_and_seeds: 5.36
+    mean_held_out_best: 8.10
+    mean_held_out_last: 4.67
+  - learner: esfq-extended-action-feedback
+    delay: 23
+    seeds: 10
+    max_over_seeds: 16.00
+    mean_over_seeds: 13.80
+    std_over_seeds: 1.55
+    mean_final_over_seeds: 5.40
+    mean_over_episodes_and_seeds: 5.65
+    mean_held_out_best: 9.03
+    mean_held_out_last: 4.84
+  - learner: esfq-extended-action-feedback
+    delay: 24
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 10.50
+    std_over_seeds: 0.97
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 4.09
+    mean_held_out_best: 9.15
+    mean_held_out_last: 5.01
+  - learner: esfq-extended-action-feedback
+    delay: 25
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.90
+    std_over_seeds: 0.99
+    mean_final_over_seeds: 3.80
+    mean_over_episodes_and_seeds: 3.82
+    mean_held_out_best: 7.23
+    mean_held_out_last: 4.35
+  - learner: esfq-extended-action-feedback
+    delay: 26
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 8.90
+    std_over_seeds: 1.10
+    mean_final_over_seeds: 3.90
+    mean_over_episodes_and_seeds: 3.64
+    mean_held_out_best: 6.85
+    mean_held_out_last: 3.95
+  - learner: esfq-extended-action-feedback
+    delay: 27
+    seeds: 10
+    max_over_seeds: 8.00
+    mean_over_seeds: 6.80
+    std_over_seeds: 0.79
+    mean_final_over_seeds: 2.90
+    mean_over_episodes_and_seeds: 2.49
+    mean_held_out_best: 5.03
+    mean_held_out_last: 2.82
+  - learner: esfq-extended-action-feedback
+    delay: 28
+    seeds: 10
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.10
+    std_over_seeds: 0.99
+    mean_final_over_seeds: 3.20
+    mean_over_episodes_and_seeds: 3.33
+    mean_held_out_best: 4.06
+    mean_held_out_last: 2.84
+  - learner: esfq-extended-action-feedback
+    delay: 29
+    seeds: 10
+    max_over_seeds: 10.00
+    mean_over_seeds: 6.80
+    std_over_seeds: 1.69
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.23
+    mean_held_out_best: 3.67
+    mean_held_out_last: 2.16
+  - learner: esfq-extended-action-feedback
+    delay: 30
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 5.60
+    std_over_seeds: 0.84
+    mean_final_over_seeds: 1.10
+    mean_over_episodes_and_seeds: 1.37
+    mean_held_out_best: 3.01
+    mean_held_out_last: 1.79
   - learner: esfq-washout-1
     delay: 1
     seeds: 10

@@ -743,7 +743,7 @@ fn probes_of(
     let what = if behaviour == "random" {
         "what a linear decoder reads from each memory, random ±10 N behaviour".to_string()
     } else {
-        format!("what a linear decoder reads from each memory, behaviour: {behaviour}'s learned policy")
+        format!("linear decoders' R² per memory, under {behaviour}'s learned policy")
     };
     let f = Probes {
         title: job.title(&what, &format!("{n} seeds per point")),
