@@ -8,6 +8,7 @@ use std::path::Path;
 
 use anyhow::Result;
 use polars::prelude::*;
+use polars_lazy::prelude::*;
 
 use crate::figures::read_table;
 use crate::targets::Target;
