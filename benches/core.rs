@@ -234,8 +234,10 @@ fn mountain_car_step(bencher: divan::Bencher) {
 }
 
 /// Reservoir features of one 200-step trajectory (cart-pole inputs: 4 state
-/// variables), as a learner computes them once per episode.
-#[divan::bench(args = [20, 200, 1000], sample_count = 20)]
+/// variables), as a learner computes them once per episode. From N = 256 the packed
+/// kernel (`src/esn/packed.rs`); `benches/reservoir_run_reservoirpy.py` is ReservoirPy's
+/// side of this row.
+#[divan::bench(args = [20, 200, 1000, 2000, 5000], sample_count = 10, sample_size = 1)]
 fn reservoir_trajectory_200_steps(bencher: divan::Bencher, n: usize) {
     let params = ReservoirParams {
         size: n,
@@ -244,6 +246,21 @@ fn reservoir_trajectory_200_steps(bencher: divan::Bencher, n: usize) {
     let r = Reservoir::generate(&params, 4, 0).unwrap();
     let inputs: Vec<f64> = (0..200 * 4).map(|i| ((i % 37) as f64 / 37.0 - 0.5) * 0.4).collect();
     bencher.bench_local(|| r.run(black_box(&inputs)));
+}
+
+/// One step of 100 reservoir states in lockstep, as the 100 greedy test rollouts
+/// after every episode take it.
+#[divan::bench(args = [200, 1000, 2000, 5000], sample_count = 5, sample_size = 1)]
+fn reservoir_step_100_states(bencher: divan::Bencher, n: usize) {
+    let params = ReservoirParams {
+        size: n,
+        ..Default::default()
+    };
+    let r = Reservoir::generate(&params, 4, 0).unwrap();
+    let inputs: Vec<f64> = (0..100 * 4).map(|i| ((i % 37) as f64 / 37.0 - 0.5) * 0.4).collect();
+    let mut states = vec![0.5; 100 * n];
+    let mut scratch = vec![0.0; 100 * n];
+    bencher.bench_local(|| r.step_batch(black_box(&mut states), &inputs, &mut scratch));
 }
 
 /// The spectral radius of a default N-unit W (N(0, 1), half zero): the dense Schur

@@ -26,6 +26,7 @@ pub mod error;
 pub mod esn;
 pub mod evaluation;
 pub mod floor;
+mod isa;
 pub mod learner;
 mod linalg;
 pub mod memory;
@@ -50,6 +51,22 @@ pub const ALGORITHM_VERSION: u32 = 1;
 /// the products and Cholesky solves in faer (another summation order than version 1's
 /// one product over all patterns through matrixmultiply and nalgebra).
 pub const RIDGE_VERSION: u32 = 2;
+
+/// Version of the large-reservoir update's numbers (reservoirs of
+/// [`esn::PACKED_FROM`] units or more, whose product runs through `esn`'s packed
+/// kernel: one FMA chain per element over [u | x], another summation order than the
+/// general GEMM below that size), keyed into the cells of those reservoirs only (see
+/// [`reservoir_kernel_version`]). 1: the packed kernel.
+pub const RESERVOIR_KERNEL_VERSION: u32 = 1;
+
+/// `Some(RESERVOIR_KERNEL_VERSION)` for a reservoir of at least [`esn::PACKED_FROM`]
+/// units, `None` (nothing to key) for smaller reservoirs and the other memories.
+pub fn reservoir_kernel_version(memory: &memory::MemoryConfig) -> Option<u32> {
+    match memory {
+        memory::MemoryConfig::Reservoir(p) if p.size >= esn::PACKED_FROM => Some(RESERVOIR_KERNEL_VERSION),
+        _ => None,
+    }
+}
 
 /// The readout's own numbers version, where it has one beside [`ALGORITHM_VERSION`]:
 /// `Some(RIDGE_VERSION)` for a ridge readout, `None` (nothing to key) for the MLP.

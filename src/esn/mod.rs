@@ -25,6 +25,10 @@ use crate::error::{Error, Result};
 use crate::linalg::{View, gemm};
 use crate::rng::{Stream, stream};
 
+mod packed;
+pub use packed::PACKED_FROM;
+use packed::Packed;
+
 /// Unit non-linearity of the reservoir (Table 5.1: logistic, tanh, rectifier).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -178,6 +182,8 @@ pub struct Reservoir {
     w: DMatrix<f64>,
     leaking_rate: f64,
     activation: Activation,
+    /// [W_in | W] in the large-reservoir kernel's layout, from [`PACKED_FROM`] units.
+    packed: Option<Packed>,
 }
 
 /// The weights of a reservoir in a plain, language-neutral form (row-major nested
@@ -196,6 +202,17 @@ pub struct ReservoirWeights {
 }
 
 impl Reservoir {
+    fn new(w_in: DMatrix<f64>, w: DMatrix<f64>, leaking_rate: f64, activation: Activation) -> Self {
+        let packed = (w.nrows() >= PACKED_FROM).then(|| Packed::new(&w_in, &w));
+        Reservoir {
+            w_in,
+            w,
+            leaking_rate,
+            activation,
+            packed,
+        }
+    }
+
     /// Draw a reservoir for `inputs` input dimensions from the run's `seed`.
     pub fn generate(params: &ReservoirParams, inputs: usize, seed: u64) -> Result<Self> {
         params.validate()?;
@@ -208,12 +225,7 @@ impl Reservoir {
         let mut rng_in = stream(seed, Stream::ReservoirInput);
         let mut w_in = DMatrix::from_fn(n, inputs, |_, _| params.input_scaling * rng_in.random_range(-1.0..=1.0));
         zero_fraction(w_in.as_mut_slice(), params.input_sparsity, &mut rng_in);
-        Ok(Reservoir {
-            w_in,
-            w,
-            leaking_rate: params.leaking_rate,
-            activation: params.activation,
-        })
+        Ok(Reservoir::new(w_in, w, params.leaking_rate, params.activation))
     }
 
     /// A reservoir from given weights (e.g. loaded from JSON).
@@ -231,12 +243,12 @@ impl Reservoir {
         if !(weights.leaking_rate > 0.0 && weights.leaking_rate <= 1.0) {
             return Err(Error::invalid("leaking_rate", weights.leaking_rate, "(0, 1]"));
         }
-        Ok(Reservoir {
-            w_in: DMatrix::from_fn(n, m, |i, j| weights.w_in[i][j]),
-            w: DMatrix::from_fn(n, n, |i, j| weights.w[i][j]),
-            leaking_rate: weights.leaking_rate,
-            activation: weights.activation,
-        })
+        Ok(Reservoir::new(
+            DMatrix::from_fn(n, m, |i, j| weights.w_in[i][j]),
+            DMatrix::from_fn(n, n, |i, j| weights.w[i][j]),
+            weights.leaking_rate,
+            weights.activation,
+        ))
     }
 
     /// The weights as nested row-major lists.
@@ -273,8 +285,10 @@ impl Reservoir {
     /// Advance `batch` independent reservoir states by one step.
     ///
     /// `states` is row-major `batch × N` and is updated in place; `inputs` is
-    /// row-major `batch × M`; `scratch` must hold `batch × N` values. One product
-    /// per matrix for the whole batch, no allocation.
+    /// row-major `batch × M`; `scratch` must hold `batch × N` values. Below
+    /// [`PACKED_FROM`] units one general product per matrix for the whole batch, with no
+    /// allocation; from there the packed kernel (`packed.rs`), whose per-step copy of
+    /// the joined inputs is small beside its product.
     pub fn step_batch(&self, states: &mut [f64], inputs: &[f64], scratch: &mut [f64]) {
         let (n, m) = (self.size(), self.input_dim());
         let batch = states.len() / n;
@@ -282,10 +296,14 @@ impl Reservoir {
         assert_eq!(inputs.len(), batch * m, "inputs: expected {batch}×{m} values");
         let pre = &mut scratch[..batch * n];
         // pre = U·W_inᵀ + X·Wᵀ  (batch × N)
-        let w_in_t = View::col_major(self.w_in.as_slice(), n, m).t();
-        let w_t = View::col_major(self.w.as_slice(), n, n).t();
-        gemm(1.0, View::row_major(inputs, batch, m), w_in_t, 0.0, pre);
-        gemm(1.0, View::row_major(states, batch, n), w_t, 1.0, pre);
+        if let Some(packed) = &self.packed {
+            packed.product(inputs, states, pre);
+        } else {
+            let w_in_t = View::col_major(self.w_in.as_slice(), n, m).t();
+            let w_t = View::col_major(self.w.as_slice(), n, n).t();
+            gemm(1.0, View::row_major(inputs, batch, m), w_in_t, 0.0, pre);
+            gemm(1.0, View::row_major(states, batch, n), w_t, 1.0, pre);
+        }
         let a = self.leaking_rate;
         for (x, &z) in states.iter_mut().zip(pre.iter()) {
             *x = (1.0 - a) * *x + a * self.activation.apply(z);

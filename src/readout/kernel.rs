@@ -18,6 +18,7 @@
 use super::mlp::{FitReport, Mlp, OutputUnit};
 use super::rprop::Rprop;
 use crate::esn::Activation;
+pub(crate) use crate::isa::Isa;
 
 /// Patterns per block in training. A block of 41 inputs is 42 KiB: it and all of a
 /// 2 × 20 network's activations fit in L2 with room to spare.
@@ -151,33 +152,6 @@ pub struct Net32 {
     /// Per layer: `out × cols`.
     deltas: Vec<Vec<f32>>,
     cols: usize,
-}
-
-/// Which vector unit the kernel runs on. All give the same bits.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Isa {
-    /// AVX-512F with FMA.
-    Avx512,
-    /// AVX2 with FMA.
-    Avx2,
-    /// Whatever the compiler makes of plain Rust (FMA in software if need be).
-    Portable,
-}
-
-impl Isa {
-    /// The best the CPU offers.
-    pub(crate) fn detect() -> Isa {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("fma") {
-                return Isa::Avx512;
-            }
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                return Isa::Avx2;
-            }
-        }
-        Isa::Portable
-    }
 }
 
 impl Net32 {

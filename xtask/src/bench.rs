@@ -95,7 +95,20 @@ pub fn run(repo: &Path) -> Result<()> {
         bail!("cargo bench failed");
     }
 
-    println!("\n== whole runs: cart-pole, MLP readout, one thread, each in its own process ==");
+    println!("\n== ReservoirPy side by side: one 200-step trajectory (benches/reservoir_run_reservoirpy.py) ==");
+    let script = repo.join("benches/reservoir_run_reservoirpy.py");
+    match Command::new("python3").arg(&script).current_dir(repo).output() {
+        Ok(out) if out.status.success() => print!("{}", String::from_utf8_lossy(&out.stdout)),
+        Ok(out) => println!(
+            "(skipped: {} failed; it needs `pip install reservoirpy==0.4.2`: {})",
+            script.display(),
+            String::from_utf8_lossy(&out.stderr).lines().last().unwrap_or("")
+        ),
+        Err(e) => println!("(skipped: no python3: {e})"),
+    }
+    println!("(esfq's side: reservoir_trajectory_200_steps in the table above)");
+
+    println!("\n== whole runs: cart-pole, one thread, each in its own process ==");
     println!(
         "{:<16} {:>5} {:>8} {:>9} {:>9} {:>9} {:>13} {:>24} {:>11} {:>9}",
         "learner",
@@ -112,28 +125,52 @@ pub fn run(repo: &Path) -> Result<()> {
     let tmp = std::env::temp_dir().join(format!("esfq-bench-runs-{}", std::process::id()));
     std::fs::create_dir_all(&tmp)?;
     let exe = std::env::current_exe().context("locating the xtask binary")?;
+    // (readout table, float type of the readout)
+    let mlp = |precision: &'static str| (format!("kind = \"mlp\"\nprecision = \"{precision}\""), precision);
+    let ridge = ("kind = \"ridge\"\nregularization = 10.0".to_string(), "f64");
     let runs = [
-        ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, "f32"),
-        ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, "f64"),
+        ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, mlp("f32")),
+        ("esfq", "kind = \"reservoir\"\nsize = 20", 10, 120, mlp("f64")),
         // The thesis' other washout reading: the batch grows, so the fit's share does.
         (
             "esfq-washout-1",
             "kind = \"reservoir\"\nsize = 20\nwashout = 1",
             10,
             120,
-            "f32",
+            mlp("f32"),
         ),
-        ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, "f32"),
-        ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, "f64"),
+        ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, mlp("f32")),
+        ("nfq-delay-line", "kind = \"delay_line\"", 10, 120, mlp("f64")),
         // The full protocol's largest batches: NFQ at delay 1 keeps the pole up longest.
-        ("nfq-delay-line", "kind = \"delay_line\"", 1, 200, "f32"),
+        ("nfq-delay-line", "kind = \"delay_line\"", 1, 200, mlp("f32")),
+        // §5.5.3's very large reservoirs with the ridge readout (large-reservoir.toml's
+        // protocol, held-out test included).
+        (
+            "ridge-n1000",
+            "kind = \"reservoir\"\nsize = 1000\nwashout = 10",
+            1,
+            120,
+            ridge.clone(),
+        ),
+        (
+            "ridge-n5000",
+            "kind = \"reservoir\"\nsize = 5000\nwashout = 10",
+            1,
+            120,
+            ridge.clone(),
+        ),
     ];
-    for (i, (name, memory, delay, episodes, precision)) in runs.into_iter().enumerate() {
+    for (i, (name, memory, delay, episodes, (readout, precision))) in runs.into_iter().enumerate() {
+        let held_out = if name.starts_with("ridge") {
+            "[test.held_out]\nsize = 1000\nseed = 2016\n"
+        } else {
+            ""
+        };
         let file = tmp.join(format!("run{i}.toml"));
         std::fs::write(
             &file,
             format!(
-                "delay = {delay}\nepisodes = {episodes}\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\nkind = \"mlp\"\nprecision = \"{precision}\"\n"
+                "delay = {delay}\nepisodes = {episodes}\n[plant]\nkind = \"cartpole\"\n[memory]\n{memory}\n[readout]\n{readout}\n{held_out}"
             ),
         )?;
         let out = Command::new(&exe).arg("bench-run").arg(&file).output()?;

@@ -72,6 +72,9 @@ pub struct Manifest {
     /// `esfq::readout_version` of the cell's readout, where it has one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub readout_version: Option<u32>,
+    /// `esfq::reservoir_kernel_version` of the cell's memory, where it has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reservoir_kernel_version: Option<u32>,
     /// `git rev-parse HEAD` of the checkout, if any.
     pub git_commit: Option<String>,
     /// Whether tracked files had uncommitted changes.
@@ -172,12 +175,13 @@ impl Provenance {
         }
     }
 
-    /// The manifest of a cell that took `wall_time_s`.
-    pub fn manifest(&self, readout_version: Option<u32>, wall_time_s: f64) -> Manifest {
+    /// The manifest of a cell of `config` that took `wall_time_s`.
+    pub fn manifest(&self, config: &RunConfig, wall_time_s: f64) -> Manifest {
         Manifest {
             esfq_version: env!("CARGO_PKG_VERSION").to_string(),
             algorithm_version: esfq::ALGORITHM_VERSION,
-            readout_version,
+            readout_version: esfq::readout_version(&config.readout),
+            reservoir_kernel_version: esfq::reservoir_kernel_version(&config.memory),
             git_commit: self.git_commit.clone(),
             git_dirty: self.git_dirty,
             rustc: self.rustc.clone(),

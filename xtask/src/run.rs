@@ -20,11 +20,7 @@ pub fn compute(cell: &Cell, cache: &Cache, provenance: &Provenance) -> Result<f6
     let start = Instant::now();
     let record = Learner::run(&cell.config, &mut ()).with_context(|| format!("cell {}", cell.identity.label()))?;
     let secs = start.elapsed().as_secs_f64();
-    cache.store(
-        cell,
-        record,
-        provenance.manifest(esfq::readout_version(&cell.config.readout), secs),
-    )?;
+    cache.store(cell, record, provenance.manifest(&cell.config, secs))?;
     Ok(secs)
 }
 

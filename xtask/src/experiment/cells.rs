@@ -84,7 +84,8 @@ impl Identity {
 /// change of the code's numbers under an unchanged config needs a bump of
 /// `esfq::ALGORITHM_VERSION` (every cell) or of the readout's own version
 /// (`esfq::readout_version`: its cells only; absent from the key where there is none,
-/// so the keys of the other cells stay as they were).
+/// so the keys of the other cells stay as they were), or of the large reservoir's
+/// kernel (`esfq::reservoir_kernel_version`, likewise).
 pub fn cache_key(identity: &Identity, config: &RunConfig) -> String {
     let mut canonical = serde_json::json!({
         "algorithm_version": esfq::ALGORITHM_VERSION,
@@ -93,6 +94,9 @@ pub fn cache_key(identity: &Identity, config: &RunConfig) -> String {
     });
     if let Some(v) = esfq::readout_version(&config.readout) {
         canonical["readout_version"] = v.into();
+    }
+    if let Some(v) = esfq::reservoir_kernel_version(&config.memory) {
+        canonical["reservoir_kernel_version"] = v.into();
     }
     let text = serde_json::to_string(&canonical).expect("json");
     blake3::hash(text.as_bytes()).to_hex()[..32].to_string()
