@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use polars::prelude::*;
+use polars_io::prelude::*;
 use polars_lazy::prelude::*;
 
 use esfq::esn::{Reservoir, spectral_radius};

@@ -8,6 +8,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use polars::prelude::*;
+use polars_io::prelude::*;
 
 use super::canvas::BarPoint;
 use super::charts::{ByDelay, Curves};
