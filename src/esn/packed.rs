@@ -203,30 +203,28 @@ struct Job<'a> {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx2,fma")]
 fn product_avx512(job: Job) {
-    if job.batch == 1 {
-        single::<x86::Avx512>(job)
-    } else {
-        // 6 states × 16 units = 12 zmm accumulators.
-        blocks::<x86::Avx512, 6>(job)
-    }
+    // 6 states × 16 units = 12 zmm accumulators.
+    product_with::<x86::Avx512, 6>(job)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn product_avx2(job: Job) {
-    if job.batch == 1 {
-        single::<x86::Avx2>(job)
-    } else {
-        // 3 states × 16 units = 12 ymm accumulators.
-        blocks::<x86::Avx2, 3>(job)
-    }
+    // 3 states × 16 units = 12 ymm accumulators.
+    product_with::<x86::Avx2, 3>(job)
 }
 
 fn product_portable(job: Job) {
+    product_with::<Portable, 4>(job)
+}
+
+/// One state through [`single`], a batch through [`blocks`] in groups of `R`.
+#[inline(always)]
+fn product_with<S: Simd, const R: usize>(job: Job) {
     if job.batch == 1 {
-        single::<Portable>(job)
+        single::<S>(job)
     } else {
-        blocks::<Portable, 4>(job)
+        blocks::<S, R>(job)
     }
 }
 
