@@ -68,11 +68,62 @@ pub fn reservoir_kernel_version(memory: &memory::MemoryConfig) -> Option<u32> {
     }
 }
 
+/// Version of the wide ridge readout's dual solve (readouts of at least
+/// [`readout::DUAL_FROM`] features, which solve in the dual while an action has
+/// fewer patterns than weights: another computation of the same minimiser, so other
+/// rounding), keyed into those cells only (see [`ridge_dual_version`]). 1: the dual.
+pub const RIDGE_DUAL_VERSION: u32 = 1;
+
+/// `Some(RIDGE_DUAL_VERSION)` for a ridge readout at least
+/// [`readout::DUAL_FROM`] features wide, `None` (nothing to key) otherwise.
+pub fn ridge_dual_version(config: &config::RunConfig) -> Option<u32> {
+    use plant::Dynamics;
+    let width = config.memory.feature_dim(config.plant.state_dim(), config.delay);
+    match config.readout {
+        readout::ReadoutConfig::Ridge(_) if width >= readout::DUAL_FROM => Some(RIDGE_DUAL_VERSION),
+        _ => None,
+    }
+}
+
 /// The readout's own numbers version, where it has one beside [`ALGORITHM_VERSION`]:
 /// `Some(RIDGE_VERSION)` for a ridge readout, `None` (nothing to key) for the MLP.
 pub fn readout_version(readout: &readout::ReadoutConfig) -> Option<u32> {
     match readout {
         readout::ReadoutConfig::Ridge(_) => Some(RIDGE_VERSION),
         readout::ReadoutConfig::Mlp(_) => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_wide_ridge_readouts_key_the_dual() {
+        let key = |memory: &str, readout: &str, delay: usize| {
+            let text =
+                format!("delay = {delay}\nmemory = {memory}\nreadout = {readout}\n[plant]\nkind = \"cartpole\"\n");
+            ridge_dual_version(&config::RunConfig::from_toml(&text).unwrap())
+        };
+        let ridge = "{ kind = \"ridge\" }";
+        assert_eq!(
+            key("{ kind = \"reservoir\", size = 300 }", ridge, 1),
+            Some(RIDGE_DUAL_VERSION)
+        );
+        assert_eq!(
+            key("{ kind = \"reservoir\", size = 256 }", ridge, 1),
+            Some(RIDGE_DUAL_VERSION)
+        );
+        assert_eq!(key("{ kind = \"reservoir\", size = 255 }", ridge, 1), None);
+        // 252 units and the 4 plant variables: 256 features.
+        let extended = "{ kind = \"reservoir\", size = 252, state_to_readout = true }";
+        assert_eq!(key(extended, ridge, 1), Some(RIDGE_DUAL_VERSION));
+        assert_eq!(
+            key("{ kind = \"reservoir\", size = 1000 }", "{ kind = \"mlp\" }", 1),
+            None
+        );
+        assert_eq!(key("{ kind = \"delay_line\" }", ridge, 30), None);
+        // (63 + 1) · 4 = 256 features.
+        assert_eq!(key("{ kind = \"delay_line\" }", ridge, 63), Some(RIDGE_DUAL_VERSION));
     }
 }

@@ -46,6 +46,17 @@ impl Default for MemoryConfig {
 }
 
 impl MemoryConfig {
+    /// Width of the feature vectors this memory will give for a plant of `state_dim`
+    /// variables behind a delay of `delay` cycles, known without building it (a large
+    /// reservoir costs seconds to draw): what [`Memory::feature_dim`] returns.
+    pub fn feature_dim(&self, state_dim: usize, delay: usize) -> usize {
+        match self {
+            MemoryConfig::Reservoir(r) => r.size + if r.state_to_readout { state_dim } else { 0 },
+            MemoryConfig::DelayLine { length } => (length.unwrap_or(delay) + 1) * state_dim,
+            MemoryConfig::AugmentedState { length } => state_dim + length.unwrap_or(delay),
+        }
+    }
+
     /// Check every range.
     pub fn validate(&self) -> Result<()> {
         match self {
@@ -374,6 +385,32 @@ mod tests {
     fn delay_line_length_defaults_to_the_delay() {
         let mem = Memory::new(&MemoryConfig::DelayLine { length: None }, 4, 3, 0.0, 0).unwrap();
         assert_eq!(mem.feature_dim(), 16);
+    }
+
+    #[test]
+    fn the_configured_feature_width_is_the_built_memorys() {
+        let reservoir = |state_to_readout, action_feedback| {
+            MemoryConfig::Reservoir(ReservoirParams {
+                size: 30,
+                state_to_readout,
+                action_feedback,
+                ..ReservoirParams::default()
+            })
+        };
+        for config in [
+            MemoryConfig::DelayLine { length: None },
+            MemoryConfig::DelayLine { length: Some(2) },
+            MemoryConfig::AugmentedState { length: None },
+            MemoryConfig::AugmentedState { length: Some(7) },
+            reservoir(false, false),
+            reservoir(true, false),
+            reservoir(true, true),
+        ] {
+            for (state_dim, delay) in [(4, 0), (4, 3), (2, 10)] {
+                let built = Memory::new(&config, state_dim, delay, 0.0, 1).unwrap();
+                assert_eq!(config.feature_dim(state_dim, delay), built.feature_dim(), "{config:?}");
+            }
+        }
     }
 
     #[test]

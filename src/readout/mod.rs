@@ -16,7 +16,7 @@ pub use mlp::{FitReport, Mlp, MlpParams, OutputUnit, Precision, Workspace, train
 
 /// Patterns per block of the f32 kernel in training.
 pub const F32_CHUNK: usize = kernel::CHUNK;
-pub use ridge::{Ridge, RidgeParams};
+pub use ridge::{DUAL_FROM, Ridge, RidgeParams};
 pub use rprop::{Rprop, RpropParams, RpropVariant};
 
 use rand_pcg::Pcg64;

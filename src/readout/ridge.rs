@@ -45,6 +45,23 @@ impl RidgeParams {
     }
 }
 
+/// Readouts at least this wide (features, without the bias) solve in the dual while an
+/// action has fewer patterns than weights: a large reservoir sees a few hundred
+/// patterns, so its w × w normal equations (5 001² at N = 5 000) are mostly a rank
+/// deficit, while the n × n kernel system of the same ridge problem is small. Narrower
+/// readouts keep the primal path exactly as before, so their cells keep their numbers.
+pub const DUAL_FROM: usize = 256;
+
+/// What a ridge readout keeps of one action's patterns between fits.
+#[derive(Debug, Clone)]
+enum Normal {
+    /// ΦₐᵀΦₐ (w × w, the bias column included), without β: the primal normal equations.
+    Primal(Mat<f64>),
+    /// ΦₐΦₐᵀ (n × n, over the features only): the kernel matrix of the dual, where the
+    /// unpenalised bias enters as the constraint Σ α = 0.
+    Dual(Mat<f64>),
+}
+
 /// A fitted (or zero-initialised) ridge readout.
 #[derive(Debug, Clone)]
 pub struct Ridge {
@@ -53,14 +70,16 @@ pub struct Ridge {
     /// Row-major `actions × (features + bias)`.
     weights: Vec<f64>,
     actions: usize,
-    /// Per action, ΦₐᵀΦₐ over the first `seen` patterns (without β), and how many of
+    /// Per action, its normal matrix over the first `seen` patterns, and how many of
     /// them took that action.
-    gram: Vec<Mat<f64>>,
+    normal: Vec<Normal>,
     count: Vec<usize>,
     seen: usize,
-    /// The last pattern the Gram matrices hold, to notice a batch that was not grown.
+    /// The last pattern the normal matrices hold, to notice a batch that was not grown.
     last_seen: (usize, usize),
-    /// Scratch: the new rows of one action.
+    /// The width from which the dual is used ([`DUAL_FROM`]; lower in tests).
+    dual_from: usize,
+    /// Scratch: the rows of one action.
     block: Vec<f64>,
 }
 
@@ -68,17 +87,25 @@ impl Ridge {
     /// All-zero weights: every action has Q = 0 until the first fit.
     pub fn new(params: RidgeParams, features: usize, actions: usize) -> Self {
         let width = features + params.bias as usize;
-        Ridge {
+        let mut ridge = Ridge {
             params,
             features,
             weights: vec![0.0; actions * width],
             actions,
-            gram: Vec::new(),
+            normal: Vec::new(),
             count: vec![0; actions],
             seen: 0,
             last_seen: (0, 0),
+            dual_from: DUAL_FROM,
             block: Vec::new(),
-        }
+        };
+        ridge.forget();
+        ridge
+    }
+
+    /// Whether this readout is wide enough for the dual.
+    fn wide(&self) -> bool {
+        self.features >= self.dual_from
     }
 
     fn width(&self) -> usize {
@@ -144,39 +171,49 @@ impl Ridge {
     /// pattern keeps weights 0.
     ///
     /// Fitted Q iteration only ever appends patterns, and a pattern's feature row never
-    /// changes once recorded; only the targets move. So the Gram matrices ΦₐᵀΦₐ are kept
+    /// changes once recorded; only the targets move. So the normal matrices are kept
     /// between calls and only the patterns added since the last call enter them
-    /// (O(new · w²) instead of O(all · w²)); Φₐᵀy and the solve are redone each time.
-    /// A call whose pattern list does not extend the previous one (shorter, or another
-    /// last-seen pattern) starts the Gram matrices afresh; [`Ridge::forget`] does so
-    /// explicitly, for a caller that rewrites rows.
+    /// (O(new · w²) instead of O(all · w²) for ΦₐᵀΦₐ, O(new · n · w) for ΦₐΦₐᵀ); the
+    /// right-hand side and the solve are redone each time. A call whose pattern list
+    /// does not extend the previous one (shorter, or another last-seen pattern) starts
+    /// afresh; [`Ridge::forget`] does so explicitly, for a caller that rewrites rows.
+    ///
+    /// A readout of at least [`DUAL_FROM`] features solves action a in the dual while
+    /// it has fewer patterns nₐ than weights w: (ΦₐΦₐᵀ + βI) α + b 1 = y, Σ α = 0, then
+    /// w = Φₐᵀα and the bias b, the same minimiser as the primal (to rounding) at
+    /// O(nₐ³ + nₐ w) instead of O(w³). Once nₐ reaches w it turns to the primal for good.
     pub fn fit(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> Result<()> {
         let (f, w) = (self.features, self.width());
         let extends = self.seen <= patterns.len() && (self.seen == 0 || patterns[self.seen - 1] == self.last_seen);
-        if !extends || self.gram.is_empty() {
+        if !extends || self.normal.is_empty() {
             self.forget();
         }
-        // ΦₐᵀΦₐ += (new rows of action a)ᵀ(new rows of action a).
         let fresh = &patterns[self.seen..];
+        // Per action, every pattern's row index and target, in pattern order.
+        let mut members: Vec<Vec<usize>> = vec![Vec::new(); self.actions];
+        let mut ys: Vec<Vec<f64>> = vec![Vec::new(); self.actions];
+        for (&(r, a), &t) in patterns.iter().zip(targets) {
+            members[a].push(r);
+            ys[a].push(t);
+        }
+        let mut primal = vec![false; self.actions];
         for a in 0..self.actions {
-            self.block.clear();
-            for &(r, pa) in fresh {
-                if pa == a {
-                    self.block.extend_from_slice(&rows[r * f..(r + 1) * f]);
-                    if self.params.bias {
-                        self.block.push(1.0);
-                    }
+            let (old, n) = (self.count[a], members[a].len());
+            if let Normal::Dual(_) = self.normal[a] {
+                if n < w {
+                    self.grow_kernel(a, rows, &members[a], old);
+                    continue;
                 }
+                // Too many patterns for the dual: the primal from all of them, from now on.
+                self.normal[a] = Normal::Primal(Mat::zeros(w, w));
+                self.gram_add(a, rows, members[a].iter().copied());
+            } else {
+                // ΦₐᵀΦₐ += (new rows of action a)ᵀ(new rows of action a).
+                self.gram_add(a, rows, fresh.iter().filter(|p| p.1 == a).map(|p| p.0));
             }
-            let k = self.block.len() / w;
-            if k > 0 {
-                let phi = MatRef::from_row_major_slice(&self.block, k, w);
-                matmul(self.gram[a].as_mut(), Accum::Add, phi.transpose(), phi, 1.0, Par::Seq);
-            }
+            primal[a] = true;
         }
-        for &(_, a) in fresh {
-            self.count[a] += 1;
-        }
+        self.count = members.iter().map(Vec::len).collect();
         self.seen = patterns.len();
         if let Some(&p) = patterns.last() {
             self.last_seen = p;
@@ -184,6 +221,9 @@ impl Ridge {
         // Φₐᵀy over every pattern, in pattern order (targets change every iteration).
         let mut rhs = vec![0.0; self.actions * w];
         for (&(r, a), &t) in patterns.iter().zip(targets) {
+            if !primal[a] {
+                continue;
+            }
             let y = &mut rhs[a * w..(a + 1) * w];
             for (yj, &x) in y.iter_mut().zip(&rows[r * f..(r + 1) * f]) {
                 *yj += x * t;
@@ -193,32 +233,133 @@ impl Ridge {
             }
         }
         for a in 0..self.actions {
-            let coef = &mut self.weights[a * w..(a + 1) * w];
             if self.count[a] == 0 {
-                coef.fill(0.0);
+                self.weights[a * w..(a + 1) * w].fill(0.0);
                 continue;
             }
-            // G = ΦᵀΦ + βI' (I' leaves the bias unpenalised).
-            let mut g = self.gram[a].clone();
-            for j in 0..f {
-                g[(j, j)] += self.params.regularization;
-            }
-            let chol = g.llt(Side::Lower).map_err(|_| {
-                Error::LinearAlgebra(format!("ridge Gram matrix of action {a} is not positive definite"))
-            })?;
-            let x = chol.solve(ColRef::from_slice(&rhs[a * w..(a + 1) * w]));
-            for (c, v) in coef.iter_mut().zip(x.iter()) {
-                *c = *v;
+            let beta = self.params.regularization;
+            let refused = || Error::LinearAlgebra(format!("ridge Gram matrix of action {a} is not positive definite"));
+            match &self.normal[a] {
+                Normal::Primal(gram) => {
+                    // G = ΦᵀΦ + βI' (I' leaves the bias unpenalised).
+                    let mut g = gram.clone();
+                    for j in 0..f {
+                        g[(j, j)] += beta;
+                    }
+                    let chol = g.llt(Side::Lower).map_err(|_| refused())?;
+                    let x = chol.solve(ColRef::from_slice(&rhs[a * w..(a + 1) * w]));
+                    for (c, v) in self.weights[a * w..(a + 1) * w].iter_mut().zip(x.iter()) {
+                        *c = *v;
+                    }
+                }
+                Normal::Dual(kernel) => {
+                    let n = kernel.nrows();
+                    let mut k = kernel.clone();
+                    for i in 0..n {
+                        k[(i, i)] += beta;
+                    }
+                    let chol = k.llt(Side::Lower).map_err(|_| refused())?;
+                    let mut alpha = chol.solve(ColRef::from_slice(&ys[a]));
+                    let mut bias = 0.0;
+                    if self.params.bias {
+                        // b = 1ᵀA⁻¹y / 1ᵀA⁻¹1, α = A⁻¹(y − b 1): the constraint Σ α = 0.
+                        let ones = vec![1.0; n];
+                        let a1 = chol.solve(ColRef::from_slice(&ones));
+                        bias = alpha.iter().sum::<f64>() / a1.iter().sum::<f64>();
+                        for (x, o) in alpha.iter_mut().zip(a1.iter()) {
+                            *x -= bias * o;
+                        }
+                    }
+                    self.gather(rows, &members[a], false);
+                    let phi = MatRef::from_row_major_slice(&self.block, n, f);
+                    let coef = &mut self.weights[a * w..(a + 1) * w];
+                    let out = faer::ColMut::from_slice_mut(&mut coef[..f]);
+                    matmul(
+                        out.as_mat_mut(),
+                        Accum::Replace,
+                        phi.transpose(),
+                        alpha.as_mat(),
+                        1.0,
+                        Par::Seq,
+                    );
+                    if self.params.bias {
+                        coef[f] = bias;
+                    }
+                }
             }
         }
         Ok(())
     }
 
-    /// Drop the accumulated Gram matrices: the next [`Ridge::fit`] builds them from
+    /// Copy `members`' feature rows into the scratch block, with the bias column if
+    /// `with_bias` (and the readout has one).
+    fn gather(&mut self, rows: &[f64], members: &[usize], with_bias: bool) {
+        let f = self.features;
+        self.block.clear();
+        for &r in members {
+            self.block.extend_from_slice(&rows[r * f..(r + 1) * f]);
+            if with_bias && self.params.bias {
+                self.block.push(1.0);
+            }
+        }
+    }
+
+    /// ΦₐᵀΦₐ += ΦᵀΦ over the rows `members` (the bias column included).
+    fn gram_add(&mut self, a: usize, rows: &[f64], members: impl Iterator<Item = usize>) {
+        let w = self.width();
+        let members: Vec<usize> = members.collect();
+        self.gather(rows, &members, true);
+        let k = self.block.len() / w;
+        if let (true, Normal::Primal(gram)) = (k > 0, &mut self.normal[a]) {
+            let phi = MatRef::from_row_major_slice(&self.block, k, w);
+            matmul(gram.as_mut(), Accum::Add, phi.transpose(), phi, 1.0, Par::Seq);
+        }
+    }
+
+    /// Extend action a's kernel matrix from its first `old` patterns to all `members`:
+    /// the new rows against every row, mirrored into the upper triangle.
+    fn grow_kernel(&mut self, a: usize, rows: &[f64], members: &[usize], old: usize) {
+        let (f, n) = (self.features, members.len());
+        if n == old {
+            return;
+        }
+        self.gather(rows, members, false);
+        let phi = MatRef::from_row_major_slice(&self.block, n, f);
+        let Normal::Dual(kernel) = &mut self.normal[a] else {
+            unreachable!("grow_kernel on a primal action")
+        };
+        let mut grown = Mat::zeros(n, n);
+        grown.as_mut().submatrix_mut(0, 0, old, old).copy_from(kernel.as_ref());
+        matmul(
+            grown.as_mut().submatrix_mut(old, 0, n - old, n),
+            Accum::Replace,
+            phi.subrows(old, n - old),
+            phi.transpose(),
+            1.0,
+            Par::Seq,
+        );
+        for i in old..n {
+            for j in 0..i {
+                grown[(j, i)] = grown[(i, j)];
+            }
+        }
+        *kernel = grown;
+    }
+
+    /// Drop the accumulated normal matrices: the next [`Ridge::fit`] builds them from
     /// every pattern it is given.
     pub fn forget(&mut self) {
         let w = self.width();
-        self.gram = (0..self.actions).map(|_| Mat::zeros(w, w)).collect();
+        let wide = self.wide();
+        self.normal = (0..self.actions)
+            .map(|_| {
+                if wide {
+                    Normal::Dual(Mat::zeros(0, 0))
+                } else {
+                    Normal::Primal(Mat::zeros(w, w))
+                }
+            })
+            .collect();
         self.count = vec![0; self.actions];
         self.seen = 0;
         self.last_seen = (0, 0);
@@ -264,6 +405,84 @@ mod tests {
         for (g, w) in grown.all_weights().iter().zip(whole.all_weights()) {
             assert!((g - w).abs() < 1e-10 * w.abs().max(1.0), "{g} vs {w}");
         }
+    }
+
+    /// `episodes` episodes of 5 patterns of `f` features, deterministic and irregular.
+    fn wide_batch(f: usize, episodes: usize) -> (Vec<f64>, Vec<(usize, usize)>, Vec<f64>) {
+        let mut rows = Vec::new();
+        let mut patterns = Vec::new();
+        let mut targets = Vec::new();
+        for i in 0..episodes * 5 {
+            rows.extend((0..f).map(|j| ((i * 31 + j * 17) as f64 * 0.37).sin() * 0.5 + 0.5));
+            patterns.push((i, (i * i + i / 3) % 2));
+            targets.push(((i as f64) * 0.23).cos() + 1.5);
+        }
+        (rows, patterns, targets)
+    }
+
+    /// A ridge readout that takes the dual from `dual_from` features.
+    fn ridge_from(params: RidgeParams, f: usize, dual_from: usize) -> Ridge {
+        let mut r = Ridge::new(params, f, 2);
+        r.dual_from = dual_from;
+        r.forget();
+        r
+    }
+
+    fn assert_close(got: &[f64], want: &[f64], tol: f64) {
+        for (j, (g, w)) in got.iter().zip(want).enumerate() {
+            assert!((g - w).abs() <= tol * w.abs().max(1.0), "weight {j}: {g} vs {w}");
+        }
+    }
+
+    #[test]
+    fn the_dual_solves_the_same_ridge_problem_as_the_primal() {
+        let f = 40;
+        for bias in [true, false] {
+            for regularization in [1e-3, 1.0, 100.0] {
+                let params = RidgeParams { regularization, bias };
+                // 3 episodes: 15 patterns, 7 or 8 per action, against 40 (41) weights.
+                let (rows, patterns, targets) = wide_batch(f, 3);
+                let mut dual = ridge_from(params.clone(), f, 8);
+                let mut primal = ridge_from(params, f, usize::MAX);
+                dual.fit(&rows, &patterns, &targets).unwrap();
+                primal.fit(&rows, &patterns, &targets).unwrap();
+                assert!(matches!(dual.normal[0], Normal::Dual(_)));
+                assert!(matches!(primal.normal[0], Normal::Primal(_)));
+                assert_close(dual.all_weights(), primal.all_weights(), 1e-8);
+                // And the Q-values the policy reads.
+                let (mut qd, mut qp) = (vec![0.0; 30], vec![0.0; 30]);
+                dual.q_values(&rows[..15 * f], &mut qd);
+                primal.q_values(&rows[..15 * f], &mut qp);
+                assert_close(&qd, &qp, 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn a_wide_readout_grows_its_kernel_then_turns_primal_with_the_same_fit() {
+        // 12 features: an action turns primal once it has 13 patterns (with the bias).
+        let f = 12;
+        let (rows, patterns, targets) = wide_batch(f, 8);
+        let mut grown = ridge_from(RidgeParams::default(), f, 8);
+        for e in 1..=8 {
+            let n = e * 5;
+            let moved: Vec<f64> = targets[..n].iter().map(|t| t * e as f64).collect();
+            grown.fit(&rows[..n * f], &patterns[..n], &moved).unwrap();
+            let mut scratch = ridge_from(RidgeParams::default(), f, usize::MAX);
+            scratch.fit(&rows[..n * f], &patterns[..n], &moved).unwrap();
+            assert_close(grown.all_weights(), scratch.all_weights(), 1e-8);
+            for a in 0..2 {
+                let na = patterns[..n].iter().filter(|p| p.1 == a).count();
+                match &grown.normal[a] {
+                    Normal::Dual(k) => assert!(na < 13 && k.nrows() == na, "episode {e}, action {a}"),
+                    Normal::Primal(_) => assert!(na >= 13, "episode {e}, action {a}"),
+                }
+            }
+        }
+        assert!(grown.normal.iter().all(|n| matches!(n, Normal::Primal(_))));
+        // Below DUAL_FROM nothing is dual: the narrow readouts keep the primal path.
+        assert!(!Ridge::new(RidgeParams::default(), DUAL_FROM - 1, 2).wide());
+        assert!(Ridge::new(RidgeParams::default(), DUAL_FROM, 2).wide());
     }
 
     #[test]

@@ -75,6 +75,9 @@ pub struct Manifest {
     /// `esfq::reservoir_kernel_version` of the cell's memory, where it has one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reservoir_kernel_version: Option<u32>,
+    /// `esfq::ridge_dual_version` of the cell's readout and memory, where it has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ridge_dual_version: Option<u32>,
     /// `git rev-parse HEAD` of the checkout, if any.
     pub git_commit: Option<String>,
     /// Whether tracked files had uncommitted changes.
@@ -182,6 +185,7 @@ impl Provenance {
             algorithm_version: esfq::ALGORITHM_VERSION,
             readout_version: esfq::readout_version(&config.readout),
             reservoir_kernel_version: esfq::reservoir_kernel_version(&config.memory),
+            ridge_dual_version: esfq::ridge_dual_version(config),
             git_commit: self.git_commit.clone(),
             git_dirty: self.git_dirty,
             rustc: self.rustc.clone(),

@@ -85,7 +85,8 @@ impl Identity {
 /// `esfq::ALGORITHM_VERSION` (every cell) or of the readout's own version
 /// (`esfq::readout_version`: its cells only; absent from the key where there is none,
 /// so the keys of the other cells stay as they were), or of the large reservoir's
-/// kernel (`esfq::reservoir_kernel_version`, likewise).
+/// kernel (`esfq::reservoir_kernel_version`, likewise) or of the wide ridge readout's
+/// dual (`esfq::ridge_dual_version`, likewise).
 pub fn cache_key(identity: &Identity, config: &RunConfig) -> String {
     let mut canonical = serde_json::json!({
         "algorithm_version": esfq::ALGORITHM_VERSION,
@@ -97,6 +98,9 @@ pub fn cache_key(identity: &Identity, config: &RunConfig) -> String {
     }
     if let Some(v) = esfq::reservoir_kernel_version(&config.memory) {
         canonical["reservoir_kernel_version"] = v.into();
+    }
+    if let Some(v) = esfq::ridge_dual_version(config) {
+        canonical["ridge_dual_version"] = v.into();
     }
     let text = serde_json::to_string(&canonical).expect("json");
     blake3::hash(text.as_bytes()).to_hex()[..32].to_string()
