@@ -72,7 +72,7 @@ fn launch() -> Result<ExitCode, String> {
         if line.contains("\"fresh\":false") {
             if compiled == 0 {
                 eprintln!(
-                    "cargo xtask: building the pipeline (from an empty target directory about 11 minutes on 2 cores; an up-to-date one starts at once)"
+                    "cargo xtask: building the pipeline (from an empty target directory about 10 minutes on 2 cores; an up-to-date one starts at once)"
                 );
             }
             compiled += 1;
