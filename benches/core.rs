@@ -299,7 +299,7 @@ fn ridge_problem(n: usize) -> (Vec<f64>, Vec<(usize, usize)>, Vec<f64>) {
 }
 
 /// A ridge fit from nothing over 40 000 patterns: every Gram matrix built whole.
-#[divan::bench(args = [20, 200, 1000], sample_count = 3, sample_size = 1)]
+#[divan::bench(args = [20, 200, 1000, 2000, 5000], sample_count = 3, sample_size = 1)]
 fn ridge_fit_40000_patterns(bencher: divan::Bencher, n: usize) {
     let (rows, patterns, targets) = ridge_problem(n);
     let mut ridge = Ridge::new(RidgeParams::default(), n, 2);
@@ -309,9 +309,65 @@ fn ridge_fit_40000_patterns(bencher: divan::Bencher, n: usize) {
     });
 }
 
+/// The same fit from nothing as before faer: one product Φₐᵀ Φₐ per action through
+/// matrixmultiply over the row-major feature rows, then nalgebra's Cholesky, for the
+/// README's side-by-side figures.
+#[divan::bench(args = [20, 200, 1000, 2000, 5000], sample_count = 3, sample_size = 1)]
+fn ridge_fit_40000_patterns_matrixmultiply(bencher: divan::Bencher, n: usize) {
+    let (rows, patterns, targets) = ridge_problem(n);
+    let w = n + 1;
+    bencher.bench_local(|| {
+        let mut weights = Vec::new();
+        for a in 0..2 {
+            let mut phi = Vec::new();
+            let mut rhs = vec![0.0; w];
+            for (&(r, pa), &t) in patterns.iter().zip(&targets) {
+                if pa == a {
+                    let row = &rows[r * n..(r + 1) * n];
+                    phi.extend_from_slice(row);
+                    phi.push(1.0);
+                    for (y, &x) in rhs.iter_mut().zip(row) {
+                        *y += x * t;
+                    }
+                    rhs[n] += t;
+                }
+            }
+            let k = phi.len() / w;
+            let mut gram = vec![0.0; w * w];
+            // SAFETY: Φᵀ (w × k, strides 1 and w), Φ (k × w, strides w and 1) and the
+            // w × w row-major Gram matrix all lie inside their buffers.
+            unsafe {
+                matrixmultiply::dgemm(
+                    w,
+                    k,
+                    w,
+                    1.0,
+                    phi.as_ptr(),
+                    1,
+                    w as isize,
+                    phi.as_ptr(),
+                    w as isize,
+                    1,
+                    0.0,
+                    gram.as_mut_ptr(),
+                    w as isize,
+                    1,
+                );
+            }
+            let mut g = nalgebra::DMatrix::from_row_slice(w, w, &gram);
+            for j in 0..n {
+                g[(j, j)] += 1.0;
+            }
+            let chol = g.cholesky().expect("positive definite");
+            weights.push(chol.solve(&nalgebra::DVector::from_vec(rhs)));
+        }
+        weights
+    });
+}
+
 /// What a Q iteration costs: the fit after one more episode (200 patterns) on a
 /// readout that holds the Gram matrices of the 39 800 before it.
-#[divan::bench(args = [20, 200, 1000], sample_count = 3, sample_size = 1)]
+#[divan::bench(args = [20, 200, 1000, 2000, 5000], sample_count = 3, sample_size = 1)]
 fn ridge_refit_after_one_episode(bencher: divan::Bencher, n: usize) {
     let (rows, patterns, targets) = ridge_problem(n);
     let mut fitted = Ridge::new(RidgeParams::default(), n, 2);

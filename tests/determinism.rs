@@ -16,6 +16,9 @@ fn configs() -> Vec<RunConfig> {
         // ridge ESFQ with exploration on the mountain car, orthogonal reservoir
         "delay = 2\nepisodes = 6\nseed = 3\nepsilon = 0.1\n[plant]\nkind = \"mountain-car\"\n\
          [memory]\nkind = \"reservoir\"\ninit = \"orthogonal\"\nwashout = 30\n[readout]\nkind = \"ridge\"\n",
+        // a large reservoir (the packed kernel) with a wide ridge readout (the dual)
+        "delay = 1\nepisodes = 5\nseed = 5\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"reservoir\"\nsize = 300\nwashout = 2\n\
+         [readout]\nkind = \"ridge\"\nregularization = 0.01\n",
         // augmented state, Rprop+, reinitialised each iteration
         "delay = 4\nepisodes = 6\nseed = 4\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"augmented_state\"\n\
          [readout]\nkind = \"mlp\"\nepochs = 50\nreinit_each_iteration = true\n[readout.rprop]\nvariant = \"rprop+\"\n",
