@@ -119,6 +119,20 @@ pub(super) fn render_sized(fig: &impl Figure, stem: &Path, size: (u32, u32)) -> 
 
 /// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, y_max], with the figures'
 /// common fonts, integer tick labels and no minor grid.
+/// The caption font: 20 px, or smaller (down to 11 px) where a long title would run
+/// past the figure's edges at 20 px.
+pub(super) fn caption_font<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str) -> (&'static str, u32) {
+    let room = root.dim_in_pixel().0.saturating_sub(2 * 16) as f64;
+    let mut size = 20;
+    while size > 11 {
+        match root.estimate_text_size(title, &("sans-serif", size).into_text_style(root)) {
+            Ok((w, _)) if (w as f64) > room => size -= 1,
+            _ => break,
+        }
+    }
+    ("sans-serif", size)
+}
+
 pub(super) fn percent_chart<'a, DB: DrawingBackend>(
     root: &'a DrawingArea<DB, Shift>,
     title: &str,
@@ -130,7 +144,7 @@ where
     DB::ErrorType: 'static,
 {
     let mut chart = ChartBuilder::on(root)
-        .caption(title, ("sans-serif", 20))
+        .caption(title, caption_font(root, title))
         .margin(16)
         .x_label_area_size(48)
         .y_label_area_size(64)
@@ -369,5 +383,25 @@ mod colour_tests {
         for (i, c) in all.iter().enumerate() {
             assert!(!all[..i].contains(c), "two learners of one figure share a colour");
         }
+    }
+}
+
+#[cfg(test)]
+mod caption_tests {
+    use super::*;
+
+    #[test]
+    fn a_title_too_long_for_the_canvas_is_set_smaller_and_then_fits() {
+        register_font();
+        let mut buffer = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+        let root = BitMapBackend::with_buffer(&mut buffer, SIZE).into_drawing_area();
+        assert_eq!(caption_font(&root, "fig 5.7 · profile full").1, 20);
+        let long = "large-reservoir · ridge ESFQ (β chosen per size from a grid): goal reach against reservoir size · profile full, 10 seeds per point";
+        let (family, size) = caption_font(&root, long);
+        assert!(size < 20, "{size}");
+        let (w, _) = root
+            .estimate_text_size(long, &(family, size).into_text_style(&root))
+            .unwrap();
+        assert!(w <= SIZE.0 - 32, "{w} px at {size} px");
     }
 }

@@ -289,7 +289,7 @@ impl Figure for BySize {
         DB::ErrorType: 'static,
     {
         let mut chart = ChartBuilder::on(root)
-            .caption(&self.title, ("sans-serif", 20))
+            .caption(&self.title, caption_font(root, &self.title))
             .margin(16)
             .x_label_area_size(48)
             .y_label_area_size(64)
@@ -482,7 +482,7 @@ impl Figure for ToEighty {
     {
         let never = self.within + 10.0;
         let mut chart = ChartBuilder::on(root)
-            .caption(&self.title, ("sans-serif", 20))
+            .caption(&self.title, caption_font(root, &self.title))
             .margin(16)
             .x_label_area_size(48)
             .y_label_area_size(64)
