@@ -270,7 +270,7 @@ impl Ridge {
                             *x -= bias * o;
                         }
                     }
-                    self.gather(rows, &members[a], false);
+                    self.gather(rows, members[a].iter().copied(), false);
                     let phi = MatRef::from_row_major_slice(&self.block, n, f);
                     let coef = &mut self.weights[a * w..(a + 1) * w];
                     let out = faer::ColMut::from_slice_mut(&mut coef[..f]);
@@ -293,10 +293,10 @@ impl Ridge {
 
     /// Copy `members`' feature rows into the scratch block, with the bias column if
     /// `with_bias` (and the readout has one).
-    fn gather(&mut self, rows: &[f64], members: &[usize], with_bias: bool) {
+    fn gather(&mut self, rows: &[f64], members: impl IntoIterator<Item = usize>, with_bias: bool) {
         let f = self.features;
         self.block.clear();
-        for &r in members {
+        for r in members {
             self.block.extend_from_slice(&rows[r * f..(r + 1) * f]);
             if with_bias && self.params.bias {
                 self.block.push(1.0);
@@ -307,8 +307,7 @@ impl Ridge {
     /// ΦₐᵀΦₐ += ΦᵀΦ over the rows `members` (the bias column included).
     fn gram_add(&mut self, a: usize, rows: &[f64], members: impl Iterator<Item = usize>) {
         let w = self.width();
-        let members: Vec<usize> = members.collect();
-        self.gather(rows, &members, true);
+        self.gather(rows, members, true);
         let k = self.block.len() / w;
         if let (true, Normal::Primal(gram)) = (k > 0, &mut self.normal[a]) {
             let phi = MatRef::from_row_major_slice(&self.block, k, w);
@@ -323,7 +322,7 @@ impl Ridge {
         if n == old {
             return;
         }
-        self.gather(rows, members, false);
+        self.gather(rows, members.iter().copied(), false);
         let phi = MatRef::from_row_major_slice(&self.block, n, f);
         let Normal::Dual(kernel) = &mut self.normal[a] else {
             unreachable!("grow_kernel on a primal action")
