@@ -26,11 +26,11 @@ max_goal_reach:
     delay: 1
     seeds: 2
     max_over_seeds: 11.00
-    mean_over_seeds: 9.50
-    std_over_seeds: 2.12
-    mean_final_over_seeds: 3.00
-    mean_over_episodes_and_seeds: 3.05
-    mean_held_out_best: 3.15
+    mean_over_seeds: 8.00
+    std_over_seeds: 4.24
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 3.78
+    mean_held_out_best: 2.85
     mean_held_out_last: 2.45
   - learner: ridge-n1000
     delay: 10
@@ -62,6 +62,26 @@ max_goal_reach:
     mean_over_episodes_and_seeds: 0.00
     mean_held_out_best: 0.15
     mean_held_out_last: 0.35
+  - learner: ridge-n2000
+    delay: 1
+    seeds: 2
+    max_over_seeds: 10.00
+    mean_over_seeds: 7.50
+    std_over_seeds: 3.54
+    mean_final_over_seeds: 4.00
+    mean_over_episodes_and_seeds: 1.66
+    mean_held_out_best: 4.30
+    mean_held_out_last: 2.45
+  - learner: ridge-n2000
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.01
+    mean_held_out_best: 0.50
+    mean_held_out_last: 0.25
   - learner: ridge-n300
     delay: 1
     seeds: 2
@@ -75,10 +95,30 @@ max_goal_reach:
   - learner: ridge-n300
     delay: 10
     seeds: 2
-    max_over_seeds: 0.00
-    mean_over_seeds: 0.00
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.50
+    std_over_seeds: 0.71
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.20
+    mean_held_out_last: 0.55
+  - learner: ridge-n5000
+    delay: 1
+    seeds: 2
+    max_over_seeds: 11.00
+    mean_over_seeds: 9.50
+    std_over_seeds: 2.12
+    mean_final_over_seeds: 3.50
+    mean_over_episodes_and_seeds: 4.30
+    mean_held_out_best: 3.20
+    mean_held_out_last: 2.45
+  - learner: ridge-n5000
+    delay: 10
+    seeds: 2
+    max_over_seeds: 1.00
+    mean_over_seeds: 1.00
     std_over_seeds: 0.00
     mean_final_over_seeds: 0.00
-    mean_over_episodes_and_seeds: 0.00
-    mean_held_out_best: 0.20
-    mean_held_out_last: 0.50
+    mean_over_episodes_and_seeds: 0.03
+    mean_held_out_best: 0.30
+    mean_held_out_last: 0.40
