@@ -173,7 +173,7 @@ pub const TARGETS: &[Target] = &[
     },
     Target {
         name: "large-reservoir",
-        description: "ridge readout on reservoirs of 20-1000 units (thesis 5.5.3)",
+        description: "ridge readout on reservoirs of 20-5000 units (thesis 5.5.3)",
         experiments: &["large-reservoir"],
         tables: &[Episodes, PerSeed, MaxGoalReach, LearningCurves, GridChoice],
         reads: &[],
