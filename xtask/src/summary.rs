@@ -61,241 +61,221 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
     writeln!(out, "target: {}", target.name)?;
     writeln!(out, "profile: {profile}")?;
     match target.name {
-        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision"
-        | "narrow-starts" => by_delay(&mut out, target.name, dir)?,
-        // Fig 5.7, 5.8 and 5.10's numbers under the second reading (its fig 5.9 curves
-        // are in its learning_curves table, as fig 5.9's are).
-        "second-reading" => {
-            by_delay(&mut out, target.name, dir)?;
-            let df = read_table(dir, "episodes_to_80")?;
-            rows(
-                &mut out,
-                &df,
-                "episodes_to_80",
-                &["learner", "delay", "seeds", "seeds_reached", "mean_first_episode_80"],
-            )?;
-        }
         "fig5.9" | "fig5.11" => {
+            // The curves at the delay the figure draws.
             let df = read_table(dir, "learning_curves")?;
             let delays: Vec<i64> = df.column("delay")?.i64()?.iter().flatten().collect();
             let d = crate::figures::curve_delay(&delays).unwrap_or(0);
             let picked = df.clone().lazy().filter(col("delay").eq(lit(d))).collect()?;
-            rows(
-                &mut out,
-                &picked,
-                "learning_curves",
-                &[
-                    "learner",
-                    "delay",
-                    "episode",
-                    "seeds",
-                    "mean_goal_reach_pct",
-                    "std_goal_reach_pct",
-                ],
-            )?;
+            rows(&mut out, &picked, "learning_curves", CURVES)?;
             if target.name == "fig5.11" {
-                let e = read_table(dir, "episodes_to_80")?;
-                rows(
-                    &mut out,
-                    &e,
-                    "episodes_to_80",
-                    &["learner", "delay", "seeds", "seeds_reached", "mean_first_episode_80"],
-                )?;
+                section(&mut out, dir, &EPISODES_TO_80)?;
             }
-        }
-        "fig5.10" => {
-            let df = read_table(dir, "episodes_to_80")?;
-            rows(
-                &mut out,
-                &df,
-                "episodes_to_80",
-                &[
-                    "learner",
-                    "delay",
-                    "seeds",
-                    "seeds_reached",
-                    "mean_first_episode_80",
-                    "min_first_episode_80",
-                    "max_first_episode_80",
-                ],
-            )?;
-        }
-        "tab5.1" => {
-            let df = read_table(dir, "search_space")?;
-            rows(
-                &mut out,
-                &df,
-                "search_space",
-                &["parameter", "values", "optimized", "only_with_readout", "config_key"],
-            )?;
-        }
-        "sensitivity" => {
-            let df = read_table(dir, "sensitivity")?;
-            rows(
-                &mut out,
-                &df,
-                "sensitivity",
-                &[
-                    "learner",
-                    "factor",
-                    "delay",
-                    "measure",
-                    "pairs",
-                    "mean_difference_pct",
-                    "ci95_low",
-                    "ci95_high",
-                ],
-            )?;
         }
         "fig5.4" | "fig5.5" | "fig5.6" => search_figures(&mut out, target.name, dir)?,
         "hpo" => hpo(&mut out, dir)?,
-        "probes" => {
-            let df = read_table(dir, "probe_summary")?;
-            rows(
-                &mut out,
-                &df,
-                "probe_summary",
-                &["memory", "behaviour", "delay", "target", "seeds", "mean_r2", "std_r2"],
-            )?;
-        }
-        "memory-capacity" => {
-            let df = read_table(dir, "memory_capacity")?;
-            rows(
-                &mut out,
-                &df,
-                "memory_capacity",
-                &[
-                    "reservoir",
-                    "parameter",
-                    "value",
-                    "size",
-                    "inputs",
-                    "draws",
-                    "mean_mc",
-                    "std_mc",
-                    "bound",
-                ],
-            )?;
-        }
-        "fig5.3" => {
-            let df = read_table(dir, "matrix_spectra")?;
-            rows(
-                &mut out,
-                &df,
-                "matrices",
-                &["panel", "size", "spectral_radius", "zero_fraction", "frobenius_norm"],
-            )?;
-        }
-        _ => {
-            let df = read_table(dir, "per_seed")?;
-            rows(
-                &mut out,
-                &df,
-                "per_seed",
-                &[
-                    "learner",
-                    "delay",
-                    "seed",
-                    "max_goal_reach_pct",
-                    "final_goal_reach_pct",
-                    "first_episode_80",
-                ],
-            )?;
+        name => {
+            for s in sections(name) {
+                section(&mut out, dir, s)?;
+            }
         }
     }
     Ok(out)
 }
 
-/// fig 5.7, 5.8 and the other per-delay targets: the bounds, intervals and best runs.
-fn by_delay(out: &mut String, name: &str, dir: &Path) -> Result<()> {
-    if matches!(name, "fig5.7" | "fig5.8" | "narrow-starts" | "second-reading") {
-        let b = read_table(dir, "upper_bound")?;
-        rows(
-            out,
-            &b,
-            "upper_bound",
-            &[
-                "delay",
-                "plant",
-                "reachable_pct",
-                "oracle_beam_pct",
-                "oracle_bang_bang_pct",
-            ],
-        )?;
-        let f = read_table(dir, "floors")?;
-        rows(
-            out,
-            &f,
-            "floors",
-            &[
-                "delay",
-                "constant_low_pct",
-                "constant_high_pct",
-                "random_pct",
-                "null_pct",
-                "best_floor_pct",
-            ],
-        )?;
+/// One list of a summary: the table it is read from, its title and its columns.
+struct Section {
+    table: &'static str,
+    title: &'static str,
+    columns: &'static [&'static str],
+}
+
+impl Section {
+    /// A list titled by its table.
+    const fn of(table: &'static str, columns: &'static [&'static str]) -> Self {
+        Section {
+            table,
+            title: table,
+            columns,
+        }
     }
-    if name == "precision" {
-        let p = read_table(dir, "paired_differences")?;
-        rows(
-            out,
-            &p,
-            "paired_differences",
-            &[
-                "learner",
-                "versus",
-                "delay",
-                "pairs",
-                "mean_difference_pct",
-                "ci95_low",
-                "ci95_high",
-            ],
-        )?;
+}
+
+fn section(out: &mut String, dir: &Path, s: &Section) -> Result<()> {
+    rows(out, &read_table(dir, s.table)?, s.title, s.columns)
+}
+
+const CURVES: &[&str] = &[
+    "learner",
+    "delay",
+    "episode",
+    "seeds",
+    "mean_goal_reach_pct",
+    "std_goal_reach_pct",
+];
+const EPISODES_TO_80: Section = Section::of(
+    "episodes_to_80",
+    &["learner", "delay", "seeds", "seeds_reached", "mean_first_episode_80"],
+);
+const EPISODES_TO_80_RANGE: Section = Section::of(
+    "episodes_to_80",
+    &[
+        "learner",
+        "delay",
+        "seeds",
+        "seeds_reached",
+        "mean_first_episode_80",
+        "min_first_episode_80",
+        "max_first_episode_80",
+    ],
+);
+const UPPER_BOUND: Section = Section::of(
+    "upper_bound",
+    &[
+        "delay",
+        "plant",
+        "reachable_pct",
+        "oracle_beam_pct",
+        "oracle_bang_bang_pct",
+    ],
+);
+const FLOORS: Section = Section::of(
+    "floors",
+    &[
+        "delay",
+        "constant_low_pct",
+        "constant_high_pct",
+        "random_pct",
+        "null_pct",
+        "best_floor_pct",
+    ],
+);
+const PAIRED_DIFFERENCES: Section = Section::of(
+    "paired_differences",
+    &[
+        "learner",
+        "versus",
+        "delay",
+        "pairs",
+        "mean_difference_pct",
+        "ci95_low",
+        "ci95_high",
+    ],
+);
+const BOOTSTRAP_MEANS: Section = Section::of(
+    "bootstrap_means",
+    &[
+        "learner",
+        "delay",
+        "seeds",
+        "mean_max_goal_reach_pct",
+        "ci95_low",
+        "ci95_high",
+    ],
+);
+const BOOTSTRAP_DIFFERENCES: Section = Section::of(
+    "bootstrap_differences",
+    &["learner", "versus", "delay", "difference_pct", "ci95_low", "ci95_high"],
+);
+const MAX_GOAL_REACH: Section = Section::of(
+    "max_goal_reach",
+    &[
+        "learner",
+        "delay",
+        "seeds",
+        "max_over_seeds",
+        "mean_over_seeds",
+        "std_over_seeds",
+        "mean_final_over_seeds",
+        "mean_over_episodes_and_seeds",
+        "mean_held_out_best",
+        "mean_held_out_last",
+    ],
+);
+const SENSITIVITY: Section = Section::of(
+    "sensitivity",
+    &[
+        "learner",
+        "factor",
+        "delay",
+        "measure",
+        "pairs",
+        "mean_difference_pct",
+        "ci95_low",
+        "ci95_high",
+    ],
+);
+const SEARCH_SPACE: Section = Section::of(
+    "search_space",
+    &["parameter", "values", "optimized", "only_with_readout", "config_key"],
+);
+const PROBES: Section = Section::of(
+    "probe_summary",
+    &["memory", "behaviour", "delay", "target", "seeds", "mean_r2", "std_r2"],
+);
+const MEMORY_CAPACITY: Section = Section::of(
+    "memory_capacity",
+    &[
+        "reservoir",
+        "parameter",
+        "value",
+        "size",
+        "inputs",
+        "draws",
+        "mean_mc",
+        "std_mc",
+        "bound",
+    ],
+);
+const MATRICES: Section = Section {
+    table: "matrix_spectra",
+    title: "matrices",
+    columns: &["panel", "size", "spectral_radius", "zero_fraction", "frobenius_norm"],
+};
+const PER_SEED: Section = Section::of(
+    "per_seed",
+    &[
+        "learner",
+        "delay",
+        "seed",
+        "max_goal_reach_pct",
+        "final_goal_reach_pct",
+        "first_episode_80",
+    ],
+);
+
+/// The lists of a target's summary, in order (all but the curves and the search).
+fn sections(name: &str) -> Vec<&'static Section> {
+    match name {
+        // The per-delay targets: bounds, intervals and best runs.
+        "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision"
+        | "narrow-starts" | "second-reading" => {
+            let mut s = Vec::new();
+            if matches!(name, "fig5.7" | "fig5.8" | "narrow-starts" | "second-reading") {
+                s.extend([&UPPER_BOUND, &FLOORS]);
+            }
+            if name == "precision" {
+                s.push(&PAIRED_DIFFERENCES);
+            }
+            if matches!(name, "fig5.8" | "narrow-starts" | "second-reading") {
+                s.extend([&BOOTSTRAP_MEANS, &BOOTSTRAP_DIFFERENCES]);
+            }
+            s.push(&MAX_GOAL_REACH);
+            // Fig 5.10's numbers under the second reading (its fig 5.9 curves are in
+            // its learning_curves table, as fig 5.9's are).
+            if name == "second-reading" {
+                s.push(&EPISODES_TO_80);
+            }
+            s
+        }
+        "fig5.10" => vec![&EPISODES_TO_80_RANGE],
+        "tab5.1" => vec![&SEARCH_SPACE],
+        "sensitivity" => vec![&SENSITIVITY],
+        "probes" => vec![&PROBES],
+        "memory-capacity" => vec![&MEMORY_CAPACITY],
+        "fig5.3" => vec![&MATRICES],
+        _ => vec![&PER_SEED],
     }
-    if matches!(name, "fig5.8" | "narrow-starts" | "second-reading") {
-        let m = read_table(dir, "bootstrap_means")?;
-        rows(
-            out,
-            &m,
-            "bootstrap_means",
-            &[
-                "learner",
-                "delay",
-                "seeds",
-                "mean_max_goal_reach_pct",
-                "ci95_low",
-                "ci95_high",
-            ],
-        )?;
-        let d = read_table(dir, "bootstrap_differences")?;
-        rows(
-            out,
-            &d,
-            "bootstrap_differences",
-            &["learner", "versus", "delay", "difference_pct", "ci95_low", "ci95_high"],
-        )?;
-    }
-    let df = read_table(dir, "max_goal_reach")?;
-    rows(
-        out,
-        &df,
-        "max_goal_reach",
-        &[
-            "learner",
-            "delay",
-            "seeds",
-            "max_over_seeds",
-            "mean_over_seeds",
-            "std_over_seeds",
-            "mean_final_over_seeds",
-            "mean_over_episodes_and_seeds",
-            "mean_held_out_best",
-            "mean_held_out_last",
-        ],
-    )?;
-    Ok(())
 }
 
 /// fig 5.4–5.6: what the search's evaluations show about each parameter.
