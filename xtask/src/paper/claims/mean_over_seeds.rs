@@ -78,10 +78,12 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         })
         .unwrap_or(Verdict::NotReproduced);
     let describe = |name: &str, (better, worse, open, at): &(usize, usize, usize, Vec<i64>)| {
-        format!(
-            "{name}: above 0 at {better} (d = {}), below 0 at {worse}, containing 0 at {open}",
-            delay_list(at)
-        )
+        let above = if at.is_empty() {
+            "none".to_string()
+        } else {
+            format!("{better} (d = {})", delay_list(at))
+        };
+        format!("{name}: above 0 at {above}, below 0 at {worse}, containing 0 at {open}")
     };
     Ok(Claim {
         id: "fig5.8",
@@ -90,7 +92,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
         ours: format!(
-            "ESFQ − NFQ {}, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}; by less than {THIN_MARGIN} point at d = {}): {}; {}",
+            "ESFQ − NFQ {}, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}{}): {}; {}",
             if any_value(&diffs, "held_out_ci95_low")? {
                 "on the best episodes' policies on the held-out starts"
             } else {
@@ -100,7 +102,11 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             informative.len(),
             if floors.is_some() { "floor" } else { "0 % line (no floors in these results)" },
             delay_list(&informative),
-            delay_list(&thin),
+            if thin.is_empty() {
+                String::new()
+            } else {
+                format!("; by less than {THIN_MARGIN} point at d = {}", delay_list(&thin))
+            },
             describe("defaults", &plain),
             describe("searched reservoirs", &tuned),
         ),

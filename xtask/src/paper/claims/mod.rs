@@ -207,7 +207,8 @@ pub(super) fn delay_list(d: &[i64]) -> String {
 fn range(v: &[(i64, f64)]) -> String {
     let lo = v.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
     let hi = v.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-    format!("{}–{}", pct(lo), pct(hi))
+    let (lo, hi) = (pct(lo), pct(hi));
+    if lo == hi { lo } else { format!("{lo}–{hi}") }
 }
 
 /// Whether at delay `d` at least `pct` % of the test starts survive the delay (the
