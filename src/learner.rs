@@ -93,6 +93,19 @@ pub struct RunRecord {
     /// them (`test.held_out`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub held_out: Option<HeldOutRecord>,
+    /// Draws of the reservoir's W, when more than one: the first was nilpotent and
+    /// could not be rescaled ([`crate::esn::Reservoir::generate_redrawing`]). Left out
+    /// at 1, so a record of a first draw reads as before.
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub reservoir_draws: u32,
+}
+
+fn one() -> u32 {
+    1
+}
+
+fn is_one(n: &u32) -> bool {
+    *n == 1
 }
 
 /// The held-out evaluation of one run: the policy a "best test" figure picks, and the
@@ -259,6 +272,13 @@ struct Interaction {
 }
 
 impl Learner {
+    /// Draws of W the reservoir took (1 for the first draw, and for memories without
+    /// a reservoir): the search counts a configuration whose first draw is nilpotent
+    /// as failed, where a learning run draws again.
+    pub fn reservoir_draws(&self) -> u32 {
+        self.memory.reservoir_draws()
+    }
+
     /// Build everything a run needs from its config.
     pub fn new(config: &RunConfig) -> Result<Self> {
         config.validate()?;
@@ -366,6 +386,7 @@ impl Learner {
             episodes,
             trace,
             held_out,
+            reservoir_draws: learner.memory.reservoir_draws(),
         })
     }
 

@@ -99,6 +99,9 @@ pub struct Memory {
     first_choice_fills: bool,
     /// A reservoir's features are x(t) ⊕ s_t (`state_to_readout`).
     state_to_readout: bool,
+    /// Draws of W the reservoir took (1 unless the first was nilpotent); 1 for the
+    /// other memories.
+    reservoir_draws: u32,
 }
 
 /// The features of a batch of episodes, row-major `batch × feature_dim`.
@@ -160,17 +163,14 @@ impl Memory {
     pub fn new(config: &MemoryConfig, state_dim: usize, delay: usize, null_action: f64, seed: u64) -> Result<Self> {
         config.validate()?;
         let state_to_readout = matches!(config, MemoryConfig::Reservoir(r) if r.state_to_readout);
-        let (kind, washout) = match config {
-            MemoryConfig::Reservoir(reservoir) => (
-                Kind::Reservoir(Reservoir::generate(
-                    reservoir,
-                    state_dim + usize::from(reservoir.action_feedback),
-                    seed,
-                )?),
-                reservoir.washout,
-            ),
-            MemoryConfig::DelayLine { length } => (Kind::DelayLine(length.unwrap_or(delay)), 0),
-            MemoryConfig::AugmentedState { length } => (Kind::Augmented(length.unwrap_or(delay)), 0),
+        let (kind, washout, reservoir_draws) = match config {
+            MemoryConfig::Reservoir(reservoir) => {
+                let (r, draws) =
+                    Reservoir::generate_redrawing(reservoir, state_dim + usize::from(reservoir.action_feedback), seed)?;
+                (Kind::Reservoir(r), reservoir.washout, draws)
+            }
+            MemoryConfig::DelayLine { length } => (Kind::DelayLine(length.unwrap_or(delay)), 0, 1),
+            MemoryConfig::AugmentedState { length } => (Kind::Augmented(length.unwrap_or(delay)), 0, 1),
         };
         Ok(Memory {
             kind,
@@ -179,7 +179,14 @@ impl Memory {
             null_action,
             first_choice_fills: false,
             state_to_readout,
+            reservoir_draws,
         })
+    }
+
+    /// Draws of W the reservoir took: more than 1 only when the first draw's masked W
+    /// was nilpotent and could not be rescaled ([`Reservoir::generate_redrawing`]).
+    pub fn reservoir_draws(&self) -> u32 {
+        self.reservoir_draws
     }
 
     /// Follow the delay queue's start reading: under [`QueueStart::FirstChoice`] the

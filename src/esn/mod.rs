@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::linalg::{View, gemm};
-use crate::rng::{Stream, stream};
+use crate::rng::{Stream, mix64, stream};
 
 mod packed;
 pub use packed::PACKED_FROM;
@@ -215,12 +215,39 @@ impl Reservoir {
 
     /// Draw a reservoir for `inputs` input dimensions from the run's `seed`.
     pub fn generate(params: &ReservoirParams, inputs: usize, seed: u64) -> Result<Self> {
+        Self::generate_draw(params, inputs, seed, 0)
+    }
+
+    /// Draw a reservoir as [`Reservoir::generate`] does, and if its masked W is
+    /// nilpotent (spectral radius 0: a few units at high sparsity can lose every cycle
+    /// of their graph, and no factor then reaches the asked radius), draw W again from
+    /// [`w_seed`]`(seed, k)` for k = 1, 2, … up to [`MAX_DRAWS`] draws in all. Returns
+    /// the reservoir and the number of draws it took. The first draw is
+    /// [`Reservoir::generate`]'s, so every reservoir that draw can build keeps its
+    /// weights; W_in always comes from `seed`. When every draw is degenerate, the
+    /// first draw's error is returned.
+    pub fn generate_redrawing(params: &ReservoirParams, inputs: usize, seed: u64) -> Result<(Self, u32)> {
+        let mut first = None;
+        for draw in 0..MAX_DRAWS {
+            match Self::generate_draw(params, inputs, seed, draw) {
+                Ok(r) => return Ok((r, draw + 1)),
+                Err(e @ Error::DegenerateReservoir { .. }) => {
+                    first.get_or_insert(e);
+                }
+                Err(e) => return Err(e),
+            }
+        }
+        Err(first.expect("MAX_DRAWS > 0"))
+    }
+
+    /// Draw number `draw` (from 0) of W, with W_in from the run's `seed`.
+    fn generate_draw(params: &ReservoirParams, inputs: usize, seed: u64, draw: u32) -> Result<Self> {
         params.validate()?;
         if inputs == 0 {
             return Err(Error::invalid("inputs", 0, "at least one input dimension"));
         }
         let n = params.size;
-        let w = scale_to_spectral_radius(unscaled_w(params, seed)?, params.spectral_radius)?;
+        let w = scale_to_spectral_radius(unscaled_w(params, w_seed(seed, draw))?, params.spectral_radius)?;
 
         let mut rng_in = stream(seed, Stream::ReservoirInput);
         let mut w_in = DMatrix::from_fn(n, inputs, |_, _| params.input_scaling * rng_in.random_range(-1.0..=1.0));
@@ -347,6 +374,20 @@ fn check_rows(field: &str, rows: &[Vec<f64>], n: usize, m: usize) -> Result<()> 
         }
     }
     Ok(())
+}
+
+/// Draws of W [`Reservoir::generate_redrawing`] tries before it gives up.
+pub const MAX_DRAWS: u32 = 100;
+
+/// The seed W's draw number `draw` (from 0) comes from: the run's seed for the first,
+/// then seeds hashed from the run's seed and the draw's number.
+pub fn w_seed(seed: u64, draw: u32) -> u64 {
+    if draw == 0 {
+        seed
+    } else {
+        // "W redraw" in ASCII, mixed with the draw's number: no nearby run seed lands on it.
+        mix64(seed ^ mix64(0x5720_7265_6472_6177 ^ u64::from(draw)))
+    }
 }
 
 /// W before its rescaling to the spectral radius: drawn (and orthogonalised, if asked)
@@ -827,6 +868,64 @@ mod tests {
         );
         let r = Reservoir::generate(&p, 4, 0).unwrap();
         assert!((spectral_radius(r.w()).unwrap() - p.spectral_radius).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_first_draw_that_can_be_rescaled_is_kept_as_it_is() {
+        for (p, seed) in [
+            (ReservoirParams::default(), 3),
+            (
+                ReservoirParams {
+                    size: 50,
+                    ..Default::default()
+                },
+                11,
+            ),
+        ] {
+            let (r, draws) = Reservoir::generate_redrawing(&p, 4, seed).unwrap();
+            assert_eq!(draws, 1);
+            assert_eq!(r, Reservoir::generate(&p, 4, seed).unwrap());
+        }
+    }
+
+    /// The searched reservoir of fig 5.7's d = 1 (30 units, 97 % of W masked): some
+    /// seeds leave its graph without a cycle.
+    #[test]
+    fn a_nilpotent_first_draw_is_drawn_again_with_the_same_input_weights() {
+        let p = ReservoirParams {
+            size: 30,
+            spectral_radius: 0.31,
+            reservoir_sparsity: 0.9727,
+            ..Default::default()
+        };
+        let seed = (0..1000u64)
+            .find(|&s| matches!(Reservoir::generate(&p, 4, s), Err(Error::DegenerateReservoir { .. })))
+            .expect("some seed leaves W without a cycle");
+        let (r, draws) = Reservoir::generate_redrawing(&p, 4, seed).unwrap();
+        assert!(draws > 1);
+        assert!((spectral_radius(r.w()).unwrap() - 0.31).abs() < 1e-9);
+        assert_eq!(r.w(), Reservoir::generate_draw(&p, 4, seed, draws - 1).unwrap().w());
+        // W_in comes from the run's seed whatever W's draw: the same as beside any W.
+        let dense = ReservoirParams {
+            reservoir_sparsity: 0.5,
+            ..p.clone()
+        };
+        assert_eq!(r.w_in(), Reservoir::generate(&dense, 4, seed).unwrap().w_in());
+        // Reproducible, and the redraws' seeds differ from each other and from the run's.
+        assert_eq!(Reservoir::generate_redrawing(&p, 4, seed).unwrap(), (r, draws));
+        let seeds: std::collections::BTreeSet<u64> = (0..MAX_DRAWS).map(|k| w_seed(seed, k)).collect();
+        assert_eq!(seeds.len(), MAX_DRAWS as usize);
+    }
+
+    #[test]
+    fn a_reservoir_without_any_weight_fails_after_every_draw() {
+        let p = ReservoirParams {
+            size: 2,
+            reservoir_sparsity: 0.99,
+            ..Default::default()
+        };
+        let err = Reservoir::generate_redrawing(&p, 1, 0).unwrap_err();
+        assert!(matches!(err, Error::DegenerateReservoir { .. }), "{err}");
     }
 
     #[test]

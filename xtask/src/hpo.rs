@@ -256,6 +256,16 @@ fn feasible(pending: &[(usize, Vec<(Ask, Cell)>)]) -> (Vec<Cell>, BTreeMap<Strin
                 Err(e @ (esfq::Error::DegenerateReservoir { .. } | esfq::Error::LinearAlgebra(_))) => {
                     infeasible.insert(c.key.clone(), e.to_string());
                 }
+                // The search keeps the rule it was run under: a configuration whose
+                // first draw of W is nilpotent fails on that seed, although a
+                // learning run outside the search would draw W again.
+                Ok(l) if l.reservoir_draws() > 1 => {
+                    let target = match &c.config.memory {
+                        esfq::memory::MemoryConfig::Reservoir(r) => r.spectral_radius,
+                        _ => unreachable!("only a reservoir is drawn again"),
+                    };
+                    infeasible.insert(c.key.clone(), esfq::Error::DegenerateReservoir { target }.to_string());
+                }
                 _ => {
                     unique.insert(c.key.clone(), c.clone());
                 }
@@ -408,4 +418,51 @@ pub fn write(dir: &Path, best: &Path, profile: &str, searches: &[Finished]) -> R
     write_atomic(best, text.as_bytes())?;
     written.push(best.to_path_buf());
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A learning run draws a nilpotent W again; the search keeps the rule its
+    /// committed results were computed under: such a configuration fails on that seed,
+    /// with the library's message.
+    #[test]
+    fn a_configuration_whose_first_draw_of_w_is_nilpotent_fails_in_the_search() {
+        let memory = "[memory]\nkind = \"reservoir\"\nsize = 30\nspectral_radius = 0.31\nreservoir_sparsity = 0.9727";
+        let cell = |seed: u64| {
+            let mut config =
+                esfq::config::RunConfig::from_toml(&format!("{memory}\n[plant]\nkind = \"cartpole\"\n")).unwrap();
+            config.seed = seed;
+            Cell {
+                identity: Identity {
+                    experiment: "hpo".into(),
+                    learner: "esfq".into(),
+                    delay: 1,
+                    seed,
+                },
+                key: format!("key-{seed}"),
+                config,
+            }
+        };
+        let draws = |seed: u64| {
+            esfq::learner::Learner::new(&cell(seed).config)
+                .unwrap()
+                .reservoir_draws()
+        };
+        let redrawn = (0..1000)
+            .find(|&s| draws(s) > 1)
+            .expect("some seed leaves W without a cycle");
+        let kept = (0..1000).find(|&s| draws(s) == 1).unwrap();
+        let ask = Ask { trial: 0, seed: 0 };
+        let (run, failed) = feasible(&[(0, vec![(ask, cell(redrawn)), (ask, cell(kept))])]);
+        assert_eq!(
+            run.iter().map(|c| c.key.as_str()).collect::<Vec<_>>(),
+            [format!("key-{kept}")]
+        );
+        assert_eq!(
+            failed.get(&format!("key-{redrawn}")).map(String::as_str),
+            Some(esfq::Error::DegenerateReservoir { target: 0.31 }.to_string().as_str())
+        );
+    }
 }
