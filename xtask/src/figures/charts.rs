@@ -30,6 +30,12 @@ const BOUND_LABEL: &str = "upper bound: starts not lost during the delay";
 const ORACLE_LABEL: &str = "oracle: beam search with the exact model";
 const FLOOR_LABEL: &str = "floor: best of constant, random, null force";
 
+/// The height of a legend row: 20 px, or less, down to 12, so that `entries` rows fit
+/// in `space` pixels.
+fn key_row(space: i32, entries: usize) -> i32 {
+    (space / entries.max(1) as i32).clamp(12, 20)
+}
+
 impl Figure for ByDelay {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
     where
@@ -167,9 +173,11 @@ impl ByDelay {
             entries.push((Glyph::Line(c), learner.as_str()));
         }
         let (w, h) = area.dim_in_pixel();
-        let font = ("sans-serif", 14).into_font();
-        let row = 20i32;
         let (x0, y0) = (16i32, 24i32);
+        // Rows of 20 px in 14 px type, tighter only when the entries would not fit
+        // (nine learners below the two panels of a figure under both readings).
+        let row = key_row(h as i32 - y0 - 10, entries.len());
+        let font = ("sans-serif", (row * 7 / 10).clamp(10, 14)).into_font();
         let height = row * entries.len() as i32 + 12;
         let width = w as i32 - 2 * x0 + 8;
         area.draw(&Rectangle::new(
@@ -663,5 +671,18 @@ impl<F: Figure> Figure for Stacked<F> {
             row.draw(&part)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::key_row;
+
+    #[test]
+    fn a_legend_row_shrinks_only_when_its_entries_would_not_fit() {
+        assert_eq!(key_row(400, 10), 20);
+        assert_eq!(key_row(232, 13), 17);
+        assert!(key_row(232, 13) * 13 <= 232);
+        assert_eq!(key_row(50, 13), 12);
     }
 }
