@@ -386,7 +386,7 @@ impl Learner {
             episodes,
             trace,
             held_out,
-            reservoir_draws: learner.memory.reservoir_draws(),
+            reservoir_draws: learner.reservoir_draws(),
         })
     }
 

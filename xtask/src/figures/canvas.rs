@@ -117,8 +117,6 @@ pub(super) fn render_sized(fig: &impl Figure, stem: &Path, size: (u32, u32)) -> 
     Ok(vec![png, svg])
 }
 
-/// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, y_max], with the figures'
-/// common fonts, integer tick labels and no minor grid.
 /// The caption font: 20 px, or smaller (down to 11 px) where a long title would run
 /// past the figure's edges at 20 px.
 pub(super) fn caption_font<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str) -> (&'static str, u32) {
@@ -133,6 +131,8 @@ pub(super) fn caption_font<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, ti
     ("sans-serif", size)
 }
 
+/// A chart over x ∈ [0, x_max + 1] and a percentage y ∈ [0, y_max], with the figures'
+/// common fonts, integer tick labels and no minor grid.
 pub(super) fn percent_chart<'a, DB: DrawingBackend>(
     root: &'a DrawingArea<DB, Shift>,
     title: &str,
