@@ -257,6 +257,17 @@ impl Cache {
         if !gz.exists() && plain.exists() { plain } else { gz }
     }
 
+    /// Whether a file for the cell exists (not whether it is valid: [`Cache::lookup`]
+    /// reads and checks it).
+    pub fn contains(&self, key: &str) -> bool {
+        self.path(key).exists()
+    }
+
+    /// The directory of the cell files.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
     /// Look a cell up and check it.
     pub fn lookup(&self, cell: &Cell) -> Lookup {
         let path = self.path(&cell.key);

@@ -225,7 +225,7 @@ fn main() -> Result<()> {
                 force,
             )
         }
-        Command::List => list(&cli.experiments),
+        Command::List => list(&cli.experiments, &cli.results),
         Command::Plan {
             target,
             profile,
@@ -402,8 +402,25 @@ fn reproduce(
     Ok(())
 }
 
-fn list(exp_dir: &Path) -> Result<()> {
+fn list(exp_dir: &Path, results: &Path) -> Result<()> {
     let all = experiment::load_all(exp_dir)?;
+    let cache = Cache::new(results);
+    // Learning targets whose cells are not all in the cache: (target, profile, not
+    // cached, cells). A file's presence is what is counted (opening 26 000 cells would
+    // make `list` slow); `reproduce` checks each one it reads.
+    // Targets that read the same experiments (fig 5.7-5.10) share one line.
+    let mut to_compute: Vec<(Vec<&str>, String, &str, usize, usize)> = Vec::new();
+    // The quick profile's cells are not committed (each computes in seconds): only
+    // default and full are reported.
+    let mut note = |name: &'static str, experiments: String, profile: &'static str, absent: usize, total: usize| {
+        if profile == "quick" {
+            return;
+        }
+        match to_compute.iter_mut().find(|x| x.1 == experiments && x.2 == profile) {
+            Some(x) => x.0.push(name),
+            None => to_compute.push((vec![name], experiments, profile, absent, total)),
+        }
+    };
     println!(
         "{:<16} {:>7} {:>7} {:>7}  description",
         "target", "quick", "default", "full"
@@ -436,7 +453,14 @@ fn list(exp_dir: &Path) -> Result<()> {
                 } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
                     Ok("-".to_string())
                 } else {
-                    cells_of(&exps, p).map(|c| c.len().to_string())
+                    let cells = cells_of(&exps, p)?;
+                    let keys: BTreeSet<&str> = cells.iter().map(|c| c.key.as_str()).collect();
+                    let absent = keys.iter().filter(|k| !cache.contains(k)).count();
+                    if absent > 0 {
+                        let names: Vec<&str> = exps.iter().map(|e| e.name.as_str()).collect();
+                        note(t.name, names.join(","), p, absent, keys.len());
+                    }
+                    Ok(cells.len().to_string())
                 }
             })
             .collect::<Result<_>>()?;
@@ -452,6 +476,7 @@ fn list(exp_dir: &Path) -> Result<()> {
         .iter()
         .flat_map(|t| t.experiments.iter().copied())
         .collect();
+    let mut note_generic: Vec<(String, &str, usize, usize)> = Vec::new();
     for e in all.values() {
         if used.contains(e.name.as_str()) || !matches!(e.body, experiment::Body::Learning(_)) {
             continue;
@@ -462,7 +487,12 @@ fn list(exp_dir: &Path) -> Result<()> {
                 if e.missing_searched(p).is_some() {
                     Ok("-".to_string())
                 } else {
-                    e.cells(p).map(|c| c.len().to_string())
+                    let cells = e.cells(p)?;
+                    let absent = cells.iter().filter(|c| !cache.contains(&c.key)).count();
+                    if absent > 0 && *p != "quick" {
+                        note_generic.push((e.name.clone(), p, absent, cells.len()));
+                    }
+                    Ok(cells.len().to_string())
                 }
             })
             .collect::<Result<_>>()?;
@@ -470,6 +500,23 @@ fn list(exp_dir: &Path) -> Result<()> {
             "{:<16} {:>7} {:>7} {:>7}  {} (declared experiment: generic tables and figures)",
             e.name, counts[0], counts[1], counts[2], e.description
         );
+    }
+    if to_compute.is_empty() && note_generic.is_empty() {
+        println!(
+            "\nevery cell of the default and full profiles is in {}",
+            cache.dir().display()
+        );
+    } else {
+        println!(
+            "\nnot yet in {} (`reproduce` computes them first; `cargo xtask plan` lists them;\nquick cells are not committed and take seconds):",
+            cache.dir().display()
+        );
+        for (names, _, profile, absent, total) in &to_compute {
+            println!("  {:<32} {profile:<8} {absent} of {total} cells", names.join(", "));
+        }
+        for (name, profile, absent, total) in &note_generic {
+            println!("  {name:<32} {profile:<8} {absent} of {total} cells");
+        }
     }
     println!(
         "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds;\n m: reservoirs measured or memories probed when the tables are written, not cached;\n -: needs a search's results adopted first, see `cargo xtask adopt`)\n\nexperiments:"

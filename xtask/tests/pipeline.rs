@@ -248,6 +248,34 @@ fn list_counts_cells_per_profile() {
 }
 
 #[test]
+fn list_says_which_cells_are_not_yet_cached() {
+    let dir = fresh("list-cached");
+    let line = |text: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with("fig5.7, fig5.8, fig5.9, fig5.10") && l.contains(" default "))
+            .map(str::to_string)
+    };
+    let text = String::from_utf8(run(&dir, &["list"]).stdout).unwrap();
+    let row = line(&text).unwrap_or_else(|| panic!("fig 5.7-5.10 default not reported:\n{text}"));
+    assert!(row.ends_with("72 of 72 cells"), "{row}");
+    // The quick profile's cells are never committed, so they are not reported.
+    assert!(
+        !text.lines().any(|l| l.contains(" quick ") && l.ends_with(" cells")),
+        "{text}"
+    );
+    // A cell file present counts as cached (its contents are checked when read).
+    let out = run(&dir, &["plan", "fig5.7", "--profile", "default"]);
+    let plan_path = String::from_utf8(out.stdout).unwrap().trim().to_string();
+    let plan: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&plan_path).unwrap()).unwrap();
+    let key = plan["cells"][0]["key"].as_str().unwrap();
+    std::fs::create_dir_all(dir.join("cells")).unwrap();
+    std::fs::write(dir.join("cells").join(format!("{key}.json.gz")), b"").unwrap();
+    let text = String::from_utf8(run(&dir, &["list"]).stdout).unwrap();
+    let row = line(&text).unwrap_or_else(|| panic!("fig 5.7-5.10 default not reported:\n{text}"));
+    assert!(row.ends_with("71 of 72 cells"), "{row}");
+}
+
+#[test]
 fn bad_experiment_file_fails_with_file_line_and_field() {
     let exp = fresh("bad-experiments");
     std::fs::write(
