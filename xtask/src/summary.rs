@@ -22,7 +22,10 @@ fn fmt(v: Option<f64>) -> String {
             let s = format!("{x:.DECIMALS$}");
             if s == "-0.00" { "0.00".into() } else { s }
         }
-        Some(x) => format!("{x}"),
+        // YAML's own spellings: a bare `NaN` or `inf` would read back as a string. An
+        // undefined number (a std over one row, no parameter varied) is null.
+        Some(x) if x.is_nan() => "null".into(),
+        Some(x) => (if x > 0.0 { ".inf" } else { "-.inf" }).into(),
         None => "null".into(),
     }
 }
@@ -367,4 +370,19 @@ fn hpo(out: &mut String, dir: &Path) -> Result<()> {
     let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
     rows(out, &e, "evaluations", &refs)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt;
+
+    #[test]
+    fn floats_are_written_as_yaml_reads_them() {
+        assert_eq!(fmt(Some(1.234)), "1.23");
+        assert_eq!(fmt(Some(-0.001)), "0.00");
+        assert_eq!(fmt(Some(f64::NAN)), "null");
+        assert_eq!(fmt(None), "null");
+        assert_eq!(fmt(Some(f64::INFINITY)), ".inf");
+        assert_eq!(fmt(Some(f64::NEG_INFINITY)), "-.inf");
+    }
 }

@@ -4,7 +4,7 @@ profile: default
 memory_capacity:
   - reservoir: default
     parameter: -
-    value: NaN
+    value: null
     size: 20
     inputs: 1
     draws: 3
@@ -13,7 +13,7 @@ memory_capacity:
     bound: 20.00
   - reservoir: default-4-inputs
     parameter: -
-    value: NaN
+    value: null
     size: 20
     inputs: 4
     draws: 3
@@ -310,7 +310,7 @@ memory_capacity:
     bound: 20.00
   - reservoir: orthogonal
     parameter: -
-    value: NaN
+    value: null
     size: 20
     inputs: 1
     draws: 3
@@ -319,7 +319,7 @@ memory_capacity:
     bound: 20.00
   - reservoir: tanh-100
     parameter: -
-    value: NaN
+    value: null
     size: 100
     inputs: 1
     draws: 3

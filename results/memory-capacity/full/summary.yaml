@@ -4,7 +4,7 @@ profile: full
 memory_capacity:
   - reservoir: default
     parameter: -
-    value: NaN
+    value: null
     size: 20
     inputs: 1
     draws: 10
@@ -13,7 +13,7 @@ memory_capacity:
     bound: 20.00
   - reservoir: default-4-inputs
     parameter: -
-    value: NaN
+    value: null
     size: 20
     inputs: 4
     draws: 10
@@ -526,7 +526,7 @@ memory_capacity:
     bound: 20.00
   - reservoir: orthogonal
     parameter: -
-    value: NaN
+    value: null
     size: 20
     inputs: 1
     draws: 10
@@ -535,7 +535,7 @@ memory_capacity:
     bound: 20.00
   - reservoir: tanh-100
     parameter: -
-    value: NaN
+    value: null
     size: 100
     inputs: 1
     draws: 10
