@@ -247,7 +247,20 @@ fn reservoir_from_config(path: &Path, inputs: usize) -> Result<Reservoir> {
                 .unwrap_or("?")
         ),
     };
-    Reservoir::generate(&params, inputs, seed).with_context(|| format!("{}", path.display()))
+    // As a learning run draws it: W again while it is nilpotent (`reservoir_draws`).
+    let (reservoir, draws) =
+        Reservoir::generate_redrawing(&params, inputs, seed).with_context(|| format!("{}", path.display()))?;
+    if draws > 1 {
+        let failed = match draws - 1 {
+            1 => "the first was".to_string(),
+            n => format!("the first {n} were"),
+        };
+        eprintln!(
+            "{}: W drawn {draws} times ({failed} nilpotent), as a learning run draws it",
+            path.display()
+        );
+    }
+    Ok(reservoir)
 }
 
 fn read_inputs(path: &Path) -> Result<(Vec<f64>, usize)> {

@@ -134,20 +134,38 @@ fn reservoir_weights_saved_and_loaded_reproduce_the_states() {
     assert_eq!(json["activation"], "logistic");
 }
 
-#[test]
-fn malformed_input_csv_is_located() {
-    let dir = scratch("badcsv");
-    let config = dir.join("r.toml");
-    std::fs::write(&config, "[memory]\nkind = \"reservoir\"\nsize = 5\n").unwrap();
-    let inputs = dir.join("u.csv");
-    std::fs::write(&inputs, "0.1,0.2\n0.3\n").unwrap();
-    let o = esfq(&[
+/// `esfq reservoir` on a config and an input CSV written to a scratch folder `name`.
+fn reservoir_on(name: &str, config: &str, inputs: &str) -> Output {
+    let dir = scratch(name);
+    let (c, u) = (dir.join("r.toml"), dir.join("u.csv"));
+    std::fs::write(&c, config).unwrap();
+    std::fs::write(&u, inputs).unwrap();
+    esfq(&[
         "reservoir",
         "--config",
-        config.to_str().unwrap(),
+        c.to_str().unwrap(),
         "--inputs",
-        inputs.to_str().unwrap(),
-    ]);
+        u.to_str().unwrap(),
+    ])
+}
+
+#[test]
+fn a_reservoir_is_drawn_as_a_learning_run_draws_it() {
+    // Seed 16 leaves this very sparse W without a cycle on its first draw (nilpotent):
+    // a learning run draws W again, and so must `esfq reservoir`.
+    let o = reservoir_on(
+        "redraw",
+        "seed = 16\n[memory]\nkind = \"reservoir\"\nsize = 30\nspectral_radius = 0.31\nreservoir_sparsity = 0.9727\n",
+        "0.1,0.2,0.3,0.4\n",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("W drawn 2 times (the first was nilpotent)"), "{e}");
+}
+
+#[test]
+fn malformed_input_csv_is_located() {
+    let o = reservoir_on("badcsv", "[memory]\nkind = \"reservoir\"\nsize = 5\n", "0.1,0.2\n0.3\n");
     assert!(!o.status.success());
     let e = stderr(&o);
     assert!(e.contains("u.csv") && e.contains("line 2"), "{e}");

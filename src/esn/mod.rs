@@ -225,7 +225,9 @@ impl Reservoir {
     /// the reservoir and the number of draws it took. The first draw is
     /// [`Reservoir::generate`]'s, so every reservoir that draw can build keeps its
     /// weights; W_in always comes from `seed`. When every draw is degenerate, the
-    /// first draw's error is returned.
+    /// first draw's error is returned; any other error (an invalid parameter, a
+    /// failed decomposition) ends the drawing at once: it is a defect to report, not
+    /// a property of one draw to skip.
     pub fn generate_redrawing(params: &ReservoirParams, inputs: usize, seed: u64) -> Result<(Self, u32)> {
         let mut first = None;
         for draw in 0..MAX_DRAWS {

@@ -112,12 +112,22 @@ pub fn describe(r: &Results, target: &str, profile: &str) -> Result<String> {
     let t = r.table(target, profile, "sensitivity")?;
     let mut effects = Vec::new();
     for row in t.rows(&[("learner", JUDGE), ("measure", MEASURE)])? {
+        // A null or NaN interval (one pair) would read as "contains 0" and let a
+        // factor pass "below 0 at none" at a delay never judged: refuse it.
+        let finite = |col: &str| -> Result<f64> {
+            match t.f(col, row)? {
+                Some(x) if x.is_finite() => Ok(x),
+                other => bail!(
+                    "{target}/{profile}/sensitivity: {col} of {JUDGE} ({MEASURE}) row {row} is {other:?},                      the rule needs a finite effect and interval at every delay it judges"
+                ),
+            }
+        };
         effects.push(Effect {
             factor: t.text("factor", row)?,
-            delay: t.f("delay", row)?.unwrap_or(-1.0) as i64,
-            mean: t.f("mean_difference_pct", row)?.unwrap_or(f64::NAN),
-            low: t.f("ci95_low", row)?.unwrap_or(f64::NAN),
-            high: t.f("ci95_high", row)?.unwrap_or(f64::NAN),
+            delay: finite("delay")? as i64,
+            mean: finite("mean_difference_pct")?,
+            low: finite("ci95_low")?,
+            high: finite("ci95_high")?,
         });
     }
     let reading = choose(&effects)?;

@@ -87,6 +87,23 @@ impl Tab {
         Ok(out)
     }
 
+    /// Fails if an alternative of a filter (`delay=1|3|5`) appears in no row of its
+    /// column: a placeholder over a table that lacks one of the rows its sentence is
+    /// about (a sweep not finished, a renamed learner) must not quietly read the rest.
+    pub fn check_alternatives(&self, filter: &[(&str, &str)]) -> Result<()> {
+        for (c, v) in filter {
+            let mut present = std::collections::BTreeSet::new();
+            for i in 0..self.df.height() {
+                present.insert(self.text(c, i)?);
+            }
+            let absent: Vec<&str> = v.split('|').filter(|alt| !present.contains(*alt)).collect();
+            if !absent.is_empty() {
+                bail!("{}: no row has {c} = {}", self.what, absent.join(" or "));
+            }
+        }
+        Ok(())
+    }
+
     /// A cell as text (strings as they are, numbers as polars prints them).
     pub fn text(&self, col: &str, row: usize) -> Result<String> {
         let cell =

@@ -28,7 +28,7 @@ fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, fil
         })
     };
     for row in rows {
-        let x = t.f(column, row)?.unwrap_or(f64::NAN);
+        let x = number(&t, column, row, path)?;
         if !holds(x)? {
             bail!(
                 "the text around this assertion says every {column} of {path} {filters:?} is {op} {bound}, \
@@ -39,11 +39,26 @@ fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, fil
     Ok(String::new())
 }
 
-/// The table at `path` and its rows matching `filters`, at least one.
+/// A finite number in `column` of `row`: a sentence never quotes, bounds or
+/// aggregates a null or NaN cell without saying so.
+fn number(t: &Tab, column: &str, row: usize, path: &str) -> Result<f64> {
+    match t.f(column, row)? {
+        Some(x) if x.is_finite() => Ok(x),
+        other => bail!(
+            "{path}: {column} of row {row} is {}, not a finite number",
+            other.map_or("null".to_string(), |x| x.to_string())
+        ),
+    }
+}
+
+/// The table at `path` and its rows matching `filters`, at least one, with every
+/// alternative of every filter present in the table.
 pub(super) fn matching(r: &Results, path: &str, filters: &[&str]) -> Result<(Tab, Vec<usize>)> {
     let (target, profile, table) = split_path(path)?;
     let t = r.table(target, profile, table)?;
-    let rows = t.rows(&parse_filters(filters)?)?;
+    let filters_kv = parse_filters(filters)?;
+    t.check_alternatives(&filters_kv)?;
+    let rows = t.rows(&filters_kv)?;
     if rows.is_empty() {
         bail!("{path} {filters:?}: no row matches");
     }
@@ -109,15 +124,16 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
             let d = parse_decimals(decimals)?;
             let mut vals = Vec::new();
             for row in rows {
-                vals.extend(t.f(column, row)?);
+                vals.push(number(&t, column, row, path)?);
             }
+            // `matching` returns at least one row.
             let v = match *agg {
-                "max" => vals.iter().copied().reduce(f64::max),
-                "min" => vals.iter().copied().reduce(f64::min),
+                "max" => vals.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                "min" => vals.iter().copied().fold(f64::INFINITY, f64::min),
                 // In row order, so the same tables give the same digits.
-                _ => (!vals.is_empty()).then(|| vals.iter().sum::<f64>() / vals.len() as f64),
+                _ => vals.iter().sum::<f64>() / vals.len() as f64,
             };
-            Ok(v.map_or("—".into(), |v| format!("{v:.d$}")))
+            Ok(format!("{v:.d$}"))
         }
         ["pivot", path, row_key, col_key, value, decimals, filters @ ..] => {
             pivot(r, path, row_key, col_key, value, decimals, filters)
@@ -140,7 +156,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
                 bail!("{path} {filters:?}: {} rows match, need exactly one", rows.len());
             };
             let d = parse_decimals(decimals)?;
-            Ok(t.f(column, *row)?.map_or("—".into(), |v| format!("{v:.d$}")))
+            Ok(format!("{:.d$}", number(&t, column, *row, path)?))
         }
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \

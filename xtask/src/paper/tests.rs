@@ -176,9 +176,39 @@ fn placeholders_expand_or_fail_with_a_clear_message() {
     )
     .unwrap();
     assert_eq!(m, "100 1");
+    // Every alternative of a filter must name rows that exist: a sentence over
+    // d = 1 and 99 must not quietly read d = 1 alone.
+    let e = format!(
+        "{:#}",
+        render("{{max fig5.7/default/upper_bound reachable_pct 0 delay=1|99}}", &r).unwrap_err()
+    );
+    assert!(e.contains("no row has delay = 99"), "{e}");
+    // A null or NaN cell is never quoted, aggregated or bounded (memory-capacity's
+    // `value` is undefined where no parameter is varied).
+    for p in [
+        "{{value memory-capacity/default/memory_capacity value 1 reservoir=default}}",
+        "{{max memory-capacity/default/memory_capacity value 1 reservoir=default|size}}",
+        "{{assert memory-capacity/default/memory_capacity value != 5 reservoir=default}}",
+    ] {
+        let e = format!("{:#}", render(p, &r).unwrap_err());
+        assert!(e.contains("not a finite number"), "{p}: {e}");
+    }
     // A verdict is the claims table's, with its profile.
     let v = render("{{verdict fig5.7-esfq default}}", &r).unwrap();
     assert!(v.starts_with("**Verdict: ") && v.contains("profile `default`"), "{v}");
     let e = format!("{:#}", render("{{verdict nope default}}", &r).unwrap_err());
     assert!(e.contains("fig5.7-esfq"), "{e}");
+}
+
+#[test]
+fn the_second_reading_rule_refuses_an_undefined_effect() {
+    let tmp = std::env::temp_dir().join(format!("xtask-paper-reading-nan-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    sentinel_results(&tmp, Some(f64::NAN), Some("sensitivity"), "default", "default");
+    let e = format!(
+        "{:#}",
+        render("{{second-reading sensitivity/default}}", &Results::new(&tmp)).unwrap_err()
+    );
+    assert!(e.contains("finite effect and interval"), "{e}");
+    let _ = std::fs::remove_dir_all(&tmp);
 }
