@@ -82,6 +82,14 @@ pub struct Manifest {
     pub git_commit: Option<String>,
     /// Whether tracked files had uncommitted changes.
     pub git_dirty: Option<bool>,
+    /// The commit the running binary was built from (`xtask/build.rs`). It differs
+    /// from `git_commit` when a copy of a binary built earlier ran the cell; absent in
+    /// cells from before it was recorded, or from a build outside a git checkout.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub build_commit: Option<String>,
+    /// Whether the library or pipeline sources had uncommitted changes at that build.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub build_dirty: Option<bool>,
     /// `rustc --version`.
     pub rustc: Option<String>,
     /// Host name.
@@ -188,6 +196,8 @@ impl Provenance {
             ridge_dual_version: esfq::ridge_dual_version(config),
             git_commit: self.git_commit.clone(),
             git_dirty: self.git_dirty,
+            build_commit: option_env!("ESFQ_BUILD_COMMIT").map(str::to_string),
+            build_dirty: option_env!("ESFQ_BUILD_DIRTY").map(|d| d == "true"),
             rustc: self.rustc.clone(),
             host: self.host.clone(),
             cpu_features: cpu_features(),

@@ -359,6 +359,28 @@ fn plain_cells_of_the_older_layout_are_still_served() {
 }
 
 #[test]
+fn a_cells_manifest_names_the_commit_its_binary_was_built_from() {
+    let head = Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8(o.stdout).unwrap().trim().to_string());
+    let Some(head) = head else {
+        eprintln!("not a git checkout: no build commit to compare");
+        return;
+    };
+    let dir = fresh("build-commit");
+    run(&dir, &["reproduce", "fig5.1", "--profile", "quick"]);
+    let file = cell_files(&dir).into_iter().next().expect("a cell");
+    let cell: serde_json::Value = serde_json::from_str(&read_cell(&file)).unwrap();
+    // The test binary was built from this checkout's HEAD (cargo rebuilt it if HEAD moved).
+    assert_eq!(cell["manifest"]["build_commit"], head.as_str(), "{}", cell["manifest"]);
+    assert!(cell["manifest"]["build_dirty"].is_boolean(), "{}", cell["manifest"]);
+}
+
+#[test]
 fn cell_whose_stored_config_differs_from_todays_resolution_is_recomputed() {
     let dir = fresh("stale-config");
     run(&dir, &["reproduce", "fig5.7", "--profile", "quick"]);
