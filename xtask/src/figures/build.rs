@@ -272,23 +272,47 @@ pub(super) fn nfq_reference(job: &Job) -> Result<Drawn> {
 }
 
 /// The sensitivity study (issue 18): per learner, each factor's paired effect on the
-/// mean best goal reach against the literal reading, with its 95 % interval, over delay.
+/// mean best goal reach against the literal reading, with its 95 % interval, over delay
+/// (`sensitivity-<profile>`); and the same for the best episode's policy on the
+/// held-out starts (`sensitivity-held-out-<profile>`), the measure the second
+/// reading's rule judges and the write-up quotes.
 pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
     let df = read_table(job.table_dir, "sensitivity")?;
-    let (learner, factor, delay, measure) = (
-        strings(&df, "learner")?,
-        strings(&df, "factor")?,
-        ints(&df, "delay")?,
-        strings(&df, "measure")?,
+    let mut files = effects(
+        job,
+        &df,
+        "best",
+        "effect of each reading on the mean best goal reach (factor − literal, 95 % interval)",
+        job.stem,
+    )?;
+    let held_out_stem = job.out_dir.join(format!("{}-held-out-{}", job.name, job.profile));
+    files.extend(effects(
+        job,
+        &df,
+        "held_out_best",
+        "effect of each reading on held-out goal reach, best policy (factor − literal, 95 % interval)",
+        &held_out_stem,
+    )?);
+    Ok((files, vec!["sensitivity"]))
+}
+
+/// One figure of the sensitivity table's rows of `measure`: a panel per learner.
+fn effects(job: &Job, df: &DataFrame, measure: &str, what: &str, stem: &Path) -> Result<Vec<PathBuf>> {
+    let (learner, factor, delay, measures) = (
+        strings(df, "learner")?,
+        strings(df, "factor")?,
+        ints(df, "delay")?,
+        strings(df, "measure")?,
     );
     let (m, lo, hi) = (
-        floats(&df, "mean_difference_pct")?,
-        floats(&df, "ci95_low")?,
-        floats(&df, "ci95_high")?,
+        floats(df, "mean_difference_pct")?,
+        floats(df, "ci95_low")?,
+        floats(df, "ci95_high")?,
     );
     let mut panels: Vec<(String, BTreeMap<String, Vec<BarPoint>>)> = Vec::new();
+    let mut pairs = 0;
     for i in 0..learner.len() {
-        if measure[i] != "best" {
+        if measures[i] != measure {
             continue;
         }
         if !panels.iter().any(|p| p.0 == learner[i]) {
@@ -302,15 +326,22 @@ pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
             (l.is_finite() && h.is_finite()).then_some((l, h)),
         ));
     }
-    let pairs = ints(&df, "pairs")?.into_iter().flatten().max().unwrap_or(0);
+    if panels.is_empty() {
+        anyhow::bail!(
+            "{}: the sensitivity table has no row of measure {measure}",
+            job.table_dir.display()
+        );
+    }
+    for (i, p) in ints(df, "pairs")?.into_iter().enumerate() {
+        if measures[i] == measure {
+            pairs = pairs.max(p.unwrap_or(0));
+        }
+    }
     let f = Effects {
-        title: job.title(
-            "effect of each reading on the mean best goal reach (factor − literal, 95 % interval)",
-            &format!("{pairs} seed pairs per point"),
-        ),
+        title: job.title(what, &format!("{pairs} seed pairs per point")),
         panels,
     };
-    Ok((render(&f, job.stem)?, vec!["sensitivity"]))
+    render(&f, stem)
 }
 
 /// The second reading (issue 18), in four figures: fig 5.8's means with their

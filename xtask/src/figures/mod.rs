@@ -253,11 +253,17 @@ mod tests {
         write(dir, "upper_bound", &mut bound).unwrap();
         let mut floors = df!("delay" => [1i64, 27], "best_floor_pct" => [7.0, 0.0]).unwrap();
         write(dir, "floors", &mut floors).unwrap();
+        // Both measures the study draws: the best test and the held-out best.
+        let twice = |v: Vec<String>| [v.clone(), v].concat();
         let mut sensitivity = df!(
-            "learner" => learners(), "factor" => ["hint", "hint", "wait", "wait"].map(String::from).to_vec(),
-            "delay" => [1i64, 27, 1, 27], "measure" => vec!["best".to_string(); 4], "pairs" => [10i64, 10, 10, 10],
-            "mean_difference_pct" => [3.0, -2.0, 0.0, 8.0], "ci95_low" => [1.0, -5.0, 0.0, 2.0],
-            "ci95_high" => [5.0, 1.0, 0.0, 14.0],
+            "learner" => twice(learners()),
+            "factor" => twice(["hint", "hint", "wait", "wait"].map(String::from).to_vec()),
+            "delay" => [1i64, 27, 1, 27, 1, 27, 1, 27],
+            "measure" => [vec!["best".to_string(); 4], vec!["held_out_best".to_string(); 4]].concat(),
+            "pairs" => [10i64; 8],
+            "mean_difference_pct" => [3.0, -2.0, 0.0, 8.0, 2.0, -1.0, 0.0, 6.0],
+            "ci95_low" => [1.0, -5.0, 0.0, 2.0, 0.5, -4.0, 0.0, 1.0],
+            "ci95_high" => [5.0, 1.0, 0.0, 14.0, 4.0, 1.5, 0.0, 11.0],
         )
         .unwrap();
         write(dir, "sensitivity", &mut sensitivity).unwrap();
@@ -332,6 +338,11 @@ mod tests {
                 // The literal reading's tables are named in the sidecar by their path.
                 let used = side["tables"].to_string();
                 assert!(used.contains("fig5.8/test/bootstrap_means.parquet"), "{used}");
+            }
+            if t.name == "sensitivity" {
+                let held_out = fdir.join("sensitivity-held-out-test.png");
+                assert!(files.contains(&held_out), "{files:?}");
+                assert_eq!(png_size(&held_out), SIZE);
             }
         }
     }
