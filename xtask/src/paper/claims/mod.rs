@@ -204,7 +204,11 @@ pub(super) fn delay_list(d: &[i64]) -> String {
     }
 }
 
+/// The span of the values, "—" when there are none (not "inf–-inf").
 fn range(v: &[(i64, f64)]) -> String {
+    if v.is_empty() {
+        return "—".into();
+    }
     let lo = v.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
     let hi = v.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
     let (lo, hi) = (pct(lo), pct(hi));
@@ -312,6 +316,13 @@ mod tests {
                 "{id} is not in CLAIMS"
             );
         }
+    }
+
+    #[test]
+    fn a_range_spans_its_values_and_an_empty_one_is_a_dash() {
+        assert_eq!(range(&[]), "—");
+        assert_eq!(range(&[(1, 40.0)]), pct(40.0));
+        assert_eq!(range(&[(1, 40.0), (2, 10.0)]), format!("{}–{}", pct(10.0), pct(40.0)));
     }
 
     #[test]
