@@ -408,6 +408,8 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
     // Learning targets whose cells are not all in the cache: (target, profile, not
     // cached, cells). A file's presence is what is counted (opening 26 000 cells would
     // make `list` slow); `reproduce` checks each one it reads.
+    // Targets marked "-" (a search not yet adopted) have no cells to count.
+    let unadopted = std::cell::Cell::new(false);
     // Targets that read the same experiments (fig 5.7-5.10) share one line.
     let mut to_compute: Vec<(Vec<&str>, String, &str, usize, usize)> = Vec::new();
     // The quick profile's cells are not committed (each computes in seconds): only
@@ -451,6 +453,7 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
                     }
                     Ok(format!("{n}m"))
                 } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
+                    unadopted.set(true);
                     Ok("-".to_string())
                 } else {
                     let cells = cells_of(&exps, p)?;
@@ -485,6 +488,7 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
             .iter()
             .map(|p| {
                 if e.missing_searched(p).is_some() {
+                    unadopted.set(true);
                     Ok("-".to_string())
                 } else {
                     let cells = e.cells(p)?;
@@ -502,10 +506,12 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
         );
     }
     if to_compute.is_empty() && note_generic.is_empty() {
-        println!(
-            "\nevery cell of the default and full profiles is in {}",
-            cache.dir().display()
-        );
+        let which = if unadopted.get() {
+            "of the default and full profiles counted above (not those marked -)"
+        } else {
+            "of the default and full profiles"
+        };
+        println!("\nevery cell {which} is in {}", cache.dir().display());
     } else {
         println!(
             "\nnot yet in {} (`reproduce` computes them first; `cargo xtask plan` lists them;\nquick cells are not committed and take seconds):",
