@@ -405,24 +405,10 @@ fn reproduce(
 fn list(exp_dir: &Path, results: &Path) -> Result<()> {
     let all = experiment::load_all(exp_dir)?;
     let cache = Cache::new(results);
-    // Learning targets whose cells are not all in the cache: (target, profile, not
-    // cached, cells). A file's presence is what is counted (opening 26 000 cells would
-    // make `list` slow); `reproduce` checks each one it reads.
+    // The default and full cells not yet cached, per target (`Uncached`).
+    let mut open: Vec<Uncached> = Vec::new();
     // Targets marked "-" (a search not yet adopted) have no cells to count.
-    let unadopted = std::cell::Cell::new(false);
-    // Targets that read the same experiments (fig 5.7-5.10) share one line.
-    let mut to_compute: Vec<(Vec<&str>, String, &str, usize, usize)> = Vec::new();
-    // The quick profile's cells are not committed (each computes in seconds): only
-    // default and full are reported.
-    let mut note = |name: &'static str, experiments: String, profile: &'static str, absent: usize, total: usize| {
-        if profile == "quick" {
-            return;
-        }
-        match to_compute.iter_mut().find(|x| x.1 == experiments && x.2 == profile) {
-            Some(x) => x.0.push(name),
-            None => to_compute.push((vec![name], experiments, profile, absent, total)),
-        }
-    };
+    let mut unadopted = false;
     println!(
         "{:<16} {:>7} {:>7} {:>7}  description",
         "target", "quick", "default", "full"
@@ -453,16 +439,12 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
                     }
                     Ok(format!("{n}m"))
                 } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
-                    unadopted.set(true);
+                    unadopted = true;
                     Ok("-".to_string())
                 } else {
                     let cells = cells_of(&exps, p)?;
-                    let keys: BTreeSet<&str> = cells.iter().map(|c| c.key.as_str()).collect();
-                    let absent = keys.iter().filter(|k| !cache.contains(k)).count();
-                    if absent > 0 {
-                        let names: Vec<&str> = exps.iter().map(|e| e.name.as_str()).collect();
-                        note(t.name, names.join(","), p, absent, keys.len());
-                    }
+                    let names: Vec<&str> = exps.iter().map(|e| e.name.as_str()).collect();
+                    note_uncached(&mut open, &cache, t.name, names.join(","), p, &cells);
                     Ok(cells.len().to_string())
                 }
             })
@@ -479,7 +461,6 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
         .iter()
         .flat_map(|t| t.experiments.iter().copied())
         .collect();
-    let mut note_generic: Vec<(String, &str, usize, usize)> = Vec::new();
     for e in all.values() {
         if used.contains(e.name.as_str()) || !matches!(e.body, experiment::Body::Learning(_)) {
             continue;
@@ -488,14 +469,11 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
             .iter()
             .map(|p| {
                 if e.missing_searched(p).is_some() {
-                    unadopted.set(true);
+                    unadopted = true;
                     Ok("-".to_string())
                 } else {
                     let cells = e.cells(p)?;
-                    let absent = cells.iter().filter(|c| !cache.contains(&c.key)).count();
-                    if absent > 0 && *p != "quick" {
-                        note_generic.push((e.name.clone(), p, absent, cells.len()));
-                    }
+                    note_uncached(&mut open, &cache, &e.name, e.name.clone(), p, &cells);
                     Ok(cells.len().to_string())
                 }
             })
@@ -505,8 +483,8 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
             e.name, counts[0], counts[1], counts[2], e.description
         );
     }
-    if to_compute.is_empty() && note_generic.is_empty() {
-        let which = if unadopted.get() {
+    if open.is_empty() {
+        let which = if unadopted {
             "of the default and full profiles counted above (not those marked -)"
         } else {
             "of the default and full profiles"
@@ -517,11 +495,14 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
             "\nnot yet in {} (`reproduce` computes them first; `cargo xtask plan` lists them;\nquick cells are not committed and take seconds):",
             cache.dir().display()
         );
-        for (names, _, profile, absent, total) in &to_compute {
-            println!("  {:<32} {profile:<8} {absent} of {total} cells", names.join(", "));
-        }
-        for (name, profile, absent, total) in &note_generic {
-            println!("  {name:<32} {profile:<8} {absent} of {total} cells");
+        for u in &open {
+            println!(
+                "  {:<32} {:<8} {} of {} cells",
+                u.names.join(", "),
+                u.profile,
+                u.absent,
+                u.total
+            );
         }
     }
     println!(
@@ -531,6 +512,52 @@ fn list(exp_dir: &Path, results: &Path) -> Result<()> {
         println!("  {:<20} {}", e.name, e.description);
     }
     Ok(())
+}
+
+/// Cells of a `list` line not yet in the cache (their file's presence is what is
+/// counted: opening 26 000 cells would make `list` slow; `reproduce` checks each one
+/// it reads).
+struct Uncached {
+    /// The targets of the line: those reading the same experiments (fig 5.7-5.10)
+    /// share one.
+    names: Vec<String>,
+    experiments: String,
+    profile: &'static str,
+    absent: usize,
+    total: usize,
+}
+
+/// Add `name`'s `cells` at `profile` to `open` if some are not cached. The quick
+/// profile's cells are never committed (each computes in seconds): not reported.
+fn note_uncached(
+    open: &mut Vec<Uncached>,
+    cache: &Cache,
+    name: &str,
+    experiments: String,
+    profile: &'static str,
+    cells: &[Cell],
+) {
+    if profile == "quick" {
+        return;
+    }
+    let keys: BTreeSet<&str> = cells.iter().map(|c| c.key.as_str()).collect();
+    let absent = keys.iter().filter(|k| !cache.contains(k)).count();
+    if absent == 0 {
+        return;
+    }
+    match open
+        .iter_mut()
+        .find(|u| u.experiments == experiments && u.profile == profile)
+    {
+        Some(u) => u.names.push(name.to_string()),
+        None => open.push(Uncached {
+            names: vec![name.to_string()],
+            experiments,
+            profile,
+            absent,
+            total: keys.len(),
+        }),
+    }
 }
 
 /// Which of a target's missing cells a plan holds (`plan --learners --delays`); empty

@@ -304,10 +304,11 @@ fn effects(job: &Job, df: &DataFrame, measure: &str, what: &str, stem: &Path) ->
         ints(df, "delay")?,
         strings(df, "measure")?,
     );
-    let (m, lo, hi) = (
+    let (m, lo, hi, n) = (
         floats(df, "mean_difference_pct")?,
         floats(df, "ci95_low")?,
         floats(df, "ci95_high")?,
+        ints(df, "pairs")?,
     );
     let mut panels: Vec<(String, BTreeMap<String, Vec<BarPoint>>)> = Vec::new();
     let mut pairs = 0;
@@ -315,6 +316,7 @@ fn effects(job: &Job, df: &DataFrame, measure: &str, what: &str, stem: &Path) ->
         if measures[i] != measure {
             continue;
         }
+        pairs = pairs.max(n[i].unwrap_or(0));
         if !panels.iter().any(|p| p.0 == learner[i]) {
             panels.push((learner[i].clone(), BTreeMap::new()));
         }
@@ -331,11 +333,6 @@ fn effects(job: &Job, df: &DataFrame, measure: &str, what: &str, stem: &Path) ->
             "{}: the sensitivity table has no row of measure {measure}",
             job.table_dir.display()
         );
-    }
-    for (i, p) in ints(df, "pairs")?.into_iter().enumerate() {
-        if measures[i] == measure {
-            pairs = pairs.max(p.unwrap_or(0));
-        }
     }
     let f = Effects {
         title: job.title(what, &format!("{pairs} seed pairs per point")),

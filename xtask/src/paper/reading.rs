@@ -7,7 +7,7 @@
 //! is told every force in flight, so the reading is judged where the memory cannot be
 //! what fails.
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 
 use super::Results;
 
@@ -114,13 +114,10 @@ pub fn describe(r: &Results, target: &str, profile: &str) -> Result<String> {
     for row in t.rows(&[("learner", JUDGE), ("measure", MEASURE)])? {
         // A null or NaN interval (one pair) would read as "contains 0" and let a
         // factor pass "below 0 at none" at a delay never judged: refuse it.
-        let finite = |col: &str| -> Result<f64> {
-            match t.f(col, row)? {
-                Some(x) if x.is_finite() => Ok(x),
-                other => bail!(
-                    "{target}/{profile}/sensitivity: {col} of {JUDGE} ({MEASURE}) row {row} is {other:?},                      the rule needs a finite effect and interval at every delay it judges"
-                ),
-            }
+        let finite = |col: &str| {
+            t.finite(col, row).with_context(|| {
+                format!("the rule needs a finite effect and interval at every delay it judges ({JUDGE}, {MEASURE})")
+            })
         };
         effects.push(Effect {
             factor: t.text("factor", row)?,

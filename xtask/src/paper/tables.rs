@@ -130,6 +130,19 @@ impl Tab {
         })
     }
 
+    /// A finite float (or integer) cell: a sentence never quotes, bounds or
+    /// aggregates a null or NaN cell without saying so.
+    pub fn finite(&self, col: &str, row: usize) -> Result<f64> {
+        match self.f(col, row)? {
+            Some(x) if x.is_finite() => Ok(x),
+            other => bail!(
+                "{}: {col} of row {row} is {}, not a finite number",
+                self.what,
+                other.map_or("null".to_string(), |x| x.to_string())
+            ),
+        }
+    }
+
     /// `col` in the first row for `delay` (per-delay tables such as `upper_bound`);
     /// None when no row has that delay or the cell is null.
     pub fn at_delay(&self, col: &str, delay: impl std::fmt::Display) -> Result<Option<f64>> {

@@ -28,7 +28,7 @@ fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, fil
         })
     };
     for row in rows {
-        let x = number(&t, column, row, path)?;
+        let x = t.finite(column, row)?;
         if !holds(x)? {
             bail!(
                 "the text around this assertion says every {column} of {path} {filters:?} is {op} {bound}, \
@@ -37,18 +37,6 @@ fn assert_rows(r: &Results, path: &str, column: &str, op: &str, bound: &str, fil
         }
     }
     Ok(String::new())
-}
-
-/// A finite number in `column` of `row`: a sentence never quotes, bounds or
-/// aggregates a null or NaN cell without saying so.
-fn number(t: &Tab, column: &str, row: usize, path: &str) -> Result<f64> {
-    match t.f(column, row)? {
-        Some(x) if x.is_finite() => Ok(x),
-        other => bail!(
-            "{path}: {column} of row {row} is {}, not a finite number",
-            other.map_or("null".to_string(), |x| x.to_string())
-        ),
-    }
 }
 
 /// The table at `path` and its rows matching `filters`, at least one, with every
@@ -124,7 +112,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
             let d = parse_decimals(decimals)?;
             let mut vals = Vec::new();
             for row in rows {
-                vals.push(number(&t, column, row, path)?);
+                vals.push(t.finite(column, row)?);
             }
             // `matching` returns at least one row.
             let v = match *agg {
@@ -156,7 +144,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
                 bail!("{path} {filters:?}: {} rows match, need exactly one", rows.len());
             };
             let d = parse_decimals(decimals)?;
-            Ok(format!("{:.d$}", number(&t, column, *row, path)?))
+            Ok(format!("{:.d$}", t.finite(column, *row)?))
         }
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
