@@ -5,7 +5,7 @@ use anyhow::{Result, anyhow, bail};
 
 use super::Results;
 use super::tables::Tab;
-use super::template::{matching, parse_decimals};
+use super::template::{decimal, matching, parse_decimals};
 
 /// `{{pivot …}}`: a Markdown table with one row per value of `row_key` and one column
 /// per value of `col_key` (in order of first appearance; numeric row keys in numeric
@@ -111,7 +111,7 @@ impl<'a> Spec<'a> {
     }
 
     fn render(&self, t: &Tab, row: usize, d: usize) -> Result<String> {
-        let num = |col: &str| -> Result<String> { Ok(t.f(col, row)?.map_or("—".into(), |v| format!("{v:.d$}"))) };
+        let num = |col: &str| -> Result<String> { Ok(t.f(col, row)?.map_or("—".into(), |v| decimal(v, d))) };
         Ok(match (self.interval, self.spread) {
             (Some((lo, hi)), _) => format!("{} [{}, {}]", num(self.main)?, num(lo)?, num(hi)?),
             (None, Some(sd)) => format!("{} ± {}", num(self.main)?, num(sd)?),

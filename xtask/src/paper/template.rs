@@ -53,6 +53,43 @@ pub(super) fn matching(r: &Results, path: &str, filters: &[&str]) -> Result<(Tab
     Ok((t, rows))
 }
 
+/// `v` to `d` decimals, a tie rounded away from zero on the number's decimal value, not
+/// its binary one: one mean summed in two orders (6.549999… in one table, 6.550000…2 in
+/// another) prints the same digits in both. The value is first cut to 12 significant
+/// digits, which absorbs the last bits a summation order moves.
+pub(super) fn decimal(v: f64, d: usize) -> String {
+    if !v.is_finite() || d > 15 {
+        return format!("{v:.d$}");
+    }
+    let sci = format!("{:.11e}", v.abs());
+    let Some((mantissa, exponent)) = sci.split_once('e') else {
+        return format!("{v:.d$}");
+    };
+    let (Ok(m), Ok(e)) = (mantissa.replace('.', "").parse::<i128>(), exponent.parse::<i32>()) else {
+        return format!("{v:.d$}");
+    };
+    // |v| = m · 10^(e − 11); the digits wanted are round(|v| · 10^d) = round(m · 10^k).
+    let k = e - 11 + d as i32;
+    let scaled = if k >= 0 {
+        match 10i128.checked_pow(k as u32).and_then(|p| m.checked_mul(p)) {
+            Some(x) => x,
+            None => return format!("{v:.d$}"),
+        }
+    } else if -k > 30 {
+        0
+    } else {
+        let q = 10i128.pow((-k) as u32);
+        (m + q / 2) / q
+    };
+    let unit = 10i128.pow(d as u32);
+    let sign = if v < 0.0 && scaled != 0 { "-" } else { "" };
+    if d == 0 {
+        format!("{sign}{scaled}")
+    } else {
+        format!("{sign}{}.{:0d$}", scaled / unit, scaled % unit)
+    }
+}
+
 pub(super) fn parse_decimals(decimals: &str) -> Result<usize> {
     decimals
         .parse()
@@ -121,7 +158,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
                 // In row order, so the same tables give the same digits.
                 _ => vals.iter().sum::<f64>() / vals.len() as f64,
             };
-            Ok(format!("{v:.d$}"))
+            Ok(decimal(v, d))
         }
         ["pivot", path, row_key, col_key, value, decimals, filters @ ..] => {
             pivot(r, path, row_key, col_key, value, decimals, filters)
@@ -144,7 +181,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
                 bail!("{path} {filters:?}: {} rows match, need exactly one", rows.len());
             };
             let d = parse_decimals(decimals)?;
-            Ok(format!("{:.d$}", t.finite(column, *row)?))
+            Ok(decimal(t.finite(column, *row)?, d))
         }
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \

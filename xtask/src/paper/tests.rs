@@ -212,3 +212,23 @@ fn the_second_reading_rule_refuses_an_undefined_effect() {
     assert!(e.contains("finite effect and interval"), "{e}");
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+#[test]
+fn decimals_round_ties_on_the_decimal_value() {
+    use super::template::decimal;
+    // One mean in two summation orders: the f64 nearest 6.55 lies just below it (and
+    // `format!` rounds it down), the other just above; both print 6.6.
+    assert_eq!(format!("{:.1}", 6.55), "6.5");
+    assert_eq!(decimal(6.55, 1), "6.6");
+    assert_eq!(decimal(6.550_000_000_000_002, 1), "6.6");
+    assert_eq!(decimal(-2.25, 1), "-2.3");
+    assert_eq!(decimal(99.95, 1), "100.0");
+    assert_eq!(decimal(1234.5, 0), "1235");
+    assert_eq!(decimal(0.04, 0), "0");
+    assert_eq!(decimal(-0.04, 1), "0.0");
+    assert_eq!(decimal(3.0, 2), "3.00");
+    assert_eq!(decimal(0.012_5, 3), "0.013");
+    assert_eq!(decimal(1e-20, 2), "0.00");
+    assert_eq!(decimal(2.5e20, 1), "250000000000000000000.0");
+    assert_eq!(decimal(f64::NAN, 1), "NaN");
+}

@@ -3,20 +3,43 @@
 
 use anyhow::Result;
 
-use super::super::{Profiles, Results};
+use super::super::{Profiles, Results, Tab};
 use super::{
     Claim, Verdict, all_some_none, ceiling_allows, delay_list, delayed, has_held_out, oracle_allows, pct, range,
 };
+
+/// The ESFQ learners the central claim is judged on. The thesis ran ESFQ with the
+/// reservoir SMAC found per delay; ours runs the spec's defaults, the search's
+/// incumbents and two variants, and the claim is judged on the best of them: every ESFQ
+/// whose Q-function sees reservoir features alone.
+const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
+
+/// The best ESFQ learner outside the rule: its readout also sees the plant state, which
+/// the thesis' does not, so it is reported beside the verdict and not in it.
+const OUTSIDE: &str = "esfq-extended-action-feedback";
+
+/// The rule's learner set, as the claims table states it.
+const VARIANTS_TEXT: &str = "one of the four ESFQ variants whose Q-function sees reservoir features alone (`esfq`, `esfq-searched`, `esfq-washout-1`, `esfq-action-feedback`)";
+
+/// "; outside the rule, …": the best seed of [`OUTSIDE`] in `column` of `max`, or
+/// nothing where the experiment does not run it.
+fn outside_note(max: &Tab, column: &str) -> Result<String> {
+    Ok(delayed(max.by_delay(OUTSIDE, column)?)
+        .into_iter()
+        .filter(|p| !p.1.is_nan())
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map_or(String::new(), |(d, x)| {
+            format!(
+                "; outside the rule, `{OUTSIDE}` (its readout also sees the plant state): best seed {x:.1} % at d = {d}"
+            )
+        }))
+}
 
 /// ESFQ's best run above 90 % at every delay; judged on the best of its variants.
 pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
     let esfq = delayed(max.by_delay("esfq", "max_over_seeds")?);
-    // The thesis ran ESFQ with the reservoir SMAC found per delay; ours runs the spec's
-    // defaults, the search's incumbents and two variants, and the claim is judged on
-    // the best of them.
-    const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
     let searched = delayed(max.by_delay("esfq-searched", "max_over_seeds")?);
     let mut variants: Vec<(i64, f64)> = Vec::new();
     for v in ESFQ_VARIANTS {
@@ -65,18 +88,52 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         ),
         None => None,
     };
-    // How high a typical run gets, not only the luckiest: the upper end of the
-    // bootstrap interval of the mean best test over seeds, over every ESFQ variant.
-    // fig 5.8's tables aggregate the same cells as fig 5.7's, so the profile of the
-    // claim (fig 5.7's) is the one they are read from.
+    // How high a typical run gets, not only the luckiest: the variant and delay with
+    // the highest mean over seeds (held out where the cells have it), with its 95 %
+    // bootstrap interval. fig 5.8's tables aggregate the same cells as fig 5.7's, so
+    // the profile of the claim (fig 5.7's) is the one they are read from.
     let means = r.table("fig5.8", p.of("fig5.7"), "bootstrap_means")?;
-    let mut mean_high: f64 = 0.0;
+    let (mean_col, low_col, high_col) = if held.is_some() && means.has("mean_held_out_best_pct") {
+        ("mean_held_out_best_pct", "held_out_ci95_low", "held_out_ci95_high")
+    } else {
+        ("mean_max_goal_reach_pct", "ci95_low", "ci95_high")
+    };
+    let mut top: Option<(f64, &str, i64, usize)> = None;
     for v in ESFQ_VARIANTS {
-        mean_high = delayed(means.by_delay(v, "ci95_high")?)
-            .iter()
-            .map(|p| p.1)
-            .fold(mean_high, f64::max);
+        for row in means.rows(&[("learner", v)])? {
+            let d = means.f("delay", row)?.unwrap_or(0.0) as i64;
+            if d < 1 {
+                continue;
+            }
+            if let Some(m) = means.f(mean_col, row)?.filter(|m| !m.is_nan())
+                && top.is_none_or(|t| m > t.0)
+            {
+                top = Some((m, v, d, row));
+            }
+        }
     }
+    let top_mean = match top {
+        Some((m, v, d, row)) => format!(
+            "the highest mean over seeds{}: {m:.1} % [{:.1}, {:.1}] (`{v}`, d = {d})",
+            if mean_col == "mean_held_out_best_pct" {
+                " on the held-out starts"
+            } else {
+                " of the best test"
+            },
+            means.f(low_col, row)?.unwrap_or(f64::NAN),
+            means.f(high_col, row)?.unwrap_or(f64::NAN),
+        ),
+        None => "no means over seeds in these results".into(),
+    };
+    // The learner outside the rule, where the experiment runs it.
+    let outside = outside_note(
+        &max,
+        if held.is_some() {
+            "max_held_out_best"
+        } else {
+            "max_over_seeds"
+        },
+    )?;
     Ok(Claim {
         id: "fig5.7-esfq",
         profile: p.of("fig5.7").to_string(),
@@ -84,7 +141,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} (searched reservoirs {}; best of all four ESFQ variants {}) over d = {}; {}; the 95 % bootstrap interval of the variants' mean over seeds ends at or below {mean_high:.1} % at every delay; {}; ceiling below 90 % from d = {}",
+            "ESFQ {} (searched reservoirs {}; best of all four ESFQ variants {}) over d = {}; {}; {top_mean}; {}; ceiling below 90 % from d = {}{outside}",
             range(&esfq),
             range(&searched),
             pct(best_esfq),
@@ -104,7 +161,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
             Verdict::NotReproduced
         },
         why: format!(
-            "judged on the held-out starts (on the test set where the results have none): partly if some seed's best-episode policy of any ESFQ variant exceeds 90 % there at some delay, else not reproduced; \
+            "judged on the held-out starts (on the test set where the results have none): partly if some seed's best-episode policy of {VARIANTS_TEXT} exceeds 90 % there at some delay, else not reproduced; \
              at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
              a model-based oracle reaches ≥ 90 % at d = {}",
             below90.first().map_or("—".to_string(), |d| d.to_string()),
@@ -189,8 +246,8 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
     let ne = narrow.by_delay("esfq", column)?;
     // With the thesis' washout of 10, `esfq` gets few patterns from short episodes;
     // the verdict takes, per delay, the best of the ESFQ variants run here.
-    let mut nb: Vec<(i64, f64)> = ne.clone();
-    for v in ["esfq-washout-1", "esfq-action-feedback"] {
+    let mut nb: Vec<(i64, f64)> = Vec::new();
+    for v in ESFQ_VARIANTS {
         for (d, x) in narrow.by_delay(v, column)? {
             match nb.iter_mut().find(|p| p.0 == d) {
                 Some(p) => p.1 = p.1.max(x),
@@ -212,16 +269,17 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "the same claim where it is physically possible: θ₀ ~ U[−0.003, 0.003] rad",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ (`esfq`) {}, best of the ESFQ variants {} over d = {} ({read}); the beam oracle reaches {}–{}",
+            "ESFQ (`esfq`) {}, best of the ESFQ variants {} over d = {} ({read}); the beam oracle reaches {}–{}{}",
             range(&ne),
             range(&nb),
             delay_list(&nb.iter().map(|p| p.0).collect::<Vec<_>>()),
             pct(oracle_min),
-            pct(oracle_max)
+            pct(oracle_max),
+            outside_note(&narrow, column)?,
         ),
         verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
         why: format!(
-            "confirmed if the best run of an ESFQ variant is > 90 % at every delay, partly if at some ({read})"
+            "confirmed if the best run of {VARIANTS_TEXT} is > 90 % at every delay, partly if at some ({read})"
         ),
     })
 }

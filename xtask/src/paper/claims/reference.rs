@@ -39,7 +39,7 @@ pub(super) fn nfq_reference(r: &Results, p: &Profiles) -> Result<Claim> {
         profile: p.of("nfq-reference").to_string(),
         section: "CLSquare's NFQ demo (ours, issue 18)",
         claim: "NFQ as CLSquare's cart-pole demo runs it (hint-to-goal, goal not terminal, its costs, net and test) learns the plant within about 100 episodes",
-        thesis: "not a thesis claim: our spec's reading of the demo's README, which states no episode count (it reports 97 of 99 nets holding the pole after 2000 episodes)",
+        thesis: "not a thesis claim: our spec's reading of the demo's README, which names net 97 of the 99 its run saved, one per episode, as keeping the pole up, usually inside the goal",
         ours: format!(
             "{fast} of {seeds} seeds reach {SUCCESS_PCT:.0} % of the test starts (in the goal at the last cycle) by episode {EPISODES_TO_80_WITHIN}; per seed, best test {}; the best episode's policy on 1000 held-out starts {}; on the demo's own test (10 starts, 500 cycles) at that episode {}",
             spread(&best),
