@@ -5,21 +5,9 @@ use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
 use super::{
-    Claim, Verdict, all_some_none, ceiling_allows, delay_list, delayed, has_held_out, oracle_allows, pct, range,
+    Claim, ESFQ_VARIANTS, OUTSIDE, VARIANTS_TEXT, Verdict, all_some_none, ceiling_allows, delay_list, delayed,
+    has_held_out, oracle_allows, pct, range,
 };
-
-/// The ESFQ learners the central claim is judged on. The thesis ran ESFQ with the
-/// reservoir SMAC found per delay; ours runs the spec's defaults, the search's
-/// incumbents and two variants, and the claim is judged on the best of them: every ESFQ
-/// whose Q-function sees reservoir features alone.
-const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
-
-/// The best ESFQ learner outside the rule: its readout also sees the plant state, which
-/// the thesis' does not, so it is reported beside the verdict and not in it.
-const OUTSIDE: &str = "esfq-extended-action-feedback";
-
-/// The rule's learner set, as the claims table states it.
-const VARIANTS_TEXT: &str = "one of the four ESFQ variants whose Q-function sees reservoir features alone (`esfq`, `esfq-searched`, `esfq-washout-1`, `esfq-action-feedback`)";
 
 /// "; outside the rule, …": the best seed of [`OUTSIDE`] in `column` of `max`, or
 /// nothing where the experiment does not run it.

@@ -3,16 +3,28 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict, oracle_allows, pct};
+use super::{Claim, ESFQ_VARIANTS, OUTSIDE, VARIANTS_TEXT, Verdict, oracle_allows, pct};
 
-/// ESFQ reaches 80 % in about 100 episodes; counted where the oracle reaches 80 %.
+/// ESFQ reaches 80 % in about 100 episodes; counted where the oracle reaches 80 %, over
+/// the ESFQ variants fig 5.7 is judged on.
 pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     let to80 = r.table("fig5.10", p.of("fig5.10"), "episodes_to_80")?;
     let bound = r.table("fig5.7", p.of("fig5.10"), "upper_bound")?;
     // Only where a model-based controller reaches 80 % of the starts is 80 % shown
     // possible.
-    let (eh, ea) = reached(&to80, "esfq", &|d| d >= 1 && oracle_allows(&bound, d, 80.0))?;
-    let (_, all_esfq) = reached(&to80, "esfq", &|d| d >= 1)?;
+    let shown = |d: i64| d >= 1 && oracle_allows(&bound, d, 80.0);
+    let (mut eh, mut ea, mut all_esfq) = (0.0, 0.0, 0.0);
+    let mut which: Vec<String> = Vec::new();
+    for v in ESFQ_VARIANTS {
+        let (h, a) = reached(&to80, v, &shown)?;
+        eh += h;
+        ea += a;
+        all_esfq += reached(&to80, v, &|d| d >= 1)?.1;
+        if h > 0.0 {
+            which.push(format!("`{v}` {h:.0} of {a:.0}{}", mean_first(&to80, v, &shown)?));
+        }
+    }
+    let (oh, oa) = reached(&to80, OUTSIDE, &shown)?;
     Ok(Claim {
         id: "fig5.10-esfq",
         profile: p.of("fig5.10").to_string(),
@@ -20,7 +32,17 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ needs about 100 episodes on average to reach 80 %",
         thesis: "≈ 100 episodes",
         ours: format!(
-            "{eh:.0} of the {ea:.0} ESFQ runs at delays where the beam oracle reaches ≥ 80 % reach 80 % within 120 episodes ({all_esfq:.0} runs in all)"
+            "{eh:.0} of the {ea:.0} runs of the four ESFQ variants at delays where the beam oracle reaches ≥ 80 % reach 80 % within 120 episodes ({all_esfq:.0} runs in all{}){}",
+            if which.is_empty() {
+                String::new()
+            } else {
+                format!("; {}", which.join("; "))
+            },
+            if oa > 0.0 {
+                format!("; outside the rule, `{OUTSIDE}` {oh:.0} of {oa:.0}")
+            } else {
+                String::new()
+            },
         ),
         verdict: if ea == 0.0 {
             Verdict::NotTestable
@@ -29,7 +51,32 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             Verdict::Partly
         },
-        why: "over the delays where the beam oracle reaches ≥ 80 %: not reproduced if no ESFQ run reaches 80 % within 120 episodes, else partly".into(),
+        why: format!(
+            "over the delays where the beam oracle reaches ≥ 80 %: not reproduced if no run of {VARIANTS_TEXT} reaches 80 % within 120 episodes, else partly"
+        ),
+    })
+}
+
+/// ", after E episodes on average": the mean first episode at 80 % over the runs of
+/// `learner` that got there, at the delays `keep` accepts (weighted by those runs).
+fn mean_first(to80: &Tab, learner: &str, keep: &dyn Fn(i64) -> bool) -> Result<String> {
+    let (mut sum, mut n) = (0.0, 0.0);
+    for row in to80.rows(&[("learner", learner)])? {
+        if !keep(to80.f("delay", row)?.unwrap_or(0.0) as i64) {
+            continue;
+        }
+        let hit = to80.f("seeds_reached", row)?.unwrap_or(0.0);
+        if let Some(m) = to80.f("mean_first_episode_80", row)?.filter(|m| !m.is_nan())
+            && hit > 0.0
+        {
+            sum += m * hit;
+            n += hit;
+        }
+    }
+    Ok(if n > 0.0 {
+        format!(", after {:.0} episodes on average", sum / n)
+    } else {
+        String::new()
     })
 }
 

@@ -4,9 +4,9 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict, any_value, delay_list, floor_at, learns};
+use super::{Claim, ESFQ_VARIANTS, Verdict, any_value, delay_list, floor_at, learns};
 
-/// ESFQ's mean above NFQ's; the better of the default and the searched reservoirs.
+/// ESFQ's mean above NFQ's; the best of the ESFQ variants fig 5.7 is judged on.
 pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
     // Only delays where some learner's mean over seeds lies above what a policy that
     // learns nothing reaches count: elsewhere every learner sits at the floor and an
@@ -21,7 +21,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
     let thin: Vec<i64> = margins.iter().filter(|m| m.1 < THIN_MARGIN).map(|m| m.0).collect();
     // Per ESFQ learner: at those delays, how often the interval of its difference to
     // NFQ lies above 0, below 0, or around it.
-    let tally = |learner: &str| -> Result<(usize, usize, usize, Vec<i64>)> {
+    let tally = |learner: &str| -> Result<Tally> {
         let (mut better, mut worse, mut open) = (0, 0, 0);
         let mut better_at: Vec<i64> = Vec::new();
         for row in diffs.rows(&[("learner", learner)])? {
@@ -57,7 +57,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         .rows(&[("learner", "esfq")])?
         .first()
         .map_or(Ok(None), |&i| means.f("seeds", i))?;
-    let rule = |(better, worse, open, _): &(usize, usize, usize, Vec<i64>)| {
+    let rule = |(better, worse, open, _): &Tally| {
         if better + worse + open > 0 && *better == better + worse + open {
             Verdict::Confirmed
         } else if better > worse {
@@ -67,17 +67,21 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         }
     };
     // The thesis' ESFQ was tuned by its search: the searched reservoirs count as much
-    // as the defaults, and the verdict is the better of the two.
-    let (plain, tuned) = (tally("esfq")?, tally("esfq-searched")?);
-    let verdict58 = [rule(&plain), rule(&tuned)]
-        .into_iter()
+    // as the defaults, and so do the other variants; the verdict is the best of them.
+    let tallies: Vec<(&str, Tally)> = ESFQ_VARIANTS
+        .iter()
+        .map(|&v| Ok((v, tally(v)?)))
+        .collect::<Result<_>>()?;
+    let verdict58 = tallies
+        .iter()
+        .map(|(_, t)| rule(t))
         .min_by_key(|v| match v {
             Verdict::Confirmed => 0,
             Verdict::Partly => 1,
             _ => 2,
         })
         .unwrap_or(Verdict::NotReproduced);
-    let describe = |name: &str, (better, worse, open, at): &(usize, usize, usize, Vec<i64>)| {
+    let describe = |name: &str, (better, worse, open, at): &Tally| {
         let above = if at.is_empty() {
             "none".to_string()
         } else {
@@ -92,7 +96,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "ESFQ's mean over seeds stays high and above delay-line NFQ's, which decays with delay",
         thesis: "ESFQ high and tight; NFQ decays",
         ours: format!(
-            "ESFQ − NFQ {}, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}{}): {}; {}",
+            "ESFQ − NFQ {}, 95 % studentised bootstrap interval over {} seeds, at the {} delays where some learner learns, above the {} (d = {}{}): {}",
             if any_value(&diffs, "held_out_ci95_low")? {
                 "on the best episodes' policies on the held-out starts"
             } else {
@@ -107,17 +111,25 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             } else {
                 format!("; by less than {THIN_MARGIN} point at d = {}", delay_list(&thin))
             },
-            describe("defaults", &plain),
-            describe("searched reservoirs", &tuned),
+            tallies
+                .iter()
+                .filter(|(_, t)| t.0 + t.1 + t.2 > 0)
+                .map(|(v, t)| describe(&format!("`{v}`"), t))
+                .collect::<Vec<_>>()
+                .join("; "),
         ),
         verdict: if informative.is_empty() {
             Verdict::NotTestable
         } else {
             verdict58
         },
-        why: "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference (of the held-out figures where the runs have them), for the defaults and the searched reservoirs, the better of the two: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay".into(),
+        why: "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference (of the held-out figures where the runs have them), for each of the four ESFQ variants whose Q-function sees reservoir features alone (`esfq`, `esfq-searched`, `esfq-washout-1`, `esfq-action-feedback`), the best of them: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay".into(),
     })
 }
+
+/// An ESFQ learner's intervals of its difference to NFQ at the informative delays:
+/// (above 0, below 0, containing 0, the delays where above 0).
+type Tally = (usize, usize, usize, Vec<i64>);
 
 /// A margin over the floor [points] below which a delay counts, but the claims table
 /// says that it passes by a hair.

@@ -23,6 +23,19 @@ use super::Results;
 use super::profiles::Profiles;
 use super::tables::Tab;
 
+/// The ESFQ learners every ESFQ claim of fig 5.7–5.10 is judged on. The thesis ran
+/// ESFQ with the reservoir SMAC found per delay; ours runs the spec's defaults, the
+/// search's incumbents and two variants, and a claim is judged on the best of them:
+/// every ESFQ whose Q-function sees reservoir features alone.
+pub(super) const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
+
+/// The best ESFQ learner outside the rules: its readout also sees the plant state, which
+/// the thesis' does not, so it is reported beside a verdict and not in it.
+pub(super) const OUTSIDE: &str = "esfq-extended-action-feedback";
+
+/// The rules' learner set, as the claims table states it.
+pub(super) const VARIANTS_TEXT: &str = "one of the four ESFQ variants whose Q-function sees reservoir features alone (`esfq`, `esfq-searched`, `esfq-washout-1`, `esfq-action-feedback`)";
+
 /// How a claim fared.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verdict {
