@@ -12,8 +12,9 @@
 //! W_in and W are drawn once per run and never trained. W has N(0, 1) entries
 //! (optionally orthogonalised first), a fraction `reservoir_sparsity` of them zeroed,
 //! and is rescaled so that its largest |eigenvalue| equals `spectral_radius`: below 1
-//! the state forgets its start and the input history fades at a rate set by it. The
-//! action never enters the reservoir; it goes to the readout only.
+//! the state forgets its start and the input history fades at a rate set by it. As in
+//! the thesis the action goes to the readout only, unless `action_feedback` (not in the
+//! thesis) feeds the previous one in as one more input.
 
 use nalgebra::DMatrix;
 use rand::Rng;

@@ -30,8 +30,8 @@ pub enum OutputUnit {
 #[serde(rename_all = "snake_case")]
 pub enum Precision {
     /// f32 activations and products in the blocked kernel of `kernel.rs`; gradient
-    /// sums across blocks, weights and Rprop state in f64. About 4× faster than f64
-    /// on AVX-512; the same bits on every vector unit.
+    /// sums across blocks, weights and Rprop state in f64. About 3–9× faster than f64
+    /// on AVX-512, by batch shape (README, Performance); the same bits on every vector unit.
     #[default]
     F32,
     /// The reference path: f64 throughout, one GEMM per layer per pass over the
