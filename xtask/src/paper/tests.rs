@@ -232,3 +232,36 @@ fn decimals_round_ties_on_the_decimal_value() {
     assert_eq!(decimal(2.5e20, 1), "250000000000000000000.0");
     assert_eq!(decimal(f64::NAN, 1), "NaN");
 }
+
+/// Fig 5.8 compares the ESFQ variants with delay-line NFQ only: rows of a difference
+/// against another learner, however far above 0, leave its verdict and text alone.
+#[test]
+fn fig5_8_reads_only_the_differences_against_delay_line_nfq() {
+    let tmp = std::env::temp_dir().join(format!("xtask-paper-versus-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    sentinel_results(&tmp, None, None, "default", "default");
+    let before = claims(&Results::new(&tmp), &Profiles::all("default")).unwrap();
+    let dir = tmp.join("fig5.8").join("default");
+    let mut df = read_table(&dir, "bootstrap_differences").unwrap();
+    let n = df.height();
+    let mut other = df.clone();
+    other
+        .with_column(Column::new("versus".into(), vec!["nfq-augmented"; n]))
+        .unwrap();
+    for (col, v) in [
+        ("ci95_low", 50.0),
+        ("ci95_high", 60.0),
+        ("held_out_ci95_low", 50.0),
+        ("held_out_ci95_high", 60.0),
+    ] {
+        other.with_column(Column::new(col.into(), vec![v; n])).unwrap();
+    }
+    df.vstack_mut(&other).unwrap();
+    crate::aggregate::write(&dir, "bootstrap_differences", &mut df).unwrap();
+    let after = claims(&Results::new(&tmp), &Profiles::all("default")).unwrap();
+    let (b, a) = [&before, &after]
+        .map(|c| c.iter().find(|c| c.id == "fig5.8").unwrap())
+        .into();
+    assert_eq!((&b.ours, b.verdict), (&a.ours, a.verdict));
+    std::fs::remove_dir_all(&tmp).ok();
+}

@@ -3,6 +3,8 @@
 
 use anyhow::Result;
 
+use super::super::template::decimal;
+
 use super::super::{Profiles, Results, Tab};
 use super::{
     Claim, ESFQ_VARIANTS, OUTSIDE, VARIANTS_TEXT, Verdict, all_some_none, ceiling_allows, delay_list, delayed,
@@ -18,7 +20,8 @@ fn outside_note(max: &Tab, column: &str) -> Result<String> {
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .map_or(String::new(), |(d, x)| {
             format!(
-                "; outside the rule, `{OUTSIDE}` (its readout also sees the plant state): best seed {x:.1} % at d = {d}"
+                "; outside the rule, `{OUTSIDE}` (its readout also sees the plant state): best seed {} % at d = {d}",
+                decimal(x, 1)
             )
         }))
 }
@@ -52,16 +55,18 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     // The best run is picked among 200 evaluations on the same 100 test starts; the
     // verdict reads that run's policy on 1000 held-out starts instead, where the cells
     // have them (results aggregated before they existed have only the test set).
+    // Only the variants' own held-out figures count: another learner's would not make
+    // the verdict read the held-out starts.
     let held: Option<f64> = if has_held_out(&max)? {
-        let mut h: f64 = 0.0;
+        let mut h: Option<f64> = None;
         for v in ESFQ_VARIANTS {
-            h = delayed(max.by_delay(v, "max_held_out_best")?)
-                .iter()
-                .map(|p| p.1)
-                .filter(|x| !x.is_nan())
-                .fold(h, f64::max);
+            for (_, x) in delayed(max.by_delay(v, "max_held_out_best")?) {
+                if !x.is_nan() {
+                    h = Some(h.map_or(x, |h| h.max(x)));
+                }
+            }
         }
-        Some(h)
+        h
     } else {
         None
     };
@@ -102,14 +107,15 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     }
     let top_mean = match top {
         Some((m, v, d, row)) => format!(
-            "the highest mean over seeds{}: {m:.1} % [{:.1}, {:.1}] (`{v}`, d = {d})",
+            "the highest mean over seeds{}: {} % [{}, {}] (`{v}`, d = {d})",
             if mean_col == "mean_held_out_best_pct" {
                 " on the held-out starts"
             } else {
                 " of the best test"
             },
-            means.f(low_col, row)?.unwrap_or(f64::NAN),
-            means.f(high_col, row)?.unwrap_or(f64::NAN),
+            decimal(m, 1),
+            decimal(means.f(low_col, row)?.unwrap_or(f64::NAN), 1),
+            decimal(means.f(high_col, row)?.unwrap_or(f64::NAN), 1),
         ),
         None => "no means over seeds in these results".into(),
     };
@@ -135,7 +141,8 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
             pct(best_esfq),
             delay_list(&delays),
             held.map_or("no held-out figures in these results".to_string(), |h| format!(
-                "the seeds' best-episode policies on the held-out starts: at most {h:.1} %"
+                "the seeds' best-episode policies on the held-out starts: at most {} %",
+                decimal(h, 1)
             )),
             floor_max.map_or("no floors in these results".to_string(), |f| format!(
                 "the best policy that learns nothing reaches up to {}",
@@ -231,12 +238,18 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
             "the test set's best of 200; these runs have no held-out set",
         )
     };
-    let ne = narrow.by_delay("esfq", column)?;
+    let ne = delayed(narrow.by_delay("esfq", column)?);
     // With the thesis' washout of 10, `esfq` gets few patterns from short episodes;
-    // the verdict takes, per delay, the best of the ESFQ variants run here.
+    // the verdict takes, per delay, the best of the ESFQ variants run here (the
+    // experiment need not run all four: it has no searched reservoirs).
+    let mut present: Vec<&str> = Vec::new();
     let mut nb: Vec<(i64, f64)> = Vec::new();
     for v in ESFQ_VARIANTS {
-        for (d, x) in narrow.by_delay(v, column)? {
+        let rows = delayed(narrow.by_delay(v, column)?);
+        if !rows.is_empty() {
+            present.push(v);
+        }
+        for (d, x) in rows {
             match nb.iter_mut().find(|p| p.0 == d) {
                 Some(p) => p.1 = p.1.max(x),
                 None => nb.push((d, x)),
@@ -246,6 +259,9 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
     let nu = r.table("narrow-starts", p.of("narrow-starts"), "upper_bound")?;
     let (mut oracle_min, mut oracle_max) = (f64::INFINITY, f64::NEG_INFINITY);
     for row in 0..nu.frame().height() {
+        if nu.f("delay", row)?.is_none_or(|d| d < 1.0) {
+            continue;
+        }
         let v = nu.f("oracle_beam_pct", row)?.unwrap_or(f64::NAN);
         oracle_min = oracle_min.min(v);
         oracle_max = oracle_max.max(v);
@@ -267,7 +283,8 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
         ),
         verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
         why: format!(
-            "confirmed if the best run of {VARIANTS_TEXT} is > 90 % at every delay, partly if at some ({read})"
+            "confirmed if the best run of one of the ESFQ variants run from these starts ({}; those of the four whose Q-function sees reservoir features alone) is > 90 % at every delay, partly if at some ({read})",
+            present.iter().map(|v| format!("`{v}`")).collect::<Vec<_>>().join(", ")
         ),
     })
 }

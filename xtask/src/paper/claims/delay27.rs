@@ -3,6 +3,8 @@
 
 use anyhow::Result;
 
+use super::super::template::decimal;
+
 use super::super::{Profiles, Results, Tab};
 use super::{Claim, Verdict};
 
@@ -14,7 +16,7 @@ pub(super) fn fig5_9(r: &Results, p: &Profiles) -> Result<Claim> {
     let late = |learner: &str| at27(&curves, learner, "mean_goal_reach_pct", 61.0, 120.0);
     let ceiling27 = ceiling27(r, p)?;
     let (le, ln) = (late("esfq")?, late("nfq-delay-line")?);
-    let fmt = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{x:.1} %"));
+    let fmt = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{} %", decimal(x, 1)));
     Ok(Claim {
         id: "fig5.9",
         profile: p.of("fig5.9").to_string(),
@@ -39,7 +41,7 @@ pub(super) fn fig5_9_spread(r: &Results, p: &Profiles) -> Result<Claim> {
     // The standard deviation over seeds, averaged over the episodes.
     let spread = |learner: &str| at27(&curves, learner, "std_goal_reach_pct", 1.0, f64::INFINITY);
     let (se, sn) = (spread("esfq")?, spread("nfq-delay-line")?);
-    let pts = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{x:.1} points"));
+    let pts = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{} points", decimal(x, 1)));
     Ok(Claim {
         id: "fig5.9-spread",
         profile: p.of("fig5.9").to_string(),

@@ -2,6 +2,8 @@
 
 use anyhow::Result;
 
+use super::super::template::decimal;
+
 use super::super::{Profiles, Results, Tab};
 use super::{Claim, ESFQ_VARIANTS, OUTSIDE, VARIANTS_TEXT, Verdict, oracle_allows, pct};
 
@@ -74,7 +76,7 @@ fn mean_first(to80: &Tab, learner: &str, keep: &dyn Fn(i64) -> bool) -> Result<S
         }
     }
     Ok(if n > 0.0 {
-        format!(", after {:.0} episodes on average", sum / n)
+        format!(", after {} episodes on average", decimal(sum / n, 0))
     } else {
         String::new()
     })
@@ -106,14 +108,16 @@ pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
             pct(ceiling_above15),
             pct(oracle_above15)
         ),
-        verdict: if na == 0.0 || ceiling_above15 < 80.0 || oracle_above15 < 80.0 {
+        // `oracle_allows` decides which delays count (the ceiling where the oracle was not
+        // run); the maxima above only describe them.
+        verdict: if na == 0.0 {
             Verdict::NotTestable
         } else if nh == 0.0 {
             Verdict::Confirmed
         } else {
             Verdict::Partly
         },
-        why: "over the d > 15 where the beam oracle reaches 80 %: not testable at none (no controller is shown to), else confirmed if no NFQ run there reaches 80 %".into(),
+        why: "over the d > 15 where the beam oracle reaches 80 %: not testable at none (no controller is shown to), else confirmed if no NFQ run there reaches 80 %, partly if some do".into(),
     })
 }
 

@@ -24,7 +24,7 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
     let tally = |learner: &str| -> Result<Tally> {
         let (mut better, mut worse, mut open) = (0, 0, 0);
         let mut better_at: Vec<i64> = Vec::new();
-        for row in diffs.rows(&[("learner", learner)])? {
+        for row in diffs.rows(&[("learner", learner), ("versus", "nfq-delay-line")])? {
             let d = diffs.f("delay", row)?.unwrap_or(-1.0) as i64;
             if d < 1 || !informative.contains(&d) {
                 continue;

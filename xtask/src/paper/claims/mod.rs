@@ -191,7 +191,7 @@ pub fn verdict(r: &Results, id: &str, p: &Profiles) -> Result<String> {
 }
 
 fn pct(x: f64) -> String {
-    format!("{x:.0} %")
+    format!("{} %", super::template::decimal(x, 0))
 }
 
 /// Delays as text, runs of consecutive ones as ranges: `1–5, 10, 20`; `—` for none.

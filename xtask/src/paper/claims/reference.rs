@@ -3,6 +3,8 @@
 
 use anyhow::Result;
 
+use super::super::template::decimal;
+
 use super::super::{Profiles, Results};
 use super::{Claim, Verdict};
 use crate::aggregate::{EPISODES_TO_80_WITHIN, SUCCESS_PCT};
@@ -30,7 +32,12 @@ pub(super) fn nfq_reference(r: &Results, p: &Profiles) -> Result<Claim> {
         let mut v = v.to_vec();
         v.sort_by(f64::total_cmp);
         match (v.first(), v.get(v.len() / 2), v.last()) {
-            (Some(lo), Some(mid), Some(hi)) => format!("{lo:.1}–{hi:.1} % (median seed {mid:.1} %)"),
+            (Some(lo), Some(mid), Some(hi)) => format!(
+                "{}–{} % (median seed {} %)",
+                decimal(*lo, 1),
+                decimal(*hi, 1),
+                decimal(*mid, 1)
+            ),
             _ => "—".into(),
         }
     };

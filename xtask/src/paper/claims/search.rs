@@ -3,9 +3,11 @@
 
 use anyhow::Result;
 
+use super::super::template::decimal;
+
 use super::super::{Profiles, Results};
 use super::{Claim, Verdict, all_some_none, pct};
-use crate::figures::search::Evaluations;
+use crate::figures::search::{Evaluations, MIN_SUCCESSES};
 
 /// 1561 of 5600 configurations above 80 %: the share of ours.
 pub(super) fn fig5_5(r: &Results, p: &Profiles) -> Result<Claim> {
@@ -18,12 +20,14 @@ pub(super) fn fig5_5(r: &Results, p: &Profiles) -> Result<Claim> {
         claim: "1561 of 5600 searched configurations reached > 80 %",
         thesis: "1561 of 5600 (28 %)",
         ours: format!("{hit} of {n} ({})", pct(100.0 * hit as f64 / n.max(1) as f64)),
-        verdict: if (hit as f64) < 0.05 * n as f64 {
+        verdict: if n == 0 {
+            Verdict::NotTestable
+        } else if (hit as f64) < 0.05 * n as f64 {
             Verdict::NotReproduced
         } else {
             Verdict::Partly
         },
-        why: "not reproduced below 5 % of the configurations".into(),
+        why: "a configuration counts if its best test reaches ≥ 80 % (the thesis writes both \"80 % or more\" and \"more than 80 %\"); not reproduced below 5 % of the configurations, else partly; not testable without evaluations".into(),
     })
 }
 
@@ -54,7 +58,9 @@ pub(super) fn fig5_4(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             Verdict::NotReproduced
         },
-        why: "the correlations are defined over configurations that reached 80 %; with such a set: confirmed if all signs hold, partly if at least half; a signed correlation counts from r = ±0.1 in its direction, ≈ 0 means r within ±0.1".into(),
+        why: format!(
+            "the correlations are defined over configurations that reached 80 %; with at least {MIN_SUCCESSES} of them: confirmed if all signs hold, partly if at least half; a signed correlation counts from r = ±0.1 in its direction, ≈ 0 means r within ±0.1"
+        ),
     })
 }
 
@@ -100,7 +106,9 @@ pub(super) fn fig5_6(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             Verdict::NotReproduced
         },
-        why: "needs configurations that reached 80 %; confirmed if ≥ 90 % of them are logistic".into(),
+        why: format!(
+            "needs at least {MIN_SUCCESSES} configurations that reached 80 %; confirmed if ≥ 90 % of them are logistic, else not reproduced"
+        ),
     })
 }
 
@@ -136,7 +144,11 @@ pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles) -> Result<Claim> {
         thesis: "mostly inside those ranges",
         ours: format!(
             "{}, against all configurations: {}",
-            if fallback { "over the best quarter of each delay (no successful set)" } else { "over the successful set" },
+            if fallback {
+                "over the best quarter of each delay (no successful set)"
+            } else {
+                "over the successful set"
+            },
             ranges
                 .iter()
                 .map(|(name, lo, hi, sel, all)| format!("{name} in [{lo}, {hi}] {} vs {}", pct(*sel), pct(*all)))
@@ -148,7 +160,9 @@ pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles) -> Result<Claim> {
         } else {
             all_some_none(mostly, ranges.len())
         },
-        why: "needs configurations that reached 80 %; with them: a range holds if more than half of them lie in it and more than of all configurations; confirmed if every range holds, partly if some".into(),
+        why: format!(
+            "needs at least {MIN_SUCCESSES} configurations that reached 80 %; with them: a range holds if more than half of them lie in it and more than of all configurations; confirmed if every range holds, partly if some"
+        ),
     })
 }
 
@@ -179,7 +193,7 @@ fn fig54_signs(e: &Evaluations) -> (usize, usize, String) {
             s => r * f64::from(s) >= 0.1,
         };
         agree += usize::from(holds);
-        listed.push(format!("{label} {r:.2}{}", if holds { " ✓" } else { " ✗" }));
+        listed.push(format!("{label} {}{}", decimal(r, 2), if holds { " ✓" } else { " ✗" }));
     }
     (agree, FIG54_SIGNS.len(), listed.join(", "))
 }
@@ -190,5 +204,5 @@ fn fig54_signs(e: &Evaluations) -> (usize, usize, String) {
 fn selection(r: &Results, p: &Profiles) -> Result<(Evaluations, usize, bool)> {
     let e = Evaluations::read(r.table("hpo", p.of("hpo"), "evaluations")?.frame())?;
     let hit = e.columns["max_goal_reach_pct"].iter().filter(|&&m| m >= 80.0).count();
-    Ok((e, hit, hit < crate::figures::search::MIN_SUCCESSES))
+    Ok((e, hit, hit < MIN_SUCCESSES))
 }
