@@ -30,7 +30,7 @@ pub(super) fn fig5_9(r: &Results, p: &Profiles) -> Result<Claim> {
             fmt(ln)
         ),
         verdict: esfq_above_at27(ceiling27, le, ln),
-        why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean over episodes 61–120 is above NFQ's".into(),
+        why: "not testable if < 10 % of the starts survive the delay (or a learner has no d = 27 curve); else confirmed if ESFQ's mean over episodes 61–120 is above NFQ's".into(),
     })
 }
 
@@ -54,17 +54,19 @@ pub(super) fn fig5_9_spread(r: &Results, p: &Profiles) -> Result<Claim> {
             pts(sn)
         ),
         verdict: esfq_above_at27(ceiling27, se, sn),
-        why: "not testable if < 10 % of the starts survive the delay; else confirmed if ESFQ's mean standard deviation is the larger".into(),
+        why: "not testable if < 10 % of the starts survive the delay (or a learner has no d = 27 curve); else confirmed if ESFQ's mean standard deviation is the larger".into(),
     })
 }
 
 /// Fig 5.9's rule: not testable where fewer than 10 % of the starts survive the 27
-/// cycles of delay, else whether ESFQ's figure is above NFQ's.
+/// cycles of delay or a curve is missing, else whether ESFQ's figure is above NFQ's.
 fn esfq_above_at27(ceiling: Option<f64>, esfq: Option<f64>, nfq: Option<f64>) -> Verdict {
     match (ceiling, esfq, nfq) {
         (Some(c), _, _) if c < 10.0 => Verdict::NotTestable,
         (_, Some(a), Some(b)) if a > b => Verdict::Confirmed,
-        _ => Verdict::NotReproduced,
+        (_, Some(_), Some(_)) => Verdict::NotReproduced,
+        // A learner without a d = 27 curve in these results: nothing to compare.
+        _ => Verdict::NotTestable,
     }
 }
 
@@ -84,4 +86,18 @@ fn at27(curves: &Tab, learner: &str, column: &str, from: f64, to: f64) -> Result
 fn ceiling27(r: &Results, p: &Profiles) -> Result<Option<f64>> {
     r.table("fig5.7", p.of("fig5.9"), "upper_bound")?
         .at_delay("reachable_pct", 27)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fig5_9_is_not_testable_without_both_curves_or_behind_a_low_ceiling() {
+        assert_eq!(esfq_above_at27(Some(50.0), None, Some(1.0)), Verdict::NotTestable);
+        assert_eq!(esfq_above_at27(Some(50.0), Some(1.0), None), Verdict::NotTestable);
+        assert_eq!(esfq_above_at27(Some(5.0), Some(2.0), Some(1.0)), Verdict::NotTestable);
+        assert_eq!(esfq_above_at27(Some(50.0), Some(2.0), Some(1.0)), Verdict::Confirmed);
+        assert_eq!(esfq_above_at27(None, Some(1.0), Some(2.0)), Verdict::NotReproduced);
+    }
 }

@@ -1,7 +1,7 @@
 //! §5.5.2 and §5.5.3: the linear (ridge) readout, on the pendulum and with a very
 //! large reservoir.
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 
 use super::super::{Profiles, Results, Tab};
 use super::{Claim, Verdict, comparative, has_held_out, pct};
@@ -29,6 +29,12 @@ pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
         .is_some();
     let ridge = rp.by_delay("esfq-ridge", column)?;
     let mlp = rp.by_delay("esfq", column)?;
+    if ridge.is_empty() || mlp.is_empty() {
+        bail!(
+            "ridge-pendulum/{}/max_goal_reach: no rows of learner `esfq-ridge` or `esfq`",
+            p.of("ridge-pendulum")
+        );
+    }
     let (rb, mb) = (
         ridge.iter().map(|p| p.1).fold(0.0, f64::max),
         mlp.iter().map(|p| p.1).fold(0.0, f64::max),
