@@ -23,6 +23,9 @@
 //!   the tables of READING, a target that runs `esfq-vs-nfq.toml` under another reading
 //!   (`second-reading`), beside their literal verdicts; `{{verdict-under READING ID
 //!   PROFILE}}`: one of them, for the text;
+//! - `{{verdict-is ID PROFILE WORD}}`, `{{verdict-under-is READING ID PROFILE WORD}}`:
+//!   nothing, or a failure once the claim's verdict is not WORD (`confirmed`, `partly`,
+//!   `not-reproduced`, `not-testable`): the `assert` of a sentence that names a verdict;
 //! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked;
 //! - `{{second-reading TARGET/PROFILE}}`: the factors [`reading::choose`] picks from
 //!   that `sensitivity` table (issue 18's declared rule), as a sentence.

@@ -6,7 +6,7 @@
 use anyhow::{Context, Result, anyhow, bail};
 
 use super::Results;
-use super::claims::{claims_table, reading_table, reading_verdict, verdict};
+use super::claims::{check_verdict, claims_table, reading_table, reading_verdict, verdict};
 use super::pivot::pivot;
 use super::profiles::Profiles;
 use super::tables::Tab;
@@ -143,6 +143,8 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         ["verdict", id, profiles @ ..] => verdict(r, id, &Profiles::parse(profiles)?),
         ["claims-under", reading, profile] => reading_table(r, reading, profile),
         ["verdict-under", reading, id, profile] => reading_verdict(r, reading, id, profile),
+        ["verdict-is", id, profile, word] => check_verdict(r, None, id, profile, word),
+        ["verdict-under-is", reading, id, profile, word] => check_verdict(r, Some(reading), id, profile, word),
         ["assert", path, column, op, bound, filters @ ..] => assert_rows(r, path, column, op, bound, filters),
         [agg @ ("max" | "min" | "mean"), path, column, decimals, filters @ ..] => {
             let (t, rows) = matching(r, path, filters)?;
@@ -185,7 +187,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         }
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
-             verdict-under READING ID P | figure T P | \
+             verdict-under READING ID P | verdict-is ID P WORD | verdict-under-is READING ID P WORD | figure T P | \
              value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
              pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V… | second-reading T/P)"
         ),

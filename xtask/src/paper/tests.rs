@@ -150,6 +150,27 @@ fn placeholders_expand_or_fail_with_a_clear_message() {
         render("{{assert fig5.7/default/upper_bound reachable_pct ~ 5}}", &r).unwrap_err()
     );
     assert!(e.contains("allowed: <"), "{e}");
+    // A verdict named in prose: nothing when it is the claim's, a failure naming both
+    // when it is not, and a clear error for a word that is no verdict.
+    let full = Results::new(&repo().join("results"));
+    assert_eq!(
+        render("{{verdict-is fig5.7-esfq full not-reproduced}}", &full).unwrap(),
+        ""
+    );
+    assert_eq!(
+        render("{{verdict-under-is second-reading fig5.7-esfq full partly}}", &full).unwrap(),
+        ""
+    );
+    let e = format!(
+        "{:#}",
+        render("{{verdict-is fig5.7-esfq full confirmed}}", &full).unwrap_err()
+    );
+    assert!(e.contains("\"confirmed\"") && e.contains("\"not reproduced\""), "{e}");
+    let e = format!(
+        "{:#}",
+        render("{{verdict-is fig5.7-esfq full maybe}}", &full).unwrap_err()
+    );
+    assert!(e.contains("none of confirmed"), "{e}");
     // A pivot lays one value out by two keys; alternatives in a filter select rows.
     let t = render(
         "{{pivot fig5.7/default/max_goal_reach delay learner max_over_seeds 0 delay=1|10 learner=esfq|nfq-delay-line}}",

@@ -173,6 +173,38 @@ pub fn reading_verdict(r: &Results, reading: &str, id: &str, profile: &str) -> R
     ))
 }
 
+/// `{{verdict-is …}}` / `{{verdict-under-is …}}`: prose that names a verdict in words
+/// fails the generation once the claim's verdict is another. `word` is the verdict with
+/// hyphens for spaces (`not-reproduced`); `reading` judges it under that reading.
+pub fn check_verdict(r: &Results, reading: Option<&str>, id: &str, profile: &str, word: &str) -> Result<String> {
+    let want = word.replace('-', " ");
+    let allowed = ["confirmed", "partly", "not reproduced", "not testable"];
+    if !allowed.contains(&want.as_str()) {
+        bail!("verdict `{word}` is none of confirmed, partly, not-reproduced, not-testable");
+    }
+    let p = Profiles::parse(&[profile])?;
+    let c = match reading {
+        Some(reading) => {
+            let Some((_, judge)) = READING_CLAIMS.iter().find(|(i, _)| *i == id) else {
+                bail!("claim `{id}` is not one a reading touches");
+            };
+            judge(&r.under(reading, &READING_TARGETS), &p)?
+        }
+        None => claims(r, &p)?
+            .into_iter()
+            .find(|c| c.id == id)
+            .ok_or_else(|| anyhow!("no claim `{id}`"))?,
+    };
+    if c.verdict.text() != want {
+        bail!(
+            "the text says claim `{id}`{} is \"{want}\", its verdict is \"{}\"",
+            reading.map_or(String::new(), |r| format!(" under `{r}`")),
+            c.verdict.text()
+        );
+    }
+    Ok(String::new())
+}
+
 /// One claim's verdict, for the section that discusses it.
 pub fn verdict(r: &Results, id: &str, p: &Profiles) -> Result<String> {
     let all = claims(r, p)?;

@@ -161,7 +161,7 @@ pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles) -> Result<Claim> {
             all_some_none(mostly, ranges.len())
         },
         why: format!(
-            "needs at least {MIN_SUCCESSES} configurations that reached 80 %; with them: a range holds if more than half of them lie in it and more than of all configurations; confirmed if every range holds, partly if some"
+            "needs at least {MIN_SUCCESSES} configurations that reached 80 %; with them: a range holds if more than half of them lie in it, a larger share than of all configurations; confirmed if every range holds, partly if some"
         ),
     })
 }
