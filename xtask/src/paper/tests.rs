@@ -128,48 +128,33 @@ fn delay_lists_fold_runs_into_ranges() {
 #[test]
 fn placeholders_expand_or_fail_with_a_clear_message() {
     let r = Results::new(&repo().join("results"));
+    let err = |text: &str| format!("{:#}", render(text, &r).unwrap_err());
     let v = render("{{value fig5.7/default/upper_bound reachable_pct 0 delay=10}}", &r).unwrap();
     assert_eq!(v, "43");
-    let e = format!(
-        "{:#}",
-        render("{{value fig5.7/default/upper_bound reachable_pct 0}}", &r).unwrap_err()
-    );
+    let e = err("{{value fig5.7/default/upper_bound reachable_pct 0}}");
     assert!(e.contains("rows match, need exactly one"), "{e}");
-    let e = format!("{:#}", render("{{nonsense}}", &r).unwrap_err());
+    let e = err("{{nonsense}}");
     assert!(e.contains("unknown placeholder"), "{e}");
     // An assertion that holds vanishes; one that fails names the sentence's fact.
     let ok = "{{assert fig5.7/default/upper_bound reachable_pct <= 100}}";
     assert_eq!(render(&format!("a{ok}b"), &r).unwrap(), "ab");
-    let e = format!(
-        "{:#}",
-        render("{{assert fig5.7/default/upper_bound reachable_pct > 50 delay=10}}", &r).unwrap_err()
-    );
+    let e = err("{{assert fig5.7/default/upper_bound reachable_pct > 50 delay=10}}");
     assert!(e.contains("revisit the sentence") && e.contains("43"), "{e}");
-    let e = format!(
-        "{:#}",
-        render("{{assert fig5.7/default/upper_bound reachable_pct ~ 5}}", &r).unwrap_err()
-    );
+    let e = err("{{assert fig5.7/default/upper_bound reachable_pct ~ 5}}");
     assert!(e.contains("allowed: <"), "{e}");
     // A verdict named in prose: nothing when it is the claim's, a failure naming both
     // when it is not, and a clear error for a word that is no verdict.
-    let full = Results::new(&repo().join("results"));
     assert_eq!(
-        render("{{verdict-is fig5.7-esfq full not-reproduced}}", &full).unwrap(),
+        render("{{verdict-is fig5.7-esfq full not-reproduced}}", &r).unwrap(),
         ""
     );
     assert_eq!(
-        render("{{verdict-under-is second-reading fig5.7-esfq full partly}}", &full).unwrap(),
+        render("{{verdict-under-is second-reading fig5.7-esfq full partly}}", &r).unwrap(),
         ""
     );
-    let e = format!(
-        "{:#}",
-        render("{{verdict-is fig5.7-esfq full confirmed}}", &full).unwrap_err()
-    );
+    let e = err("{{verdict-is fig5.7-esfq full confirmed}}");
     assert!(e.contains("\"confirmed\"") && e.contains("\"not reproduced\""), "{e}");
-    let e = format!(
-        "{:#}",
-        render("{{verdict-is fig5.7-esfq full maybe}}", &full).unwrap_err()
-    );
+    let e = err("{{verdict-is fig5.7-esfq full maybe}}");
     assert!(e.contains("none of confirmed"), "{e}");
     // A pivot lays one value out by two keys; alternatives in a filter select rows.
     let t = render(

@@ -46,6 +46,13 @@ pub enum Verdict {
 }
 
 impl Verdict {
+    const ALL: [Verdict; 4] = [
+        Verdict::Confirmed,
+        Verdict::Partly,
+        Verdict::NotReproduced,
+        Verdict::NotTestable,
+    ];
+
     fn text(self) -> &'static str {
         match self {
             Verdict::Confirmed => "confirmed",
@@ -178,9 +185,9 @@ pub fn reading_verdict(r: &Results, reading: &str, id: &str, profile: &str) -> R
 /// hyphens for spaces (`not-reproduced`); `reading` judges it under that reading.
 pub fn check_verdict(r: &Results, reading: Option<&str>, id: &str, profile: &str, word: &str) -> Result<String> {
     let want = word.replace('-', " ");
-    let allowed = ["confirmed", "partly", "not reproduced", "not testable"];
-    if !allowed.contains(&want.as_str()) {
-        bail!("verdict `{word}` is none of confirmed, partly, not-reproduced, not-testable");
+    if !Verdict::ALL.iter().any(|v| v.text() == want) {
+        let words: Vec<String> = Verdict::ALL.iter().map(|v| v.text().replace(' ', "-")).collect();
+        bail!("verdict `{word}` is none of {}", words.join(", "));
     }
     let p = Profiles::parse(&[profile])?;
     let c = match reading {
