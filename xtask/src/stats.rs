@@ -40,6 +40,18 @@ pub(crate) fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len().max(1) as f64
 }
 
+/// The median of `v` (the mean of the middle two for an even count; NaNs sort last);
+/// 0 for none. One definition for every "median seed" the write-up quotes.
+pub(crate) fn median(v: &[f64]) -> f64 {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
+}
+
 /// Sample standard deviation (ddof 1); NaN for fewer than two values.
 pub(crate) fn sample_std(v: &[f64]) -> f64 {
     if v.len() < 2 {
@@ -519,6 +531,15 @@ pub fn strategies(best: &DataFrame, versus: &str) -> Result<DataFrame> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// An even count takes the mean of the middle two (not the upper one, which
+    /// nfq-reference quoted before), an odd count the middle value, in any order.
+    #[test]
+    fn median_of_even_and_odd_counts() {
+        assert_eq!(median(&[0.0, 94.0, 1.0, 0.5]), 0.75);
+        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[]), 0.0);
+    }
 
     /// Coverage of the 95 % intervals of a mean over 10 draws, by simulation: the share
     /// of 1000 samples whose interval contains the true mean, for the percentile, the

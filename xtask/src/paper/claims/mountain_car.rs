@@ -30,7 +30,7 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
         }
     }
     // One lucky seed is not the learner: the rule reads the median seed.
-    let median = median(&mut per_seed);
+    let median = crate::stats::median(&per_seed);
     Ok(Claim {
         id: "fig5.11",
         profile: p.of("fig5.11").to_string(),
@@ -97,14 +97,4 @@ pub(super) fn fig5_11_trace(r: &Results, p: &Profiles) -> Result<Claim> {
         },
         why: "a run counts if it ends in the goal (not past the left end, not at the cycle limit): confirmed if most seeds' traced runs do, partly if some".into(),
     })
-}
-
-/// The median of `v` (the mean of the middle two for an even count); 0 for none.
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    match v.len() {
-        0 => 0.0,
-        n if n % 2 == 1 => v[n / 2],
-        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
-    }
 }

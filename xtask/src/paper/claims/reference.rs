@@ -31,12 +31,12 @@ pub(super) fn nfq_reference(r: &Results, p: &Profiles) -> Result<Claim> {
     let spread = |v: &[f64]| -> String {
         let mut v = v.to_vec();
         v.sort_by(f64::total_cmp);
-        match (v.first(), v.get(v.len() / 2), v.last()) {
-            (Some(lo), Some(mid), Some(hi)) => format!(
+        match (v.first(), v.last()) {
+            (Some(lo), Some(hi)) => format!(
                 "{}–{} % (median seed {} %)",
                 decimal(*lo, 1),
                 decimal(*hi, 1),
-                decimal(*mid, 1)
+                decimal(crate::stats::median(&v), 1)
             ),
             _ => "—".into(),
         }
