@@ -92,16 +92,46 @@ max_goal_reach:
     mean_over_episodes_and_seeds: 0.05
     mean_held_out_best: 0.32
     mean_held_out_last: 0.35
+  - learner: ridge-n2000
+    delay: 1
+    seeds: 10
+    max_over_seeds: 12.00
+    mean_over_seeds: 7.80
+    std_over_seeds: 2.35
+    mean_final_over_seeds: 2.60
+    mean_over_episodes_and_seeds: 3.24
+    mean_held_out_best: 3.40
+    mean_held_out_last: 2.44
+  - learner: ridge-n2000
+    delay: 5
+    seeds: 10
+    max_over_seeds: 5.00
+    mean_over_seeds: 4.20
+    std_over_seeds: 0.42
+    mean_final_over_seeds: 2.10
+    mean_over_episodes_and_seeds: 2.12
+    mean_held_out_best: 2.32
+    mean_held_out_last: 1.87
+  - learner: ridge-n2000
+    delay: 10
+    seeds: 10
+    max_over_seeds: 1.00
+    mean_over_seeds: 0.30
+    std_over_seeds: 0.48
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.00
+    mean_held_out_best: 0.37
+    mean_held_out_last: 0.44
   - learner: ridge-n300
     delay: 1
     seeds: 10
     max_over_seeds: 16.00
-    mean_over_seeds: 6.70
-    std_over_seeds: 4.08
-    mean_final_over_seeds: 2.00
-    mean_over_episodes_and_seeds: 2.24
-    mean_held_out_best: 4.07
-    mean_held_out_last: 2.80
+    mean_over_seeds: 7.20
+    std_over_seeds: 3.43
+    mean_final_over_seeds: 2.50
+    mean_over_episodes_and_seeds: 2.73
+    mean_held_out_best: 4.00
+    mean_held_out_last: 2.73
   - learner: ridge-n300
     delay: 5
     seeds: 10
@@ -115,10 +145,40 @@ max_goal_reach:
   - learner: ridge-n300
     delay: 10
     seeds: 10
+    max_over_seeds: 2.00
+    mean_over_seeds: 0.70
+    std_over_seeds: 0.67
+    mean_final_over_seeds: 0.10
+    mean_over_episodes_and_seeds: 0.09
+    mean_held_out_best: 0.36
+    mean_held_out_last: 0.34
+  - learner: ridge-n5000
+    delay: 1
+    seeds: 10
+    max_over_seeds: 13.00
+    mean_over_seeds: 7.00
+    std_over_seeds: 2.94
+    mean_final_over_seeds: 3.70
+    mean_over_episodes_and_seeds: 3.89
+    mean_held_out_best: 2.96
+    mean_held_out_last: 2.46
+  - learner: ridge-n5000
+    delay: 5
+    seeds: 10
+    max_over_seeds: 7.00
+    mean_over_seeds: 4.90
+    std_over_seeds: 1.45
+    mean_final_over_seeds: 1.90
+    mean_over_episodes_and_seeds: 2.09
+    mean_held_out_best: 2.60
+    mean_held_out_last: 1.72
+  - learner: ridge-n5000
+    delay: 10
+    seeds: 10
     max_over_seeds: 1.00
     mean_over_seeds: 0.60
     std_over_seeds: 0.52
-    mean_final_over_seeds: 0.10
-    mean_over_episodes_and_seeds: 0.08
-    mean_held_out_best: 0.38
-    mean_held_out_last: 0.35
+    mean_final_over_seeds: 0.00
+    mean_over_episodes_and_seeds: 0.02
+    mean_held_out_best: 0.34
+    mean_held_out_last: 0.27
