@@ -48,6 +48,36 @@ pub struct TestConfig {
     /// of the serialised config).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub second: Option<SecondTestConfig>,
+    /// Which of several episodes with the same best test is "the best episode" whose
+    /// policy the held-out set evaluates. Default `first` (left out of the serialised
+    /// config at its default). Training never depends on it.
+    #[serde(skip_serializing_if = "BestTie::is_first")]
+    pub best_tie: BestTie,
+}
+
+/// Among episodes whose test goal reach ties for the best (`test.best_tie`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum BestTie {
+    /// The earliest: the policy that first reached the best score.
+    #[default]
+    First,
+    /// The latest: the policy fitted to the most data among the equals.
+    Last,
+}
+
+impl BestTie {
+    fn is_first(&self) -> bool {
+        *self == BestTie::First
+    }
+
+    /// Whether an episode scoring `score` replaces the best so far, `best`.
+    pub fn replaces(self, score: f64, best: f64) -> bool {
+        match self {
+            BestTie::First => score > best,
+            BestTie::Last => score >= best,
+        }
+    }
 }
 
 impl Default for TestConfig {
@@ -57,6 +87,7 @@ impl Default for TestConfig {
             seed: 2015,
             held_out: None,
             second: None,
+            best_tie: BestTie::First,
         }
     }
 }
@@ -85,11 +116,21 @@ pub struct HeldOutConfig {
     pub size: usize,
     /// Its seed, which must differ from the test set's. Default 2016.
     pub seed: u64,
+    /// A goal-reach threshold [%]: the policy of the first episode whose test reaches
+    /// it is evaluated on the held-out starts too, so that "reaches 80 % after E
+    /// episodes" (fig 5.10) can be checked on starts that did not pick the episode.
+    /// Default: none (left out of the serialised config, so no cell changed its key).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub first_reaching: Option<f64>,
 }
 
 impl Default for HeldOutConfig {
     fn default() -> Self {
-        HeldOutConfig { size: 1000, seed: 2016 }
+        HeldOutConfig {
+            size: 1000,
+            seed: 2016,
+            first_reaching: None,
+        }
     }
 }
 
@@ -262,6 +303,19 @@ impl RunConfig {
         if self.cycles == Some(0) {
             return Err(Error::invalid("cycles", 0, "an integer ≥ 1"));
         }
+        // Under the null-action queue the first chosen force acts at cycle d: at or
+        // beyond the episode's length no choice ever acts, and the run measures nothing.
+        if self.delay_queue == QueueStart::NullAction && self.delay >= self.cycles() {
+            return Err(Error::invalid(
+                "delay",
+                self.delay,
+                &format!(
+                    "0 … {}: below the episode's {} cycles, or no chosen force ever acts (delay_queue = \"null_action\")",
+                    self.cycles() - 1,
+                    self.cycles()
+                ),
+            ));
+        }
         if !(0.0..1.0).contains(&self.gamma) {
             return Err(Error::invalid("gamma", self.gamma, "[0, 1)"));
         }
@@ -286,6 +340,15 @@ impl RunConfig {
         if let Some(h) = &self.test.held_out {
             if h.size == 0 {
                 return Err(Error::invalid("test.held_out.size", 0, "an integer ≥ 1"));
+            }
+            if let Some(t) = h.first_reaching
+                && !(t > 0.0 && t <= 100.0)
+            {
+                return Err(Error::invalid(
+                    "test.held_out.first_reaching",
+                    t,
+                    "(0, 100] % of the test starts",
+                ));
             }
             if h.seed == self.test.seed {
                 return Err(Error::invalid(
@@ -400,12 +463,56 @@ mod tests {
         );
     }
 
+    /// Kinds are accepted in either spelling the prose uses (hyphen or underscore) and
+    /// serialised in one, so no cell's key depends on how its file spelled them.
+    #[test]
+    fn kinds_accept_hyphens_and_underscores_and_serialise_one_spelling() {
+        let canonical =
+            RunConfig::from_toml("[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"delay_line\"\n").unwrap();
+        for (plant, memory) in [("cart-pole", "delay-line"), ("cart_pole", "delay_line")] {
+            let c =
+                RunConfig::from_toml(&format!("[plant]\nkind = \"{plant}\"\n[memory]\nkind = \"{memory}\"\n")).unwrap();
+            assert_eq!(c, canonical);
+            assert_eq!(c.to_toml(), canonical.to_toml());
+        }
+        let m =
+            RunConfig::from_toml("[plant]\nkind = \"mountain_car\"\n[memory]\nkind = \"augmented-state\"\n").unwrap();
+        assert!(m.to_toml().contains("mountain-car") && m.to_toml().contains("augmented_state"));
+    }
+
     #[test]
     fn gamma_must_be_below_one() {
         let e = RunConfig::from_toml("gamma = 1.0\n[plant]\nkind = \"cartpole\"\n")
             .unwrap_err()
             .to_string();
         assert!(e.contains("gamma") && e.contains("[0, 1)"), "{e}");
+    }
+
+    /// Values that would make a run measure nothing are refused by field, with the
+    /// bound: a delay no chosen force outlives, and empty test sets or trainings.
+    #[test]
+    fn inputs_that_cannot_mean_what_they_say_are_refused_by_field() {
+        let e = |text: &str| {
+            RunConfig::from_toml(&format!("{text}\n[plant]\nkind = \"cartpole\"\n"))
+                .unwrap_err()
+                .to_string()
+        };
+        let d = e("delay = 400");
+        assert!(
+            d.contains("delay") && d.contains("400") && d.contains("0 … 199") && d.contains("200 cycles"),
+            "{d}"
+        );
+        let d = e("delay = 30\ncycles = 30");
+        assert!(d.contains("0 … 29"), "{d}");
+        // Under the first-choice queue the first choice acts at once: allowed.
+        assert!(
+            RunConfig::from_toml("delay = 400\ndelay_queue = \"first_choice\"\n[plant]\nkind = \"cartpole\"\n").is_ok()
+        );
+        assert!(RunConfig::from_toml("delay = 199\n[plant]\nkind = \"cartpole\"\n").is_ok());
+        assert!(e("episodes = 0").contains("episodes"));
+        assert!(e("[test]\nsize = 0").contains("test.size"));
+        assert!(e("[test.held_out]\nsize = 0").contains("test.held_out.size"));
+        assert!(e("cycles = 0").contains("cycles"));
     }
 
     #[test]
@@ -437,7 +544,11 @@ mod tests {
         );
         c.test.held_out = Some(HeldOutConfig::default());
         assert_eq!(RunConfig::from_toml(&c.to_toml()).unwrap(), c);
-        c.test.held_out = Some(HeldOutConfig { size: 10, seed: 2015 });
+        c.test.held_out = Some(HeldOutConfig {
+            size: 10,
+            seed: 2015,
+            first_reaching: None,
+        });
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("test.held_out.seed") && e.contains("2015"), "{e}");
     }

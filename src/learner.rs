@@ -123,6 +123,23 @@ pub struct HeldOutRecord {
     /// config (which rebuilds the memory) they are the whole policy, so it can be
     /// evaluated on other starts without training again.
     pub best_weights: Weights,
+    /// With `test.held_out.first_reaching`: the first episode whose test reached the
+    /// threshold, and its policy on the held-out starts (absent when none did, and in
+    /// runs without the option).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_reaching: Option<FirstReaching>,
+}
+
+/// The first policy to reach a goal-reach threshold on the test set, judged again on
+/// the held-out starts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FirstReaching {
+    /// The threshold [%] (`test.held_out.first_reaching`).
+    pub threshold: f64,
+    /// The first episode whose test reached it.
+    pub episode: usize,
+    /// That episode's policy on the held-out starts.
+    pub held_out: TestResult,
 }
 
 /// Readout parameters stored bit for bit: little-endian f64, base64.
@@ -355,10 +372,24 @@ impl Learner {
         // (episode, goal reach on the test set, readout weights) of the best so far,
         // kept only when a held-out evaluation will need the policy.
         let mut best: Option<(usize, f64, Vec<f64>)> = None;
+        // (episode, readout weights) of the first to reach the threshold, if asked.
+        let threshold = config.test.held_out.as_ref().and_then(|h| h.first_reaching);
+        let mut first: Option<(usize, Vec<f64>)> = None;
         for episode in 1..=config.episodes {
             let record = learner.episode(episode)?;
             observer.episode(&record, config.episodes);
-            if config.test.held_out.is_some() && best.as_ref().is_none_or(|b| record.test.goal_reach_pct > b.1) {
+            if let Some(t) = threshold
+                && first.is_none()
+                && record.test.goal_reach_pct >= t
+            {
+                first = Some((episode, learner.readout.weights()));
+            }
+            let tie = config.test.best_tie;
+            if config.test.held_out.is_some()
+                && best
+                    .as_ref()
+                    .is_none_or(|b| tie.replaces(record.test.goal_reach_pct, b.1))
+            {
                 best = Some((episode, record.test.goal_reach_pct, learner.readout.weights()));
             }
             episodes.push(record);
@@ -369,6 +400,17 @@ impl Learner {
             (Some(h), Some((best_episode, _, weights))) => {
                 let starts = TestSet::draw(&learner.plant, h.size, h.seed);
                 let last = learner.evaluate_on(&starts);
+                let first_reaching = match (threshold, first) {
+                    (Some(threshold), Some((episode, w))) => {
+                        learner.readout.set_weights(&w)?;
+                        Some(FirstReaching {
+                            threshold,
+                            episode,
+                            held_out: learner.evaluate_on(&starts),
+                        })
+                    }
+                    _ => None,
+                };
                 learner.readout.set_weights(&weights)?;
                 let best = learner.evaluate_on(&starts);
                 Some(HeldOutRecord {
@@ -376,6 +418,7 @@ impl Learner {
                     best,
                     last,
                     best_weights: Weights(weights),
+                    first_reaching,
                 })
             }
             _ => None,
@@ -627,7 +670,11 @@ mod tests {
             }
             let plain = Learner::run(&c, &mut ()).unwrap();
             assert!(plain.held_out.is_none());
-            c.test.held_out = Some(crate::config::HeldOutConfig { size: 50, seed: 99 });
+            c.test.held_out = Some(crate::config::HeldOutConfig {
+                size: 50,
+                seed: 99,
+                first_reaching: None,
+            });
             let with = Learner::run(&c, &mut ()).unwrap();
             assert_eq!(
                 plain.without_timing().episodes,
@@ -653,6 +700,95 @@ mod tests {
             assert_eq!(back, h);
             assert!(fresh.set_readout_weights(&h.best_weights.0[1..]).is_err());
         }
+    }
+
+    /// `test.held_out.first_reaching` evaluates the first policy to reach the threshold
+    /// on the held-out starts, exactly as the stored weights of that episode would, and
+    /// changes nothing else in the record; absent, it leaves no trace in config or record.
+    #[test]
+    fn the_first_policy_to_reach_a_threshold_is_judged_on_the_held_out_starts() {
+        let mut c = RunConfig::from_toml(
+            "delay = 0\nepisodes = 8\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"augmented_state\"\n[test.held_out]\nsize = 40\nseed = 7\n",
+        )
+        .unwrap();
+        c.test.size = 10;
+        if let crate::readout::ReadoutConfig::Mlp(m) = &mut c.readout {
+            m.epochs = 10;
+        }
+        assert!(!c.to_toml().contains("first_reaching"));
+        let plain = Learner::run(&c, &mut ()).unwrap();
+        assert!(plain.held_out.as_ref().unwrap().first_reaching.is_none());
+        assert!(!serde_json::to_string(&plain).unwrap().contains("first_reaching"));
+        // A threshold the run reaches: its best test.
+        let t = plain.max_goal_reach();
+        assert!(t > 0.0, "the test needs a run that reaches some goal");
+        c.test.held_out.as_mut().unwrap().first_reaching = Some(t);
+        let with = Learner::run(&c, &mut ()).unwrap();
+        assert_eq!(plain.without_timing().episodes, with.without_timing().episodes);
+        let h = with.held_out.clone().unwrap();
+        let f = h.first_reaching.clone().expect("reached");
+        let first = with
+            .episodes
+            .iter()
+            .find(|e| e.test.goal_reach_pct >= t)
+            .unwrap()
+            .episode;
+        assert_eq!((f.threshold, f.episode), (t, first));
+        // The best-episode record is untouched by it.
+        let ph = plain.held_out.unwrap();
+        assert_eq!(
+            (ph.best_episode, &ph.best, &ph.last),
+            (h.best_episode, &h.best, &h.last)
+        );
+        // At the first of the best episodes the two policies are one.
+        if f.episode == h.best_episode {
+            assert_eq!(f.held_out, h.best);
+        }
+        // A threshold no episode reaches records nothing.
+        c.test.held_out.as_mut().unwrap().first_reaching = Some(100.0);
+        if with.max_goal_reach() < 100.0 {
+            assert!(
+                Learner::run(&c, &mut ())
+                    .unwrap()
+                    .held_out
+                    .unwrap()
+                    .first_reaching
+                    .is_none()
+            );
+        }
+        c.test.held_out.as_mut().unwrap().first_reaching = Some(0.0);
+        assert!(c.validate().unwrap_err().to_string().contains("first_reaching"));
+    }
+
+    /// `test.best_tie = "last"` moves the held-out evaluation to the last episode at
+    /// the best test score and leaves training bit for bit alone; at its default it
+    /// is absent from the serialised config (no cell re-keyed).
+    #[test]
+    fn the_best_tie_rule_picks_the_last_equal_episode_and_changes_no_training() {
+        let mut c = RunConfig::from_toml(
+            "delay = 1\nepisodes = 12\n[plant]\nkind = \"cartpole\"\n[memory]\nkind = \"augmented_state\"\n[test.held_out]\nsize = 40\nseed = 7\n",
+        )
+        .unwrap();
+        c.test.size = 10;
+        if let crate::readout::ReadoutConfig::Mlp(m) = &mut c.readout {
+            m.epochs = 10;
+        }
+        assert!(!c.to_toml().contains("best_tie"));
+        let first = Learner::run(&c, &mut ()).unwrap();
+        c.test.best_tie = crate::config::BestTie::Last;
+        assert!(c.to_toml().contains("best_tie = \"last\""));
+        let last = Learner::run(&c, &mut ()).unwrap();
+        assert_eq!(first.without_timing().episodes, last.without_timing().episodes);
+        let max = first.max_goal_reach();
+        let at_max: Vec<usize> = first
+            .episodes
+            .iter()
+            .filter(|e| e.test.goal_reach_pct == max)
+            .map(|e| e.episode)
+            .collect();
+        assert!(at_max.len() >= 2, "the test needs a tie at the best score: {at_max:?}");
+        assert_eq!(first.held_out.unwrap().best_episode, at_max[0]);
+        assert_eq!(last.held_out.unwrap().best_episode, *at_max.last().unwrap());
     }
 
     /// The test rollout steps its episodes as one batch and drops the finished ones;

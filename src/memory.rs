@@ -24,14 +24,16 @@ use crate::plant::QueueStart;
 pub enum MemoryConfig {
     /// An echo state network.
     Reservoir(ReservoirParams),
-    /// A tapped delay line of plant states.
+    /// A tapped delay line of plant states (`delay-line` accepted too).
+    #[serde(alias = "delay-line")]
     DelayLine {
         /// Number of past states L beside the current one; absent: the run's delay d
         /// (the delay is known to the learner).
         #[serde(default)]
         length: Option<usize>,
     },
-    /// The current state and the last L chosen actions.
+    /// The current state and the last L chosen actions (`augmented-state` accepted too).
+    #[serde(alias = "augmented-state")]
     AugmentedState {
         /// Number of past actions L; absent: the run's delay d.
         #[serde(default)]

@@ -120,10 +120,11 @@ pub trait Dynamics {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum Plant {
-    /// The cart-pole of thesis §5.2.2.
-    #[serde(rename = "cartpole")]
+    /// The cart-pole of thesis §5.2.2 (`cart-pole` and `cart_pole` are accepted too).
+    #[serde(rename = "cartpole", alias = "cart-pole", alias = "cart_pole")]
     CartPole(CartPole),
-    /// The mountain car of thesis §5.2.1.
+    /// The mountain car of thesis §5.2.1 (`mountain_car` accepted too).
+    #[serde(alias = "mountain_car")]
     MountainCar(MountainCar),
 }
 

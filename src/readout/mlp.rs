@@ -39,6 +39,65 @@ pub enum Precision {
     F64,
 }
 
+/// How the chosen force enters the MLP (`readout.action_input`). `paper/setup.md`
+/// states the default; the others are what another careful reader might build, kept
+/// for the audit of the literal path (`experiments/literal-audit.toml`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ActionInput {
+    /// force / max |force|: ±1 on the cart-pole.
+    #[default]
+    Signed,
+    /// The action's index scaled to [0, 1]: 0 for the lowest force, 1 for the highest.
+    ZeroOne,
+    /// The force in newtons, unscaled (±10 on the cart-pole).
+    Newtons,
+}
+
+impl ActionInput {
+    fn is_signed(&self) -> bool {
+        *self == ActionInput::Signed
+    }
+
+    /// The input of each of `actions` (forces, in the plant's order).
+    pub fn inputs(self, actions: &[f64]) -> Vec<f64> {
+        let max_force = actions
+            .iter()
+            .fold(0.0f64, |m, a| m.max(a.abs()))
+            .max(f64::MIN_POSITIVE);
+        let (lo, hi) = actions
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &a| (l.min(a), h.max(a)));
+        actions
+            .iter()
+            .map(|&a| match self {
+                ActionInput::Signed => a / max_force,
+                ActionInput::ZeroOne if hi > lo => (a - lo) / (hi - lo),
+                ActionInput::ZeroOne => 0.0,
+                ActionInput::Newtons => a,
+            })
+            .collect()
+    }
+}
+
+/// What the Rprop state (step sizes, last gradients) does between Q iterations
+/// (`readout.rprop_between_iterations`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum RpropCarry {
+    /// Reset to Δ0 at every Q iteration: each is a new regression problem.
+    #[default]
+    Reset,
+    /// Kept from the previous Q iteration's last epoch, as if training went on.
+    Keep,
+}
+
+impl RpropCarry {
+    fn is_reset(&self) -> bool {
+        *self == RpropCarry::Reset
+    }
+}
+
 /// MLP hyper-parameters; defaults are the thesis' (2 × 20 logistic) and CLSquare's
 /// (300 Rprop epochs per Q iteration, weights U[−0.5, 0.5]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -71,6 +130,18 @@ pub struct MlpParams {
     /// the fixed maps above (left out of the serialised config).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub autoscale: bool,
+    /// How the action enters the network. Default `signed` (left out of the
+    /// serialised config at its default, as are the two fields below).
+    #[serde(skip_serializing_if = "ActionInput::is_signed")]
+    pub action_input: ActionInput,
+    /// Clip every target into [0, Q bound] before it is mapped to the output range.
+    /// Default false: a bootstrapped target c + γ·min Q keeps whatever the network
+    /// says, and the logistic output can say a little below 0 or above the bound.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub clamp_targets: bool,
+    /// Rprop's state between Q iterations. Default `reset`.
+    #[serde(skip_serializing_if = "RpropCarry::is_reset")]
+    pub rprop_between_iterations: RpropCarry,
 }
 
 impl Default for MlpParams {
@@ -86,6 +157,9 @@ impl Default for MlpParams {
             rprop: RpropParams::default(),
             precision: Precision::F32,
             autoscale: false,
+            action_input: ActionInput::Signed,
+            clamp_targets: false,
+            rprop_between_iterations: RpropCarry::Reset,
         }
     }
 }

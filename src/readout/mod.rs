@@ -12,7 +12,7 @@ mod rprop;
 /// Rprop training in the f32 kernel (`precision = "f32"`).
 pub use kernel::train as train_f32;
 pub use kernel::{Net32, Packed};
-pub use mlp::{FitReport, Mlp, MlpParams, OutputUnit, Precision, Workspace, train};
+pub use mlp::{ActionInput, FitReport, Mlp, MlpParams, OutputUnit, Precision, RpropCarry, Workspace, train};
 
 /// Patterns per block of the f32 kernel in training.
 pub const F32_CHUNK: usize = kernel::CHUNK;
@@ -214,7 +214,7 @@ pub struct MlpQ {
     rprop: Rprop,
     rng: Pcg64,
     features: usize,
-    /// The action input of each action, scaled to [−1, 1].
+    /// The action input of each action (`MlpParams::action_input`; default scaled to [−1, 1]).
     action_inputs: Vec<f64>,
     q_bound: f64,
     train_inputs: Vec<f64>,
@@ -243,15 +243,11 @@ impl MlpQ {
         let mut mlp = Mlp::new(&sizes, params.activation, params.output);
         let mut rng = stream(seed, Stream::ReadoutInit);
         mlp.init(&mut rng, params.init_range);
-        let max_force = actions
-            .iter()
-            .fold(0.0f64, |m, a| m.max(a.abs()))
-            .max(f64::MIN_POSITIVE);
         let mut infer_net = Net32::default();
         infer_net.load(&mlp);
         MlpQ {
             rprop: Rprop::new(params.rprop.clone(), mlp.num_weights()),
-            action_inputs: actions.iter().map(|a| a / max_force).collect(),
+            action_inputs: params.action_input.inputs(actions),
             params,
             mlp,
             rng,
@@ -357,6 +353,13 @@ impl MlpQ {
 
     fn fit(&mut self, rows: &[f64], patterns: &[(usize, usize)], targets: &[f64]) -> FitReport {
         let f = self.features;
+        let clamped: Vec<f64>;
+        let targets = if self.params.clamp_targets {
+            clamped = targets.iter().map(|t| t.clamp(0.0, self.q_bound)).collect();
+            &clamped[..]
+        } else {
+            targets
+        };
         let mut scaled_rows = std::mem::take(&mut self.scaled_rows);
         let rows = if self.params.autoscale {
             let s = Scaling::fit(rows, f, patterns, targets);
@@ -388,7 +391,9 @@ impl MlpQ {
         if self.params.reinit_each_iteration {
             self.mlp.init(&mut self.rng, self.params.init_range);
         }
-        self.rprop.reset();
+        if self.params.rprop_between_iterations == RpropCarry::Reset {
+            self.rprop.reset();
+        }
         match self.params.precision {
             Precision::F64 => train(
                 &mut self.mlp,
@@ -454,6 +459,75 @@ mod tests {
         q.q_values(&[0.1, 0.9], &mut out);
         assert!(out[0] < out[1] && out[2] > out[3], "{out:?}");
         assert!((out[0] - 0.25).abs() < 0.05 && (out[3] - 0.35).abs() < 0.05, "{out:?}");
+    }
+
+    /// The literal path's alternatives of `experiments/literal-audit.toml`, each absent
+    /// from the serialised config at its default: the action's input, the targets'
+    /// clip into [0, Q bound], and Rprop's state kept between Q iterations. Each does
+    /// exactly what it says and nothing else.
+    #[test]
+    fn literal_path_alternatives_do_what_they_say_and_serialise_only_when_set() {
+        let plain = serde_json::to_string(&ReadoutConfig::default()).unwrap();
+        for key in ["action_input", "clamp_targets", "rprop_between_iterations"] {
+            assert!(!plain.contains(key), "{plain}");
+        }
+        assert_eq!(ActionInput::Signed.inputs(&[-10.0, 10.0]), [-1.0, 1.0]);
+        assert_eq!(ActionInput::ZeroOne.inputs(&[-10.0, 10.0]), [0.0, 1.0]);
+        assert_eq!(ActionInput::ZeroOne.inputs(&[-4.0, 0.0, 4.0]), [0.0, 0.5, 1.0]);
+        assert_eq!(ActionInput::Newtons.inputs(&[-10.0, 10.0]), [-10.0, 10.0]);
+        let rows: Vec<f64> = (0..30).map(|i| i as f64 / 30.0).collect();
+        let patterns: Vec<(usize, usize)> = (0..30).map(|i| (i, i % 2)).collect();
+        // Targets a bootstrapped Q can produce: a little below 0 and above the bound.
+        let wild: Vec<f64> = (0..30).map(|i| -0.05 + 1.1 * i as f64 / 29.0).collect();
+        let clipped: Vec<f64> = wild.iter().map(|t| t.clamp(0.0, 1.01)).collect();
+        let fit = |params: MlpParams, targets: &[f64], twice: bool| {
+            let mut q = QReadout::new(&ReadoutConfig::Mlp(params), 1, &[-10.0, 10.0], 1.01, 4);
+            q.fit(&rows, &patterns, targets).unwrap();
+            if twice {
+                q.fit(&rows, &patterns, targets).unwrap();
+            }
+            q.weights()
+        };
+        let small = MlpParams {
+            epochs: 30,
+            ..MlpParams::default()
+        };
+        let clamp = MlpParams {
+            clamp_targets: true,
+            ..small.clone()
+        };
+        assert!(
+            serde_json::to_string(&ReadoutConfig::Mlp(clamp.clone()))
+                .unwrap()
+                .contains("clamp_targets")
+        );
+        assert_eq!(fit(clamp.clone(), &wild, false), fit(small.clone(), &clipped, false));
+        assert_ne!(fit(clamp, &wild, false), fit(small.clone(), &wild, false));
+        // Kept Rprop state changes the second fit only.
+        let keep = MlpParams {
+            rprop_between_iterations: RpropCarry::Keep,
+            ..small.clone()
+        };
+        assert_eq!(fit(keep.clone(), &wild, false), fit(small.clone(), &wild, false));
+        assert_ne!(fit(keep, &wild, true), fit(small.clone(), &wild, true));
+        // The action input is the network's last input.
+        let zero_one = MlpParams {
+            action_input: ActionInput::ZeroOne,
+            ..small.clone()
+        };
+        let QReadout::Mlp(m) = QReadout::new(&ReadoutConfig::Mlp(zero_one), 1, &[-10.0, 10.0], 1.01, 4) else {
+            unreachable!()
+        };
+        assert_eq!(m.action_inputs, [0.0, 1.0]);
+        let config: ReadoutConfig =
+            toml::from_str("kind = \"mlp\"\naction_input = \"newtons\"\nrprop_between_iterations = \"keep\"").unwrap();
+        let ReadoutConfig::Mlp(p) = config else { unreachable!() };
+        assert_eq!(
+            (p.action_input, p.rprop_between_iterations),
+            (ActionInput::Newtons, RpropCarry::Keep)
+        );
+        let bad = toml::from_str::<ReadoutConfig>("kind = \"mlp\"\naction_input = \"one_hot\"").unwrap_err();
+        assert!(bad.to_string().contains("signed"), "{bad}");
     }
 
     /// With `autoscale` the inputs are standardised and the targets mapped from their

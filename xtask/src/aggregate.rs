@@ -14,11 +14,16 @@ use polars_lazy::prelude::*;
 
 use esfq::esn::{Reservoir, spectral_radius};
 use esfq::learner::RunRecord;
-use esfq::plant::Region;
 
 use crate::cache::write_atomic;
 use crate::experiment::{Cell, Experiment, MatrixDecl, ParameterDecl};
 use crate::targets::Table;
+
+mod bounds;
+mod traces;
+
+pub use bounds::{floors, upper_bound};
+pub use traces::{trace_ends, traces};
 
 /// The episode number by which fig 5.10 asks for 80 % (thesis: 120 episodes).
 pub const EPISODES_TO_80_WITHIN: i64 = 120;
@@ -185,10 +190,39 @@ pub fn held_out(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
         best.push(h.best.goal_reach_pct);
         last.push(h.last.goal_reach_pct);
     }
-    Ok(df!(
+    let mut df = df!(
         "experiment" => experiment, "learner" => learner, "delay" => delay, "seed" => seed,
         "best_episode" => episode, "held_out_best_pct" => best, "held_out_last_pct" => last,
-    )?)
+    )?;
+    // Where the runs judged their first policy at 80 % on the held-out starts
+    // (`test.held_out.first_reaching`): its episode and held-out goal reach, null for a
+    // run that never got there. Absent otherwise, so older tables keep their columns.
+    let first: Vec<Option<&esfq::learner::FirstReaching>> = cells
+        .iter()
+        .filter_map(|(_, r)| r.held_out.as_ref())
+        .map(|h| h.first_reaching.as_ref())
+        .collect();
+    let asked = cells.iter().filter(|(_, r)| r.held_out.is_some()).any(|(c, _)| {
+        c.config
+            .test
+            .held_out
+            .as_ref()
+            .is_some_and(|h| h.first_reaching.is_some())
+    });
+    if asked {
+        df.with_column(Column::new(
+            "first_reaching_episode".into(),
+            first.iter().map(|f| f.map(|f| f.episode as i64)).collect::<Vec<_>>(),
+        ))?;
+        df.with_column(Column::new(
+            "first_reaching_held_out_pct".into(),
+            first
+                .iter()
+                .map(|f| f.map(|f| f.held_out.goal_reach_pct))
+                .collect::<Vec<_>>(),
+        ))?;
+    }
+    Ok(df)
 }
 
 /// `per_seed` with the cells' held-out columns (null for cells without them).
@@ -252,83 +286,24 @@ pub fn learning_curves(episodes: &DataFrame) -> Result<DataFrame> {
 pub fn episodes_to_80(per_seed: &DataFrame) -> Result<DataFrame> {
     let keys = ["experiment", "learner", "delay"];
     let f = col("first_episode_80");
-    let lf = per_seed.clone().lazy().group_by_stable(keys.map(col)).agg([
+    let mut aggs = vec![
         len().alias("seeds"),
         f.clone().count().alias("seeds_reached"),
         f.clone().cast(DataType::Float64).mean().alias("mean_first_episode_80"),
         f.clone().min().alias("min_first_episode_80"),
         f.max().alias("max_first_episode_80"),
-    ]);
+    ];
+    // With the first 80 % policy judged on the held-out starts: the runs that reached
+    // 80 % within the episodes fig 5.10 counts and whose policy then also holds 80 %
+    // of the held-out starts.
+    if per_seed.column("first_reaching_held_out_pct").is_ok() {
+        let held = col("first_episode_80")
+            .is_not_null()
+            .and(col("first_reaching_held_out_pct").gt_eq(lit(SUCCESS_PCT)));
+        aggs.push(held.cast(DataType::UInt32).sum().alias("seeds_reached_held_out"));
+    }
+    let lf = per_seed.clone().lazy().group_by_stable(keys.map(col)).agg(aggs);
     Ok(sorted(lf, &keys).collect()?)
-}
-
-/// Every recorded test run, long form: one row per (cell, cycle, series), the series
-/// being the state variables, `chosen_force_n`, `applied_force_n` (NaN at the last
-/// state, which has no next cycle) and the features `f0`, `f1`, ….
-pub fn traces(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
-    let (mut experiment, mut learner, mut delay, mut seed, mut t, mut series, mut value) =
-        (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
-    for (cell, record) in cells {
-        let Some(tr) = &record.trace else { continue };
-        let id = &cell.identity;
-        let mut push = |k: usize, name: &str, v: f64| {
-            experiment.push(id.experiment.clone());
-            learner.push(id.learner.clone());
-            delay.push(id.delay as i64);
-            seed.push(id.seed as i64);
-            t.push(k as i64);
-            series.push(name.to_string());
-            value.push(v);
-        };
-        for (k, s) in tr.states.iter().enumerate() {
-            for (name, v) in tr.state_names.iter().zip(s) {
-                push(k, name, *v);
-            }
-            push(k, "chosen_force_n", tr.chosen_force.get(k).copied().unwrap_or(f64::NAN));
-            push(
-                k,
-                "applied_force_n",
-                tr.applied_force.get(k).copied().flatten().unwrap_or(f64::NAN),
-            );
-            for (j, v) in tr.features[k].iter().enumerate() {
-                push(k, &format!("f{j}"), *v);
-            }
-        }
-    }
-    Ok(df!(
-        "experiment" => experiment, "learner" => learner, "delay" => delay, "seed" => seed,
-        "t" => t, "series" => series, "value" => value,
-    )?)
-}
-
-/// How each recorded test run ended: one row per cell with a trace, its test start,
-/// the cycles it ran and the region it ended in (`goal`, `failure`, or `working` when
-/// the episode's cycle limit stopped it).
-pub fn trace_ends(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
-    let (mut experiment, mut learner, mut delay, mut seed, mut start, mut cycles, mut end) =
-        (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
-    for (cell, record) in cells {
-        let Some(tr) = &record.trace else { continue };
-        let id = &cell.identity;
-        experiment.push(id.experiment.clone());
-        learner.push(id.learner.clone());
-        delay.push(id.delay as i64);
-        seed.push(id.seed as i64);
-        start.push(tr.start_index as i64);
-        cycles.push(tr.states.len().saturating_sub(1) as i64);
-        end.push(
-            match tr.end {
-                Region::Goal => "goal",
-                Region::Failure => "failure",
-                Region::Working => "working",
-            }
-            .to_string(),
-        );
-    }
-    Ok(df!(
-        "experiment" => experiment, "learner" => learner, "delay" => delay, "seed" => seed,
-        "start_index" => start, "cycles" => cycles, "end" => end,
-    )?)
 }
 
 /// Reservoir matrices drawn by the library, long form, and their measured spectra.
@@ -381,127 +356,6 @@ pub fn search_space(params: &[ParameterDecl]) -> Result<DataFrame> {
         "config_key" => params.iter().map(|p| p.key.clone()).collect::<Vec<_>>(),
         "description" => params.iter().map(|p| p.description.clone()).collect::<Vec<_>>(),
     )?)
-}
-
-/// For every delay from the smallest to the largest of `cells` (so that the lines are
-/// exact between the delays run; plant, test set, null action and episode length of
-/// the nearest cell at or below it), three bounds on the goal reach [%] any controller
-/// can have: `reachable_pct`, the test starts still in the working region when the
-/// first chosen action acts (from above); `oracle_beam_pct`, the starts a beam search
-/// with the exact model brings to the goal, and `oracle_bang_bang_pct`, those the
-/// bang-bang LQR controller with prediction through the delay does (both from below;
-/// `esfq::oracle`, cart-pole only, else empty). Delays are computed in parallel; each
-/// is a pure function of its inputs.
-pub fn upper_bound(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
-    use rayon::prelude::*;
-    /// Beam width of the search oracle (1024 gives the same numbers on the thesis' test set).
-    const BEAM: usize = 256;
-    let jobs = every_delay(cells);
-    /// (delay, plant, reachable, beam oracle, bang-bang oracle)
-    type Row = (i64, String, f64, Option<f64>, Option<f64>);
-    let rows: Vec<Row> = jobs
-        .par_iter()
-        .map(|&(d, config)| {
-            let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
-            let episode = esfq::episode::Episode {
-                delay: d,
-                ..config.episode()
-            };
-            let lost = esfq::evaluation::lost_before_first_action(&config.plant, &tests, &episode);
-            let beam = esfq::oracle::goal_reach(&config.plant, &tests, &episode, |c, s, e| {
-                esfq::oracle::beam_search(c, s, e, BEAM)
-            });
-            let bang = esfq::oracle::goal_reach(&config.plant, &tests, &episode, esfq::oracle::bang_bang_lqr);
-            (d as i64, config.plant.name().to_string(), 100.0 - lost, beam, bang)
-        })
-        .collect();
-    Ok(df!(
-        "delay" => rows.iter().map(|r| r.0).collect::<Vec<_>>(),
-        "plant" => rows.iter().map(|r| r.1.clone()).collect::<Vec<_>>(),
-        "reachable_pct" => rows.iter().map(|r| r.2).collect::<Vec<_>>(),
-        "oracle_beam_pct" => rows.iter().map(|r| r.3).collect::<Vec<_>>(),
-        "oracle_bang_bang_pct" => rows.iter().map(|r| r.4).collect::<Vec<_>>(),
-    )?)
-}
-
-/// Every delay from the smallest to the largest of `cells`, each with the config of
-/// the nearest cell at or below it (its plant, test set, null action and cycles).
-fn every_delay(cells: &[(Cell, RunRecord)]) -> Vec<(usize, &esfq::config::RunConfig)> {
-    let mut seen = std::collections::BTreeMap::new();
-    for (cell, _) in cells {
-        seen.entry(cell.identity.delay).or_insert(&cell.config);
-    }
-    let (lo, hi) = match (seen.keys().next(), seen.keys().next_back()) {
-        (Some(&lo), Some(&hi)) => (lo, hi),
-        _ => (0, 0),
-    };
-    (lo..=hi)
-        .filter_map(|d| seen.range(..=d).next_back().map(|(_, c)| (d, *c)))
-        .collect()
-}
-
-/// For every delay as in [`upper_bound`], what policies that learn nothing reach on
-/// the test set [%] (`esfq::floor`): the plant's lowest and highest force held
-/// constant, a uniformly random force, and the null force; `best_floor_pct` is the
-/// largest of them, the level a learner must clear before it is said to learn;
-/// `best_floor_held_out_pct` the same on the held-out starts (null without them).
-pub fn floors(cells: &[(Cell, RunRecord)]) -> Result<DataFrame> {
-    use rayon::prelude::*;
-    let jobs = every_delay(cells);
-    /// (delay, plant, one goal reach per standard floor, best floor on the held-out starts)
-    type Row = (i64, String, Vec<f64>, Option<f64>);
-    let rows: Vec<Row> = jobs
-        .par_iter()
-        .map(|&(d, config)| {
-            let tests = esfq::evaluation::TestSet::draw(&config.plant, config.test.size, config.test.seed);
-            let null = config.null_action;
-            let episode = esfq::episode::Episode {
-                delay: d,
-                ..config.episode()
-            };
-            let reach = esfq::floor::standard(&config.plant, null)
-                .into_iter()
-                .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &tests, &episode, p))
-                .collect();
-            // The same floors on the held-out starts, where the runs have them.
-            let held = config.test.held_out.as_ref().map(|h| {
-                let starts = esfq::evaluation::TestSet::draw(&config.plant, h.size, h.seed);
-                esfq::floor::standard(&config.plant, null)
-                    .into_iter()
-                    .map(|(_, p)| esfq::floor::goal_reach(&config.plant, &starts, &episode, p))
-                    .fold(0.0, f64::max)
-            });
-            (d as i64, config.plant.name().to_string(), reach, held)
-        })
-        .collect();
-    let names: Vec<&str> = match jobs.first() {
-        Some((_, c)) => esfq::floor::standard(&c.plant, c.null_action)
-            .into_iter()
-            .map(|(n, _)| n)
-            .collect(),
-        None => vec!["constant_low", "constant_high", "random", "null"],
-    };
-    let mut columns = vec![
-        Column::new("delay".into(), rows.iter().map(|r| r.0).collect::<Vec<_>>()),
-        Column::new("plant".into(), rows.iter().map(|r| r.1.clone()).collect::<Vec<_>>()),
-    ];
-    for (k, name) in names.iter().enumerate() {
-        columns.push(Column::new(
-            format!("{name}_pct").into(),
-            rows.iter().map(|r| r.2[k]).collect::<Vec<_>>(),
-        ));
-    }
-    columns.push(Column::new(
-        "best_floor_pct".into(),
-        rows.iter()
-            .map(|r| r.2.iter().copied().fold(0.0, f64::max))
-            .collect::<Vec<_>>(),
-    ));
-    columns.push(Column::new(
-        "best_floor_held_out_pct".into(),
-        rows.iter().map(|r| r.3).collect::<Vec<_>>(),
-    ));
-    Ok(DataFrame::new(rows.len(), columns)?)
 }
 
 /// Tables longer than this get no CSV mirror: the full profile's per-episode table
@@ -730,6 +584,13 @@ pub fn write_tables(
                 let mut t = crate::stats::sensitivity(seeds.as_ref().expect("built"), &members)?;
                 written.extend(write(dir, "sensitivity", &mut t)?);
             }
+            Table::Ablation => written.extend(crate::ablation::write(
+                dir,
+                profile,
+                cells,
+                seeds.as_ref().expect("built"),
+                experiments,
+            )?),
             Table::MemoryCapacity => {
                 let mut measurements = Vec::new();
                 for e in experiments {
@@ -762,6 +623,36 @@ pub fn write_tables(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A run counts as reaching 80 % on the held-out starts only if it reached it on
+    /// the test set within 120 episodes and that policy holds 80 % held out; without
+    /// the column the table keeps its old columns.
+    #[test]
+    fn episodes_to_80_counts_held_out_reaches_only_where_the_runs_judged_them() {
+        let per_seed = df!(
+            "experiment" => ["e"; 4].map(String::from).to_vec(), "learner" => ["a"; 4].map(String::from).to_vec(),
+            "delay" => [1i64; 4], "seed" => [0i64, 1, 2, 3],
+            "first_episode_80" => [Some(30i64), Some(90), None, Some(50)],
+            "first_reaching_held_out_pct" => [Some(85.0), Some(79.9), Some(90.0), None],
+        )
+        .unwrap();
+        let t = episodes_to_80(&per_seed).unwrap();
+        let get = |c: &str| {
+            t.column(c)
+                .unwrap()
+                .cast(&DataType::Float64)
+                .unwrap()
+                .f64()
+                .unwrap()
+                .get(0)
+        };
+        assert_eq!(get("seeds_reached"), Some(3.0));
+        // Seed 0 only: seed 1 falls short held out, seed 2 never reached it in 120
+        // episodes on the test set, seed 3 has no held-out figure.
+        assert_eq!(get("seeds_reached_held_out"), Some(1.0));
+        let plain = episodes_to_80(&per_seed.drop("first_reaching_held_out_pct").unwrap()).unwrap();
+        assert!(plain.column("seeds_reached_held_out").is_err());
+    }
 
     #[test]
     fn long_tables_get_no_csv_mirror_and_a_stale_one_is_removed() {

@@ -186,6 +186,11 @@ impl Provenance {
         }
     }
 
+    /// The commit of the checkout, where git could read it.
+    pub fn commit(&self) -> Option<&str> {
+        self.git_commit.as_deref()
+    }
+
     /// The manifest of a cell of `config` that took `wall_time_s`.
     pub fn manifest(&self, config: &RunConfig, wall_time_s: f64) -> Manifest {
         Manifest {

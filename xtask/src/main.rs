@@ -7,14 +7,18 @@
 //! - `plan <target>` / `run-cell --plan F --index I`: the same work split for any
 //!   scheduler (a Slurm job array, GNU parallel, …); `reproduce` then finds it cached.
 
+mod ablation;
 mod aggregate;
 mod bench;
 mod cache;
 mod capacity;
+mod checkout;
 mod experiment;
 mod figures;
 mod hpo;
+mod listing;
 mod paper;
+mod plans;
 mod probes;
 mod run;
 mod search;
@@ -23,15 +27,18 @@ mod stats;
 mod summary;
 mod targets;
 
-use std::collections::{BTreeMap, BTreeSet};
+pub use checkout::repo;
+use listing::list;
+use plans::{Only, plan, run_cell, write_plan};
+
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use serde::{Deserialize, Serialize};
 
 use cache::{Cache, Lookup, Provenance};
-use experiment::{Cell, Experiment, PROFILES};
+use experiment::{Catalog, Cell, Experiment, PROFILES};
 use targets::Target;
 
 #[derive(Parser)]
@@ -157,50 +164,19 @@ enum Command {
     },
 }
 
-/// The workspace root.
-pub fn repo() -> PathBuf {
-    static ROOT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    ROOT.get_or_init(find_repo).clone()
-}
-
-/// The checkout this run works in, found at run time, never from the path the binary
-/// was compiled in (one target directory shared by two checkouts, as with a global
-/// `CARGO_TARGET_DIR` or git worktrees, hands either checkout the other's binary):
-/// `ESFQ_REPO` if set (the Slurm scripts set it); else the workspace above
-/// `CARGO_MANIFEST_DIR`, which cargo sets for the process `cargo xtask` runs, to the
-/// checkout the command was typed in; else the nearest ancestor of the current
-/// directory that holds `xtask/Cargo.toml`; else the current directory.
-fn find_repo() -> PathBuf {
-    if let Some(r) = std::env::var_os("ESFQ_REPO") {
-        return PathBuf::from(r);
-    }
-    if let Some(m) = std::env::var_os("CARGO_MANIFEST_DIR") {
-        let m = PathBuf::from(m);
-        if let Some(root) = m.parent().filter(|r| is_checkout(r)) {
-            return root.to_path_buf();
+/// A user's mistake is not a crash: the error and its causes, without a backtrace even
+/// when `RUST_BACKTRACE` is set.
+fn main() -> std::process::ExitCode {
+    match run_command() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
         }
     }
-    let here = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
-    here.ancestors()
-        .find(|d| is_checkout(d))
-        .map_or(here.clone(), Path::to_path_buf)
 }
 
-/// Whether `dir` looks like a checkout of this repository.
-fn is_checkout(dir: &Path) -> bool {
-    dir.join("xtask").join("Cargo.toml").is_file() && dir.join("Cargo.toml").is_file()
-}
-
-/// A plan: the missing cells of a target and profile.
-#[derive(Serialize, Deserialize)]
-struct Plan {
-    target: String,
-    profile: String,
-    algorithm_version: u32,
-    cells: Vec<Cell>,
-}
-
-fn main() -> Result<()> {
+fn run_command() -> Result<()> {
     // SAFETY: no other thread exists yet. One polars thread keeps every aggregation
     // in row order (bitwise-stable tables); the tables are small.
     unsafe { std::env::set_var("POLARS_MAX_THREADS", "1") };
@@ -286,18 +262,15 @@ fn main() -> Result<()> {
 }
 
 /// The experiments of `target`, or why it cannot be made yet.
-fn experiments_of<'a>(target: &Target, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<&'a Experiment>> {
+pub(crate) fn experiments_of<'a>(target: &Target, all: &'a Catalog) -> Result<Vec<&'a Experiment>> {
     target
         .experiments
         .iter()
-        .map(|name| {
-            all.get(*name)
-                .ok_or_else(|| anyhow!("{} needs experiments/{name}.toml, which does not exist", target.name))
-        })
+        .map(|name| all.get(name).with_context(|| format!("{} cannot be made", target.name)))
         .collect()
 }
 
-fn cells_of(experiments: &[&Experiment], profile: &str) -> Result<Vec<Cell>> {
+pub(crate) fn cells_of(experiments: &[&Experiment], profile: &str) -> Result<Vec<Cell>> {
     let mut cells = Vec::new();
     for e in experiments {
         cells.extend(e.cells(profile)?);
@@ -305,22 +278,52 @@ fn cells_of(experiments: &[&Experiment], profile: &str) -> Result<Vec<Cell>> {
     Ok(cells)
 }
 
+/// The name of `known` nearest to `name` by edit distance, if a typo away (at most a
+/// third of its length, and 3, edits).
+fn closest<'a>(name: &str, known: &'a [String]) -> Option<&'a str> {
+    fn distance(a: &str, b: &str) -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, &cb) in b.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
+            }
+        }
+        row[b.len()]
+    }
+    let limit = (name.chars().count() / 3).clamp(1, 3);
+    known
+        .iter()
+        .map(|k| (distance(name, k), k))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k.as_str())
+}
+
 /// Targets that can be made, and the reasons for those that cannot (only `all` may skip).
-fn buildable<'a>(name: &str, all: &'a BTreeMap<String, Experiment>) -> Result<Vec<(Target, Vec<&'a Experiment>)>> {
+pub(crate) fn buildable<'a>(name: &str, all: &'a Catalog) -> Result<Vec<(Target, Vec<&'a Experiment>)>> {
     let mut out = Vec::new();
     // A declared learning experiment that is no thesis target runs under its own name.
     let resolved = match targets::resolve(name) {
         Ok(t) => t,
-        Err(e) => match all.get(name) {
+        Err(_) => match all.experiments.get(name) {
             Some(exp) if matches!(exp.body, experiment::Body::Learning(_)) => {
                 vec![targets::generic(name, &exp.description)]
             }
+            _ if all.broken.contains_key(name) => return Err(all.get(name).unwrap_err()),
             _ => {
-                return Err(e.context(format!(
-                    "nor is `{name}` a learning experiment in {} ({})",
-                    "experiments/",
-                    all.keys().cloned().collect::<Vec<_>>().join(", ")
-                )));
+                let mut known: Vec<String> = targets::TARGETS.iter().map(|t| t.name.to_string()).collect();
+                known.extend(all.experiments.keys().cloned());
+                let hint = closest(name, &known).map_or(String::new(), |k| format!("; did you mean `{k}`?"));
+                bail!(
+                    "unknown target `{name}`{hint} (targets: {}; declared experiments: {})",
+                    targets::names(),
+                    all.experiments.keys().cloned().collect::<Vec<_>>().join(", ")
+                );
             }
         },
     };
@@ -402,236 +405,22 @@ fn reproduce(
     Ok(())
 }
 
-fn list(exp_dir: &Path, results: &Path) -> Result<()> {
-    let all = experiment::load_all(exp_dir)?;
-    let cache = Cache::new(results);
-    // The default and full cells not yet cached, per target (`Uncached`).
-    let mut open: Vec<Uncached> = Vec::new();
-    // Targets marked "-" (a search not yet adopted) have no cells to count.
-    let mut unadopted = false;
-    println!(
-        "{:<16} {:>7} {:>7} {:>7}  description",
-        "target", "quick", "default", "full"
-    );
-    for t in targets::TARGETS {
-        let exps = experiments_of(t, &all)?;
-        let counts: Vec<String> = PROFILES
-            .iter()
-            .map(|p| {
-                if t.tables.contains(&targets::Table::Evaluations) {
-                    // A search: the configurations it proposes (its cells depend on
-                    // the race, 1 to max_seeds per configuration).
-                    let n: usize = exps
-                        .iter()
-                        .filter_map(|e| e.search_profile(p).ok())
-                        .map(|(_, s)| {
-                            s.delays.len() * s.strategies.len() * s.searches as usize * s.settings.evaluations
-                        })
-                        .sum();
-                    Ok(format!("{n}*"))
-                } else if t.tables.contains(&targets::Table::MemoryCapacity)
-                    || t.tables.contains(&targets::Table::Probes)
-                {
-                    // Measurements, made when the tables are written (not cached cells).
-                    let mut n = 0;
-                    for e in &exps {
-                        n += e.measurements(p)?.len() + e.probe_jobs(p)?.len();
-                    }
-                    Ok(format!("{n}m"))
-                } else if exps.iter().any(|e| e.missing_searched(p).is_some()) {
-                    unadopted = true;
-                    Ok("-".to_string())
-                } else {
-                    let cells = cells_of(&exps, p)?;
-                    let names: Vec<&str> = exps.iter().map(|e| e.name.as_str()).collect();
-                    note_uncached(&mut open, &cache, t.name, names.join(","), p, &cells);
-                    Ok(cells.len().to_string())
-                }
-            })
-            .collect::<Result<_>>()?;
-        // PROFILES is quick, default, full.
-        println!(
-            "{:<16} {:>7} {:>7} {:>7}  {}",
-            t.name, counts[0], counts[1], counts[2], t.description
-        );
-    }
-    println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
-    // Declared learning experiments no thesis target reads run under their own name.
-    let used: BTreeSet<&str> = targets::TARGETS
-        .iter()
-        .flat_map(|t| t.experiments.iter().copied())
-        .collect();
-    for e in all.values() {
-        if used.contains(e.name.as_str()) || !matches!(e.body, experiment::Body::Learning(_)) {
-            continue;
-        }
-        let counts: Vec<String> = PROFILES
-            .iter()
-            .map(|p| {
-                if e.missing_searched(p).is_some() {
-                    unadopted = true;
-                    Ok("-".to_string())
-                } else {
-                    let cells = e.cells(p)?;
-                    note_uncached(&mut open, &cache, &e.name, e.name.clone(), p, &cells);
-                    Ok(cells.len().to_string())
-                }
-            })
-            .collect::<Result<_>>()?;
-        println!(
-            "{:<16} {:>7} {:>7} {:>7}  {} (declared experiment: generic tables and figures)",
-            e.name, counts[0], counts[1], counts[2], e.description
-        );
-    }
-    if open.is_empty() {
-        let which = if unadopted {
-            "of the default and full profiles counted above (not those marked -)"
-        } else {
-            "of the default and full profiles"
-        };
-        println!("\nevery cell {which} is in {}", cache.dir().display());
-    } else {
-        println!(
-            "\nnot yet in {} (`reproduce` computes them first; `cargo xtask plan` lists them;\nquick cells are not committed and take seconds):",
-            cache.dir().display()
-        );
-        for u in &open {
-            println!(
-                "  {:<32} {:<8} {} of {} cells",
-                u.names.join(", "),
-                u.profile,
-                u.absent,
-                u.total
-            );
-        }
-    }
-    println!(
-        "\n(cells: learning runs; *: configurations the search proposes, each run on 1 to max_seeds seeds;\n m: reservoirs measured or memories probed when the tables are written, not cached;\n -: needs a search's results adopted first, see `cargo xtask adopt`)\n\nexperiments:"
-    );
-    for e in all.values() {
-        println!("  {:<20} {}", e.name, e.description);
-    }
-    Ok(())
-}
-
-/// Cells of a `list` line not yet in the cache (their file's presence is what is
-/// counted: opening 26 000 cells would make `list` slow; `reproduce` checks each one
-/// it reads).
-struct Uncached {
-    /// The targets of the line: those reading the same experiments (fig 5.7-5.10)
-    /// share one.
-    names: Vec<String>,
-    experiments: String,
-    profile: &'static str,
-    absent: usize,
-    total: usize,
-}
-
-/// Add `name`'s `cells` at `profile` to `open` if some are not cached. The quick
-/// profile's cells are never committed (each computes in seconds): not reported.
-fn note_uncached(
-    open: &mut Vec<Uncached>,
-    cache: &Cache,
-    name: &str,
-    experiments: String,
-    profile: &'static str,
-    cells: &[Cell],
-) {
-    if profile == "quick" {
-        return;
-    }
-    let keys: BTreeSet<&str> = cells.iter().map(|c| c.key.as_str()).collect();
-    let absent = keys.iter().filter(|k| !cache.contains(k)).count();
-    if absent == 0 {
-        return;
-    }
-    match open
-        .iter_mut()
-        .find(|u| u.experiments == experiments && u.profile == profile)
-    {
-        Some(u) => u.names.push(name.to_string()),
-        None => open.push(Uncached {
-            names: vec![name.to_string()],
-            experiments,
-            profile,
-            absent,
-            total: keys.len(),
-        }),
-    }
-}
-
-/// Which of a target's missing cells a plan holds (`plan --learners --delays`); empty
-/// lists keep every cell.
-#[derive(Debug, Default)]
-struct Only {
-    learners: Vec<String>,
-    delays: Vec<usize>,
-}
-
-impl Only {
-    fn keeps(&self, c: &Cell) -> bool {
-        let learner = &c.identity.learner;
-        let named = self.learners.is_empty()
-            || self.learners.iter().any(|p| match p.strip_suffix('*') {
-                Some(prefix) => learner.starts_with(prefix),
-                None => learner == p,
-            });
-        named && (self.delays.is_empty() || self.delays.contains(&c.identity.delay))
-    }
-}
-
-fn plan(exp_dir: &Path, results: &Path, name: &str, profile: &str, out: Option<PathBuf>, only: &Only) -> Result<()> {
-    let (path, n) = write_plan(exp_dir, results, name, profile, out, only)?;
-    println!("{}", path.display());
-    eprintln!(
-        "{n} missing cells; run each with: cargo xtask run-cell --plan {} --index I   (I = 0 … {})",
-        path.display(),
-        n.saturating_sub(1)
-    );
-    Ok(())
-}
-
-/// Write the plan of `name`'s missing cells; returns its path and the number of cells.
-fn write_plan(
-    exp_dir: &Path,
-    results: &Path,
-    name: &str,
-    profile: &str,
-    out: Option<PathBuf>,
-    only: &Only,
-) -> Result<(PathBuf, usize)> {
-    let all = experiment::load_all(exp_dir)?;
-    let cache = Cache::new(results);
-    let mut seen = BTreeSet::new();
-    let mut missing = Vec::new();
-    for (_, exps) in buildable(name, &all)? {
-        for c in cells_of(&exps, profile)? {
-            if only.keeps(&c) && seen.insert(c.key.clone()) && !matches!(cache.lookup(&c), Lookup::Hit(_)) {
-                missing.push(c);
-            }
-        }
-    }
-    let path = out.unwrap_or_else(|| results.join("plans").join(format!("{name}-{profile}.json")));
-    let n = missing.len();
-    let plan = Plan {
-        target: name.into(),
-        profile: profile.into(),
-        algorithm_version: esfq::ALGORITHM_VERSION,
-        cells: missing,
-    };
-    cache::write_atomic(&path, serde_json::to_string_pretty(&plan)?.as_bytes())?;
-    Ok((path, n))
-}
-
 fn gc(exp_dir: &Path, results: &Path, dry_run: bool) -> Result<()> {
     // A run going on beside gc writes cells that the replay below cannot have seen:
     // anything written after gc started is kept.
     // (Two seconds of margin: file times come from a coarser clock than `now`.)
     let started = std::time::SystemTime::now() - std::time::Duration::from_secs(2);
     let all = experiment::load_all(exp_dir)?;
+    // A broken file's cells are live too, and gc cannot know them: refuse.
+    if let Some((name, why)) = all.broken.iter().next() {
+        bail!(
+            "gc needs every declaration to load, or it would remove the cells of a broken one: \
+             experiments/{name}.toml: {why}"
+        );
+    }
     let mut live = BTreeSet::new();
     let cache = Cache::new(results);
-    for e in all.values() {
+    for e in all.experiments.values() {
         for p in PROFILES {
             live.extend(e.cells(p)?.into_iter().map(|c| c.key));
             if e.search_profile(p).is_ok() {
@@ -737,36 +526,16 @@ fn verify(files: &[PathBuf], precision: Option<&str>) -> Result<()> {
     Ok(())
 }
 
-fn run_cell(results: &Path, plan_path: &Path, index: usize) -> Result<()> {
-    let text = std::fs::read_to_string(plan_path).with_context(|| format!("reading {}", plan_path.display()))?;
-    let plan: Plan =
-        serde_json::from_str(&text).with_context(|| format!("{}: not a plan file", plan_path.display()))?;
-    if plan.algorithm_version != esfq::ALGORITHM_VERSION {
-        bail!(
-            "{}: planned for algorithm version {}, this build is {}; write a new plan",
-            plan_path.display(),
-            plan.algorithm_version,
-            esfq::ALGORITHM_VERSION
-        );
+#[cfg(test)]
+mod tests {
+    use super::closest;
+
+    #[test]
+    fn an_unknown_target_a_typo_away_gets_a_suggestion_and_a_distant_one_none() {
+        let known: Vec<String> = ["fig5.7", "fig5.10", "my-study", "ablation"].map(String::from).to_vec();
+        assert_eq!(closest("my-studdy", &known), Some("my-study"));
+        assert_eq!(closest("fig5.77", &known), Some("fig5.7"));
+        assert_eq!(closest("ablatoin", &known), Some("ablation"));
+        assert_eq!(closest("xyzzy", &known), None);
     }
-    let cell = plan.cells.get(index).ok_or_else(|| {
-        anyhow!(
-            "{}: index {index} out of range (the plan has {} cells: 0 … {})",
-            plan_path.display(),
-            plan.cells.len(),
-            plan.cells.len().saturating_sub(1)
-        )
-    })?;
-    let cache = Cache::new(results);
-    if let Lookup::Hit(_) = cache.lookup(cell) {
-        eprintln!("{}: cached", cell.identity.label());
-        return Ok(());
-    }
-    let secs = run::compute(cell, &cache, &Provenance::gather(&repo()))?;
-    eprintln!(
-        "{}: done in {secs:.1} s → {}",
-        cell.identity.label(),
-        cache.path(&cell.key).display()
-    );
-    Ok(())
 }

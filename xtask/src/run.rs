@@ -17,6 +17,15 @@ use crate::experiment::Cell;
 
 /// Compute one cell and store it.
 pub fn compute(cell: &Cell, cache: &Cache, provenance: &Provenance) -> Result<f64> {
+    // A cell is never written without the commit that computed it.
+    if provenance.commit().is_none() {
+        anyhow::bail!(
+            "cell {}: the checkout's git commit cannot be read (is git installed, and is {} a git checkout?); \
+             no cell is written without the commit that computed it",
+            cell.identity.label(),
+            crate::repo().display()
+        );
+    }
     let start = Instant::now();
     let record = Learner::run(&cell.config, &mut ()).with_context(|| format!("cell {}", cell.identity.label()))?;
     let secs = start.elapsed().as_secs_f64();

@@ -19,6 +19,12 @@
 //! Deterministic: each interval draws from its own PCG-64 stream, seeded by a hash of
 //! what it is; sums run in index order.
 
+pub(crate) mod holm;
+pub(crate) mod intervals;
+mod paired;
+
+pub use paired::{paired, sensitivity, strategies};
+
 use std::collections::BTreeMap;
 
 use anyhow::Result;
@@ -28,8 +34,12 @@ use rand_pcg::Pcg64;
 
 /// Bootstrap resamples per interval.
 pub const RESAMPLES: usize = 10_000;
-/// The learner every other is compared with.
+/// The learner every other is compared with: the thesis' baseline.
 pub const BASELINE: &str = "nfq-delay-line";
+/// The learners every other is compared with in `bootstrap_differences`: the thesis'
+/// baseline, then augmented-state NFQ, the learner told every force in flight, which
+/// the write-up compares ESFQ with behind a delay (its rows follow the baseline's).
+pub const BASELINES: [&str; 2] = [BASELINE, "nfq-augmented"];
 
 fn rng_for(what: &str) -> Pcg64 {
     let h = blake3::hash(format!("bootstrap/{what}").as_bytes());
@@ -256,8 +266,9 @@ fn interval(mut v: Vec<f64>) -> (f64, f64) {
 
 /// Per (learner, delay): seeds, mean of the per-seed max goal reach and its 95 %
 /// bootstrap interval, and the same for the best episode's policy on the held-out
-/// starts (null where the cells have none); and per (learner ≠ baseline, delay) the difference of the
-/// means to the baseline with its interval. Needs the `per_seed` table.
+/// starts (null where the cells have none); and per baseline of [`BASELINES`] and
+/// (learner ≠ that baseline, delay) the difference of the means to it with its
+/// interval. Needs the `per_seed` table.
 pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
     let learner = per_seed.column("learner")?.str()?.clone();
     let delay = per_seed.column("delay")?.i64()?.clone();
@@ -311,221 +322,49 @@ pub fn bootstrap(per_seed: &DataFrame) -> Result<(DataFrame, DataFrame)> {
         "mean_max_goal_reach_pct" => mm, "ci95_low" => mlo, "ci95_high" => mhi,
         "mean_held_out_best_pct" => hm, "held_out_ci95_low" => hlo, "held_out_ci95_high" => hhi,
     )?;
-    let (mut dl, mut dd, mut dm, mut dlo, mut dhi) = (vec![], vec![], vec![], vec![], vec![]);
+    let (mut dl, mut dv, mut dd, mut dm, mut dlo, mut dhi) = (vec![], vec![], vec![], vec![], vec![], vec![]);
     let (mut hdm, mut hdlo, mut hdhi) = (vec![], vec![], vec![]);
-    for ((l, d), v) in &groups {
-        let Some(base) = groups.get(&(BASELINE.to_string(), *d)) else {
-            continue;
-        };
-        if l == BASELINE {
-            continue;
-        }
-        let (ra, rb) = (&boot[&(l.clone(), *d)], &boot[&(BASELINE.to_string(), *d)]);
-        let (lo, hi) = difference_interval(v, base, ra, rb, PERCENT_DIFFERENCE);
-        dl.push(l.clone());
-        dd.push(*d);
-        dm.push(mean(v) - mean(base));
-        dlo.push(lo);
-        dhi.push(hi);
-        // The same difference for the best episodes' policies on the held-out starts,
-        // from the replicates of the two held-out means (the same resamples as their
-        // `bootstrap_means` intervals), where both learners have them for every seed.
-        let (hk, hb) = ((l.clone(), *d), (BASELINE.to_string(), *d));
-        match (held.get(&hk), held.get(&hb), held_boot.get(&hk), held_boot.get(&hb)) {
-            (Some(h), Some(hbase), Some(ra), Some(rb)) => {
-                let (lo, hi) = difference_interval(h, hbase, ra, rb, PERCENT_DIFFERENCE);
-                hdm.push(Some(mean(h) - mean(hbase)));
-                hdlo.push(Some(lo));
-                hdhi.push(Some(hi));
+    for baseline in BASELINES {
+        for ((l, d), v) in &groups {
+            let Some(base) = groups.get(&(baseline.to_string(), *d)) else {
+                continue;
+            };
+            if l == baseline {
+                continue;
             }
-            _ => {
-                hdm.push(None);
-                hdlo.push(None);
-                hdhi.push(None);
+            let (ra, rb) = (&boot[&(l.clone(), *d)], &boot[&(baseline.to_string(), *d)]);
+            let (lo, hi) = difference_interval(v, base, ra, rb, PERCENT_DIFFERENCE);
+            dl.push(l.clone());
+            dv.push(baseline.to_string());
+            dd.push(*d);
+            dm.push(mean(v) - mean(base));
+            dlo.push(lo);
+            dhi.push(hi);
+            // The same difference for the best episodes' policies on the held-out starts,
+            // from the replicates of the two held-out means (the same resamples as their
+            // `bootstrap_means` intervals), where both learners have them for every seed.
+            let (hk, hb) = ((l.clone(), *d), (baseline.to_string(), *d));
+            match (held.get(&hk), held.get(&hb), held_boot.get(&hk), held_boot.get(&hb)) {
+                (Some(h), Some(hbase), Some(ra), Some(rb)) => {
+                    let (lo, hi) = difference_interval(h, hbase, ra, rb, PERCENT_DIFFERENCE);
+                    hdm.push(Some(mean(h) - mean(hbase)));
+                    hdlo.push(Some(lo));
+                    hdhi.push(Some(hi));
+                }
+                _ => {
+                    hdm.push(None);
+                    hdlo.push(None);
+                    hdhi.push(None);
+                }
             }
         }
     }
     let diffs = df!(
-        "learner" => dl, "versus" => vec![BASELINE.to_string(); dd.len()], "delay" => dd,
+        "learner" => dl, "versus" => dv, "delay" => dd,
         "difference_pct" => dm, "ci95_low" => dlo, "ci95_high" => dhi,
         "held_out_difference_pct" => hdm, "held_out_ci95_low" => hdlo, "held_out_ci95_high" => hdhi,
     )?;
     Ok((means, diffs))
-}
-
-/// Paired differences: for each (learner, the learner whose seeds it runs on) in
-/// `pairs` and each delay, the per-seed difference of the max goal reach (learner −
-/// versus) over the seed indices both ran, its mean and standard deviation (ddof 1),
-/// and a 95 % bootstrap interval of the mean that resamples whole pairs, so the
-/// spread the two share (the same reservoir, weights and starts) cancels. Needs the
-/// `per_seed` table.
-pub fn paired(per_seed: &DataFrame, pairs: &[(String, String)]) -> Result<DataFrame> {
-    let rows = paired_rows(per_seed, "max_goal_reach_pct", pairs, "paired")?;
-    Ok(df!(
-        "learner" => rows.iter().map(|r| r.learner.clone()).collect::<Vec<_>>(),
-        "versus" => rows.iter().map(|r| r.versus.clone()).collect::<Vec<_>>(),
-        "delay" => rows.iter().map(|r| r.delay).collect::<Vec<_>>(),
-        "pairs" => rows.iter().map(|r| r.pairs).collect::<Vec<_>>(),
-        "mean_difference_pct" => rows.iter().map(|r| r.mean).collect::<Vec<_>>(),
-        "std_difference_pct" => rows.iter().map(|r| r.sd).collect::<Vec<_>>(),
-        "ci95_low" => rows.iter().map(|r| r.lo).collect::<Vec<_>>(),
-        "ci95_high" => rows.iter().map(|r| r.hi).collect::<Vec<_>>(),
-    )?)
-}
-
-/// One paired comparison at one delay.
-struct PairRow {
-    learner: String,
-    versus: String,
-    delay: i64,
-    pairs: i64,
-    mean: f64,
-    sd: f64,
-    lo: f64,
-    hi: f64,
-    /// Means of each side over the pairs.
-    mean_learner: f64,
-    mean_versus: f64,
-}
-
-/// The paired differences of `column` of `per_seed` for each pair and delay; the
-/// bootstrap stream of each is named by `tag`, the pair and the delay.
-fn paired_rows(per_seed: &DataFrame, column: &str, pairs: &[(String, String)], tag: &str) -> Result<Vec<PairRow>> {
-    let learner = per_seed.column("learner")?.str()?.clone();
-    let delay = per_seed.column("delay")?.i64()?.clone();
-    let seed = per_seed.column("seed")?.i64()?.clone();
-    let value = per_seed.column(column)?.f64()?.clone();
-    let mut by: BTreeMap<(String, i64, i64), f64> = BTreeMap::new();
-    for i in 0..per_seed.height() {
-        if let (Some(l), Some(d), Some(s), Some(v)) = (learner.get(i), delay.get(i), seed.get(i), value.get(i)) {
-            by.insert((l.to_string(), d, s), v);
-        }
-    }
-    let mut delays: Vec<i64> = by.keys().map(|k| k.1).collect();
-    delays.sort_unstable();
-    delays.dedup();
-    let mut rows = Vec::new();
-    for (l, versus) in pairs {
-        for &d in &delays {
-            let both: Vec<(f64, f64)> = by
-                .range((l.clone(), d, i64::MIN)..=(l.clone(), d, i64::MAX))
-                .filter_map(|((_, _, s), v)| by.get(&(versus.clone(), d, *s)).map(|w| (*v, *w)))
-                .collect();
-            if both.is_empty() {
-                continue;
-            }
-            let diffs: Vec<f64> = both.iter().map(|(v, w)| v - w).collect();
-            let m = mean(&diffs);
-            let sd = sample_std(&diffs);
-            let reps = replicates(&diffs, &mut rng_for(&format!("{tag}/{l}/{versus}/{d}")), RESAMPLES);
-            let (lo, hi) = mean_interval(&diffs, &reps, PERCENT_DIFFERENCE);
-            rows.push(PairRow {
-                learner: l.clone(),
-                versus: versus.clone(),
-                delay: d,
-                pairs: diffs.len() as i64,
-                mean: m,
-                sd,
-                lo,
-                hi,
-                mean_learner: mean(&both.iter().map(|p| p.0).collect::<Vec<_>>()),
-                mean_versus: mean(&both.iter().map(|p| p.1).collect::<Vec<_>>()),
-            });
-        }
-    }
-    Ok(rows)
-}
-
-/// The sensitivity study's table: for every factor member (`[factor.*]`) against its
-/// learner under the literal reading, per delay and measure (`best`: the best test;
-/// `final`: the last episode's test; `held_out_best`: the best episode's policy on
-/// the held-out starts, where the runs have them), the paired per-seed difference
-/// (factor − literal), its mean with a 95 % bootstrap-t interval over the seed
-/// pairs, and both sides' means. Needs the `per_seed` table.
-pub fn sensitivity(per_seed: &DataFrame, members: &[crate::experiment::FactorMember]) -> Result<DataFrame> {
-    let mut measures = vec![("best", "max_goal_reach_pct"), ("final", "final_goal_reach_pct")];
-    if per_seed.column("held_out_best_pct").is_ok() {
-        measures.push(("held_out_best", "held_out_best_pct"));
-    }
-    let pairs: Vec<(String, String)> = members.iter().map(|m| (m.member.clone(), m.learner.clone())).collect();
-    let factor_of: BTreeMap<&str, &str> = members.iter().map(|m| (m.member.as_str(), m.factor.as_str())).collect();
-    let (mut learner, mut factor, mut delay, mut measure, mut n) = (vec![], vec![], vec![], vec![], vec![]);
-    let (mut m, mut sd, mut lo, mut hi, mut lit, mut fac) = (vec![], vec![], vec![], vec![], vec![], vec![]);
-    for (name, column) in measures {
-        for r in paired_rows(per_seed, column, &pairs, &format!("sensitivity/{name}"))? {
-            learner.push(r.versus.clone());
-            factor.push(
-                factor_of
-                    .get(r.learner.as_str())
-                    .copied()
-                    .unwrap_or_default()
-                    .to_string(),
-            );
-            delay.push(r.delay);
-            measure.push(name.to_string());
-            n.push(r.pairs);
-            m.push(r.mean);
-            sd.push(r.sd);
-            lo.push(r.lo);
-            hi.push(r.hi);
-            lit.push(r.mean_versus);
-            fac.push(r.mean_learner);
-        }
-    }
-    Ok(df!(
-        "learner" => learner, "factor" => factor, "delay" => delay, "measure" => measure, "pairs" => n,
-        "mean_literal_pct" => lit, "mean_factor_pct" => fac,
-        "mean_difference_pct" => m, "std_difference_pct" => sd, "ci95_low" => lo, "ci95_high" => hi,
-    )?)
-}
-
-/// The search strategies side by side: for each strategy other than `versus`, over
-/// the delays both searched, the per-delay difference of the final incumbents' losses
-/// (strategy − versus; negative = the strategy found the better configuration), its
-/// mean with a 95 % bootstrap interval that resamples whole delays, and how many
-/// delays each side won. Needs the `best_per_delay` table (strategy, delay, loss).
-///
-/// An incumbent's loss is the search's own estimate on the seeds it ran, so both
-/// sides are optimistic; they are equally so, since both strategies share the budget
-/// and the intensification.
-pub fn strategies(best: &DataFrame, versus: &str) -> Result<DataFrame> {
-    let strategy = best.column("strategy")?.str()?.clone();
-    let delay = best.column("delay")?.i64()?.clone();
-    let loss = best.column("loss")?.f64()?.clone();
-    let mut by: BTreeMap<(String, i64), f64> = BTreeMap::new();
-    for i in 0..best.height() {
-        if let (Some(s), Some(d), Some(l)) = (strategy.get(i), delay.get(i), loss.get(i)) {
-            by.insert((s.to_string(), d), l);
-        }
-    }
-    let names: std::collections::BTreeSet<String> = by.keys().map(|k| k.0.clone()).collect();
-    let (mut sn, mut sv, mut sd, mut sm, mut slo, mut shi, mut sw, mut sl, mut st) =
-        (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
-    for name in names.iter().filter(|n| n.as_str() != versus) {
-        let diffs: Vec<f64> = by
-            .iter()
-            .filter(|((s, _), _)| s == name)
-            .filter_map(|((_, d), l)| by.get(&(versus.to_string(), *d)).map(|w| l - w))
-            .collect();
-        if diffs.is_empty() {
-            continue;
-        }
-        let reps = replicates(&diffs, &mut rng_for(&format!("strategies/{name}/{versus}")), RESAMPLES);
-        let (lo, hi) = mean_interval(&diffs, &reps, PERCENT_DIFFERENCE);
-        sn.push(name.clone());
-        sv.push(versus.to_string());
-        sd.push(diffs.len() as i64);
-        sm.push(mean(&diffs));
-        slo.push(lo);
-        shi.push(hi);
-        sw.push(diffs.iter().filter(|&&x| x < 0.0).count() as i64);
-        sl.push(diffs.iter().filter(|&&x| x > 0.0).count() as i64);
-        st.push(diffs.iter().filter(|&&x| x == 0.0).count() as i64);
-    }
-    Ok(df!(
-        "strategy" => sn, "versus" => sv, "delays" => sd, "mean_loss_difference" => sm,
-        "ci95_low" => slo, "ci95_high" => shi, "better" => sw, "worse" => sl, "equal" => st,
-    )?)
 }
 
 #[cfg(test)]
@@ -685,6 +524,42 @@ mod tests {
         // Deterministic.
         let (_, again) = bootstrap(&df).unwrap();
         assert!(diffs.equals_missing(&again));
+    }
+
+    /// Differences to augmented-state NFQ follow those to the baseline, which its
+    /// presence leaves bit for bit as they were.
+    #[test]
+    fn differences_to_augmented_state_nfq_follow_the_baselines_unchanged() {
+        let rows = |with: bool| {
+            let mut l = vec!["esfq", "esfq", "nfq-delay-line", "nfq-delay-line"];
+            let mut v = vec![50.0, 60.0, 10.0, 20.0];
+            if with {
+                l.extend(["nfq-augmented", "nfq-augmented"]);
+                v.extend([70.0, 90.0]);
+            }
+            df!(
+                "learner" => l.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
+                "delay" => vec![1i64; l.len()],
+                "max_goal_reach_pct" => v,
+            )
+            .unwrap()
+        };
+        let (_, plain) = bootstrap(&rows(false)).unwrap();
+        let (_, both) = bootstrap(&rows(true)).unwrap();
+        let text = |c: &str| -> Vec<String> {
+            let col = both.column(c).unwrap().str().unwrap().clone();
+            (0..col.len()).map(|i| col.get(i).unwrap().to_string()).collect()
+        };
+        let (versus, learner) = (text("versus"), text("learner"));
+        assert_eq!(
+            versus,
+            ["nfq-delay-line", "nfq-delay-line", "nfq-augmented", "nfq-augmented"]
+        );
+        assert_eq!(learner, ["esfq", "nfq-augmented", "esfq", "nfq-delay-line"]);
+        let at = |df: &DataFrame, i: usize| df.column("ci95_low").unwrap().f64().unwrap().get(i);
+        assert_eq!(at(&plain, 0), at(&both, 0));
+        let d = both.column("difference_pct").unwrap().f64().unwrap().get(2).unwrap();
+        assert_eq!(d, 55.0 - 80.0);
     }
 
     #[test]

@@ -195,6 +195,22 @@ const MAX_GOAL_REACH: Section = Section::of(
         "mean_held_out_last",
     ],
 );
+const ABLATION: Section = Section::of(
+    "ablation",
+    &[
+        "arm",
+        "learner",
+        "delay",
+        "seeds",
+        "held_out_mean_pct",
+        "ci95_low",
+        "ci95_high",
+        "floor_held_out_pct",
+        "difference_to_second_pct",
+        "difference_ci95_low",
+        "difference_ci95_high",
+    ],
+);
 const SENSITIVITY: Section = Section::of(
     "sensitivity",
     &[
@@ -206,6 +222,7 @@ const SENSITIVITY: Section = Section::of(
         "mean_difference_pct",
         "ci95_low",
         "ci95_high",
+        "p_holm",
     ],
 );
 const SEARCH_SPACE: Section = Section::of(
@@ -273,7 +290,8 @@ fn sections(name: &str) -> Vec<&'static Section> {
         }
         "fig5.10" => vec![&EPISODES_TO_80_RANGE],
         "tab5.1" => vec![&SEARCH_SPACE],
-        "sensitivity" => vec![&SENSITIVITY],
+        "sensitivity" | "literal-audit" | "literal-audit-confirm" => vec![&SENSITIVITY],
+        "ablation" => vec![&ABLATION],
         "probes" => vec![&PROBES],
         "memory-capacity" => vec![&MEMORY_CAPACITY],
         "fig5.3" => vec![&MATRICES],

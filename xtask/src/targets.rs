@@ -46,7 +46,7 @@ pub enum Table {
     /// force) reach on the test set, the floor a learner must clear (`esfq::floor`).
     Floors,
     /// Bootstrap 95 % intervals over seeds of each learner's mean max goal reach and of
-    /// its difference to delay-line NFQ (`crate::stats`).
+    /// its difference to delay-line NFQ and to augmented-state NFQ (`crate::stats`).
     Bootstrap,
     /// For each learner declared with `seeds_of`: the per-seed differences to the
     /// learner whose seeds it runs on, with a paired bootstrap interval
@@ -60,6 +60,11 @@ pub enum Table {
     /// member the tables report under the learner's name
     /// (`crate::aggregate::grid_choice`); nothing where no grid is declared.
     GridChoice,
+    /// The ablation of the second reading: per arm, learner and delay, the held-out
+    /// mean with its interval, the arm's floor and the difference to the second
+    /// reading; and the per-seed pairs the working reading's rule reads
+    /// (`crate::ablation`; reads fig 5.7's and second-reading's tables).
+    Ablation,
     /// Per declared reservoir: its short-term memory capacity over draws, and MC_k
     /// per delay k (`crate::capacity`; measured when written, not cached).
     MemoryCapacity,
@@ -265,6 +270,27 @@ pub const TARGETS: &[Target] = &[
             Bootstrap,
         ],
         reads: &["fig5.7", "fig5.8"],
+    },
+    Target {
+        name: "literal-audit-confirm",
+        description: "the literal-path audit's three leads on 20 new seeds, declared before they ran (not in the thesis)",
+        experiments: &["literal-audit-confirm"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, Sensitivity],
+        reads: &[],
+    },
+    Target {
+        name: "ablation",
+        description: "the second reading's factors, one removed at a time, and mlp-reinit alone: held-out means at d = 0-3 (not in the thesis)",
+        experiments: &["ablation"],
+        tables: &[PerSeed, MaxGoalReach, Ablation],
+        reads: &["fig5.7", "fig5.8", "second-reading"],
+    },
+    Target {
+        name: "literal-audit",
+        description: "augmented-state NFQ at d = 1: each place setup.md leaves to the implementer of the literal MLP path, one at a time (not in the thesis)",
+        experiments: &["literal-audit"],
+        tables: &[Episodes, PerSeed, MaxGoalReach, Sensitivity],
+        reads: &[],
     },
 ];
 

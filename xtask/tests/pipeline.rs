@@ -285,8 +285,10 @@ fn bad_experiment_file_fails_with_file_line_and_field() {
     )
     .unwrap();
     let results = fresh("bad-results");
+    // The broken file's own target reports it (other targets are not blocked by it:
+    // `a_broken_experiment_file_blocks_only_its_own_target`).
     let out = xtask_at(&exp, &results, &results.join("figures"))
-        .args(["reproduce", "fig5.7", "--profile", "quick"])
+        .args(["reproduce", "broken", "--profile", "quick"])
         .output()
         .unwrap();
     assert!(!out.status.success());
@@ -512,6 +514,18 @@ fn the_binary_works_in_the_checkout_it_is_run_from() {
     let mut c = Command::new(env!("CARGO_BIN_EXE_xtask"));
     c.env_remove("ESFQ_REPO");
     assert!(!list(&mut c).contains("second-checkout-study"));
+    // Outside any checkout, with neither variable: an error naming both ways to point
+    // it at one, not a run in the current directory that records no commit.
+    let out = Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .current_dir(std::env::temp_dir())
+        .env_remove("CARGO_MANIFEST_DIR")
+        .env_remove("ESFQ_REPO")
+        .arg("list")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(err.contains("ESFQ_REPO") && err.contains("inside a checkout"), "{err}");
     std::fs::remove_dir_all(&other).ok();
 }
 
@@ -709,4 +723,45 @@ fn a_plan_can_hold_only_some_learners_and_delays() {
         .filter(|(l, d)| *d == 2 && (l.starts_with("nfq-augmented") || l == "esfq-washout-1"))
         .count();
     assert_eq!(some.len(), expected);
+}
+
+/// One broken declaration fails only its own target: `list` shows it as broken with
+/// its error, other targets reproduce, and its own target names the file's error.
+#[test]
+fn a_broken_experiment_file_blocks_only_its_own_target() {
+    let dir = fresh("broken-file");
+    let exp = copy_experiments(&dir);
+    std::fs::write(
+        exp.join("my-study.toml"),
+        "description = \"broken\"\n[base]\nepisodez = 3\n[base.plant]\nkind = \"cartpole\"\n[[learner]]\nname = \"a\"\n\
+         [profile.quick]\ndelays = [1]\nseeds = 1\n[profile.default]\ndelays = [1]\nseeds = 1\n[profile.full]\ndelays = [1]\nseeds = 1\n",
+    )
+    .unwrap();
+    let (results, figures) = (dir.join("results"), dir.join("figures"));
+    let run = |args: &[&str]| xtask_at(&exp, &results, &figures).args(args).output().unwrap();
+    let list = run(&["list"]);
+    let out = String::from_utf8_lossy(&list.stdout);
+    assert!(list.status.success(), "{}", String::from_utf8_lossy(&list.stderr));
+    assert!(
+        out.contains("my-study") && out.contains("broken") && out.contains("episodez"),
+        "{out}"
+    );
+    let other = run(&["reproduce", "fig5.3", "--profile", "quick"]);
+    assert!(other.status.success(), "{}", String::from_utf8_lossy(&other.stderr));
+    let own = xtask_at(&exp, &results, &figures)
+        .args(["reproduce", "my-study", "--profile", "quick"])
+        .env("RUST_BACKTRACE", "1")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&own.stderr);
+    assert!(
+        !own.status.success() && err.contains("my-study.toml") && err.contains("episodez"),
+        "{err}"
+    );
+    // A configuration error is a message, not a crash: no backtrace.
+    assert!(
+        !err.contains("Stack backtrace") && !err.contains("backtrace::"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }

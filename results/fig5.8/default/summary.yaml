@@ -698,6 +698,186 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -36.50
+    ci95_low: -57.00
+    ci95_high: -16.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -2.50
+    ci95_low: -4.00
+    ci95_high: -1.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.00
+    ci95_low: -6.00
+    ci95_high: -2.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -1.00
+    ci95_low: -2.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -1.00
+    ci95_low: -1.00
+    ci95_high: -1.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -35.50
+    ci95_low: -58.00
+    ci95_high: -13.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -3.00
+    ci95_low: -5.00
+    ci95_high: -1.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.50
+    ci95_low: -6.00
+    ci95_high: -3.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -36.50
+    ci95_low: -58.00
+    ci95_high: -15.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -5.50
+    ci95_low: -6.00
+    ci95_high: -5.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -5.50
+    ci95_low: -8.00
+    ci95_high: -3.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -37.00
+    ci95_low: -58.00
+    ci95_high: -16.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -3.50
+    ci95_low: -6.00
+    ci95_high: -1.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.00
+    ci95_low: -6.00
+    ci95_high: -2.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -1.00
+    ci95_low: -2.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -33.50
+    ci95_low: -54.00
+    ci95_high: -13.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -1.00
+    ci95_low: -2.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -1.00
+    ci95_low: -3.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 1

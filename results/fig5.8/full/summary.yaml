@@ -3508,6 +3508,1494 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -48.80
+    ci95_low: -76.17
+    ci95_high: -20.64
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -19.90
+    ci95_low: -53.55
+    ci95_high: -9.35
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -24.80
+    ci95_low: -79.00
+    ci95_high: -9.46
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -7.50
+    ci95_low: -38.22
+    ci95_high: -2.24
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -5.80
+    ci95_low: -9.63
+    ci95_high: -3.34
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -2.80
+    ci95_low: -4.12
+    ci95_high: -1.58
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -1.70
+    ci95_low: -2.79
+    ci95_high: -0.50
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -1.50
+    ci95_low: -2.58
+    ci95_high: -0.78
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -0.70
+    ci95_low: -1.20
+    ci95_high: -0.10
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -1.00
+    ci95_low: -1.53
+    ci95_high: -0.31
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -0.30
+    ci95_low: -0.73
+    ci95_high: 0.26
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.30
+    ci95_low: -0.16
+    ci95_high: 0.71
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: -0.44
+    ci95_high: 0.44
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.90
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.90
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -1.00
+    ci95_low: -1.00
+    ci95_high: -1.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: -0.37
+    ci95_high: 0.37
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -0.70
+    ci95_low: -0.96
+    ci95_high: 1.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -46.70
+    ci95_low: -74.14
+    ci95_high: -18.46
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -18.60
+    ci95_low: -47.61
+    ci95_high: -8.01
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -23.70
+    ci95_low: -79.00
+    ci95_high: -8.59
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -7.40
+    ci95_low: -36.11
+    ci95_high: -2.11
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -5.10
+    ci95_low: -8.89
+    ci95_high: -2.56
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -3.20
+    ci95_low: -4.60
+    ci95_high: -2.04
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -1.50
+    ci95_low: -2.60
+    ci95_high: -0.30
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -1.20
+    ci95_low: -2.18
+    ci95_high: -0.43
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -1.00
+    ci95_low: -1.55
+    ci95_high: -0.47
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -0.80
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.60
+    ci95_low: -1.14
+    ci95_high: 0.11
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -0.40
+    ci95_low: -0.97
+    ci95_high: 0.21
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -0.10
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -0.40
+    ci95_low: -0.79
+    ci95_high: 0.20
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -0.30
+    ci95_low: -0.70
+    ci95_high: 0.24
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.60
+    ci95_low: -0.92
+    ci95_high: -0.05
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.70
+    ci95_low: -1.00
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.70
+    ci95_low: -0.96
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: -0.20
+    ci95_low: -0.66
+    ci95_high: 0.26
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -0.30
+    ci95_low: -0.72
+    ci95_high: 0.21
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -0.50
+    ci95_low: -0.86
+    ci95_high: -0.04
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -14.60
+    ci95_low: -45.76
+    ci95_high: 17.06
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -15.50
+    ci95_low: -48.25
+    ci95_high: -4.81
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -22.90
+    ci95_low: -76.00
+    ci95_high: -7.68
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -5.70
+    ci95_low: -38.35
+    ci95_high: -0.43
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -4.50
+    ci95_low: -8.41
+    ci95_high: -2.11
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -1.00
+    ci95_low: -2.40
+    ci95_high: 0.13
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.50
+    ci95_low: -1.54
+    ci95_high: 0.65
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -1.00
+    ci95_low: -2.00
+    ci95_high: -0.23
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.30
+    ci95_low: -0.23
+    ci95_high: 1.05
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -0.10
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.60
+    ci95_low: -1.14
+    ci95_high: 0.11
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.20
+    ci95_low: -0.36
+    ci95_high: 0.81
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.30
+    ci95_low: -0.05
+    ci95_high: 0.71
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.10
+    ci95_low: -0.32
+    ci95_high: 0.56
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.60
+    ci95_low: -0.92
+    ci95_high: -0.05
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.50
+    ci95_low: -0.88
+    ci95_high: -0.07
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.50
+    ci95_low: -0.88
+    ci95_high: -0.07
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.10
+    ci95_low: -0.21
+    ci95_high: 1.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: -0.44
+    ci95_high: 0.44
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -12.30
+    ci95_low: -42.27
+    ci95_high: 18.88
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: 15.00
+    ci95_low: -7.22
+    ci95_high: 43.14
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -16.40
+    ci95_low: -63.66
+    ci95_high: -0.26
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -4.80
+    ci95_low: -34.52
+    ci95_high: 0.50
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -3.40
+    ci95_low: -7.20
+    ci95_high: -0.95
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -1.30
+    ci95_low: -2.88
+    ci95_high: 0.07
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.10
+    ci95_low: -1.29
+    ci95_high: 1.07
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -0.40
+    ci95_low: -1.43
+    ci95_high: 0.29
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: -0.55
+    ci95_high: 0.55
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.40
+    ci95_low: -0.94
+    ci95_high: 0.37
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.10
+    ci95_low: -0.55
+    ci95_high: 0.70
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.30
+    ci95_low: -0.05
+    ci95_high: 0.71
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.20
+    ci95_low: -0.13
+    ci95_high: 0.75
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.20
+    ci95_low: -0.63
+    ci95_high: 0.30
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.30
+    ci95_low: -0.71
+    ci95_high: 0.05
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.70
+    ci95_low: -0.96
+    ci95_high: 1.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.50
+    ci95_low: -0.88
+    ci95_high: -0.12
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -0.20
+    ci95_low: -0.60
+    ci95_high: 0.26
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -0.10
+    ci95_low: -0.57
+    ci95_high: 0.37
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -46.50
+    ci95_low: -73.81
+    ci95_high: -16.56
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -20.80
+    ci95_low: -50.34
+    ci95_high: -10.15
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -25.40
+    ci95_low: -79.00
+    ci95_high: -10.23
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -8.30
+    ci95_low: -37.16
+    ci95_high: -2.99
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -7.60
+    ci95_low: -11.50
+    ci95_high: -5.14
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -3.10
+    ci95_low: -4.40
+    ci95_high: -1.82
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.10
+    ci95_low: -1.34
+    ci95_high: 1.10
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -0.70
+    ci95_low: -1.78
+    ci95_high: 0.04
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -1.00
+    ci95_low: -1.55
+    ci95_high: -0.45
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -1.00
+    ci95_low: -1.00
+    ci95_high: -1.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.30
+    ci95_low: -0.77
+    ci95_high: 0.38
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -0.40
+    ci95_low: -0.91
+    ci95_high: 0.12
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -0.30
+    ci95_low: -1.00
+    ci95_high: -0.02
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -0.10
+    ci95_low: -0.54
+    ci95_high: 0.39
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.20
+    ci95_low: -0.13
+    ci95_high: 0.75
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.40
+    ci95_low: -0.80
+    ci95_high: 0.21
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.30
+    ci95_low: -0.71
+    ci95_high: 0.05
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: -0.22
+    ci95_high: 0.28
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.60
+    ci95_low: -0.92
+    ci95_high: -0.11
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: -0.10
+    ci95_low: -0.56
+    ci95_high: 0.32
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: -0.44
+    ci95_high: 0.44
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -47.90
+    ci95_low: -75.24
+    ci95_high: -19.91
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -19.30
+    ci95_low: -47.10
+    ci95_high: -8.58
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -24.30
+    ci95_low: -81.00
+    ci95_high: -8.96
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -6.90
+    ci95_low: -32.18
+    ci95_high: -1.50
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -4.80
+    ci95_low: -8.67
+    ci95_high: -2.37
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -3.00
+    ci95_low: -4.38
+    ci95_high: -1.81
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -1.30
+    ci95_low: -2.40
+    ci95_high: -0.13
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -1.50
+    ci95_low: -2.72
+    ci95_high: -0.73
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -0.70
+    ci95_low: -1.47
+    ci95_high: 0.11
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -0.60
+    ci95_low: -0.92
+    ci95_high: -0.11
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -1.30
+    ci95_low: -1.77
+    ci95_high: -0.62
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -0.10
+    ci95_low: -0.57
+    ci95_high: 0.50
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -0.30
+    ci95_low: -1.00
+    ci95_high: -0.02
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.20
+    ci95_low: -0.26
+    ci95_high: 0.66
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: -0.44
+    ci95_high: 0.44
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.50
+    ci95_low: -0.84
+    ci95_high: -0.07
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.70
+    ci95_low: -0.96
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -1.00
+    ci95_low: -1.00
+    ci95_high: -1.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: -0.30
+    ci95_low: -0.72
+    ci95_high: 0.21
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -0.50
+    ci95_low: -0.86
+    ci95_high: -0.04
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -0.70
+    ci95_low: -0.98
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 3.40
+    ci95_low: -33.76
+    ci95_high: 36.77
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -17.80
+    ci95_low: -52.79
+    ci95_high: -7.22
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -23.50
+    ci95_low: -78.00
+    ci95_high: -8.30
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -5.50
+    ci95_low: -41.00
+    ci95_high: -0.27
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -3.30
+    ci95_low: -7.19
+    ci95_high: -0.88
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -0.50
+    ci95_low: -1.88
+    ci95_high: 0.65
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: 0.10
+    ci95_low: -1.02
+    ci95_high: 1.24
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -0.40
+    ci95_low: -1.43
+    ci95_high: 0.40
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.10
+    ci95_low: -0.45
+    ci95_high: 0.69
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: -0.29
+    ci95_high: 0.29
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.10
+    ci95_low: -0.45
+    ci95_high: 0.76
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.20
+    ci95_low: -0.36
+    ci95_high: 0.81
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -0.20
+    ci95_low: -0.64
+    ci95_high: 0.31
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -0.20
+    ci95_low: -0.63
+    ci95_high: 0.30
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.40
+    ci95_low: -0.77
+    ci95_high: 0.21
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.60
+    ci95_low: -0.92
+    ci95_high: -0.05
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.40
+    ci95_low: -0.76
+    ci95_high: -0.02
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.20
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.10
+    ci95_low: -0.21
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.20
+    ci95_low: -0.13
+    ci95_high: 0.75
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -7.00
+    ci95_low: -38.75
+    ci95_high: 26.22
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -16.80
+    ci95_low: -48.94
+    ci95_high: -6.35
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -23.10
+    ci95_low: -77.00
+    ci95_high: -7.90
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -6.50
+    ci95_low: -34.54
+    ci95_high: -1.21
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -3.70
+    ci95_low: -7.57
+    ci95_high: -1.32
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -1.50
+    ci95_low: -3.01
+    ci95_high: -0.01
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.20
+    ci95_low: -1.28
+    ci95_high: 1.03
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -0.70
+    ci95_low: -1.87
+    ci95_high: 0.16
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.30
+    ci95_low: -0.22
+    ci95_high: 0.88
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -0.20
+    ci95_low: -0.70
+    ci95_high: 0.61
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.40
+    ci95_low: -0.16
+    ci95_high: 0.96
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.10
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.40
+    ci95_low: 0.08
+    ci95_high: 0.89
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.10
+    ci95_low: -0.32
+    ci95_high: 0.56
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -0.40
+    ci95_low: -0.77
+    ci95_high: 0.21
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -0.40
+    ci95_low: -0.81
+    ci95_high: -0.02
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.70
+    ci95_low: -0.96
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.20
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.20
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.30
+    ci95_low: 0.02
+    ci95_high: 1.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 0

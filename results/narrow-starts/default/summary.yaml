@@ -626,6 +626,150 @@ bootstrap_differences:
     difference_pct: 2.50
     ci95_low: 2.00
     ci95_high: 3.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -69.00
+    ci95_low: -93.00
+    ci95_high: -45.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -26.00
+    ci95_low: -36.00
+    ci95_high: -16.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -21.50
+    ci95_low: -33.00
+    ci95_high: -10.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -30.50
+    ci95_low: -46.00
+    ci95_high: -15.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -3.00
+    ci95_low: -7.00
+    ci95_high: 1.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -1.00
+    ci95_low: -2.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -54.50
+    ci95_low: -88.00
+    ci95_high: -21.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -21.00
+    ci95_low: -37.00
+    ci95_high: -5.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -27.00
+    ci95_low: -39.00
+    ci95_high: -15.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -25.00
+    ci95_low: -37.00
+    ci95_high: -13.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -4.50
+    ci95_low: -11.00
+    ci95_high: 2.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -59.00
+    ci95_low: -86.00
+    ci95_high: -32.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -11.00
+    ci95_low: -26.00
+    ci95_high: 4.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -26.50
+    ci95_low: -38.00
+    ci95_high: -15.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -32.00
+    ci95_low: -46.00
+    ci95_high: -18.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -3.50
+    ci95_low: -8.00
+    ci95_high: 1.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.50
+    ci95_low: 0.00
+    ci95_high: 1.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -58.50
+    ci95_low: -83.00
+    ci95_high: -34.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -21.00
+    ci95_low: -32.00
+    ci95_high: -10.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -30.50
+    ci95_low: -40.00
+    ci95_high: -21.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -31.50
+    ci95_low: -43.00
+    ci95_high: -20.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -5.00
+    ci95_low: -9.00
+    ci95_high: -1.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -2.50
+    ci95_low: -3.00
+    ci95_high: -2.00
 max_goal_reach:
   - learner: esfq
     delay: 1

@@ -2675,6 +2675,1086 @@ bootstrap_differences:
     difference_pct: 0.30
     ci95_low: -0.82
     ci95_high: 1.67
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -47.50
+    ci95_low: -89.04
+    ci95_high: -32.51
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -35.60
+    ci95_low: -90.00
+    ci95_high: -22.49
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -31.20
+    ci95_low: -45.54
+    ci95_high: -21.37
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -29.40
+    ci95_low: -64.08
+    ci95_high: -17.49
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -10.30
+    ci95_low: -21.35
+    ci95_high: -2.06
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -6.70
+    ci95_low: -10.40
+    ci95_high: -3.08
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -5.80
+    ci95_low: -12.09
+    ci95_high: -1.37
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -5.90
+    ci95_low: -12.71
+    ci95_high: -2.52
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -8.80
+    ci95_low: -33.87
+    ci95_high: -2.09
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -9.00
+    ci95_low: -19.84
+    ci95_high: -1.82
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -7.80
+    ci95_low: -18.32
+    ci95_high: -3.81
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -7.80
+    ci95_low: -14.92
+    ci95_high: -3.77
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -5.90
+    ci95_low: -9.40
+    ci95_high: -3.05
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -1.60
+    ci95_low: -4.80
+    ci95_high: 1.26
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -2.60
+    ci95_low: -5.69
+    ci95_high: -0.46
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -1.60
+    ci95_low: -4.69
+    ci95_high: 0.51
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.60
+    ci95_low: -2.03
+    ci95_high: 1.75
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -1.50
+    ci95_low: -3.79
+    ci95_high: 0.23
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.20
+    ci95_low: -1.70
+    ci95_high: 1.36
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -2.80
+    ci95_low: -5.91
+    ci95_high: -0.83
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -2.70
+    ci95_low: -5.91
+    ci95_high: -1.19
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: -3.90
+    ci95_low: -5.30
+    ci95_high: -1.88
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: -3.20
+    ci95_low: -4.88
+    ci95_high: -1.32
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: -3.20
+    ci95_low: -5.34
+    ci95_high: -1.57
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: -2.60
+    ci95_low: -6.09
+    ci95_high: -0.94
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: -1.60
+    ci95_low: -2.99
+    ci95_high: -0.56
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -2.30
+    ci95_low: -11.26
+    ci95_high: -0.06
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: -1.50
+    ci95_low: -2.44
+    ci95_high: -0.54
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: -1.80
+    ci95_low: -2.86
+    ci95_high: -0.88
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: -1.40
+    ci95_low: -2.89
+    ci95_high: -0.23
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -33.20
+    ci95_low: -66.50
+    ci95_high: -17.50
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -15.00
+    ci95_low: -48.27
+    ci95_high: -0.71
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -19.80
+    ci95_low: -34.08
+    ci95_high: -9.34
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -15.80
+    ci95_low: -45.19
+    ci95_high: -3.10
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -10.60
+    ci95_low: -22.13
+    ci95_high: -2.67
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -5.60
+    ci95_low: -10.10
+    ci95_high: -0.84
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -4.90
+    ci95_low: -11.33
+    ci95_high: 0.74
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -5.00
+    ci95_low: -10.63
+    ci95_high: -0.91
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -8.00
+    ci95_low: -25.34
+    ci95_high: -0.80
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -9.80
+    ci95_low: -21.71
+    ci95_high: -3.28
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -7.70
+    ci95_low: -16.26
+    ci95_high: -2.95
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -5.10
+    ci95_low: -12.58
+    ci95_high: -1.32
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -5.10
+    ci95_low: -8.77
+    ci95_high: -0.89
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -2.40
+    ci95_low: -7.31
+    ci95_high: 0.98
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -1.20
+    ci95_low: -3.87
+    ci95_high: 0.75
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -1.30
+    ci95_low: -3.70
+    ci95_high: 0.79
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -0.80
+    ci95_low: -2.18
+    ci95_high: 1.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.40
+    ci95_low: -1.29
+    ci95_high: 1.93
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: -1.20
+    ci95_low: -2.90
+    ci95_high: 0.47
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -3.30
+    ci95_low: -5.64
+    ci95_high: -1.54
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -1.70
+    ci95_low: -3.63
+    ci95_high: -0.24
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: -3.80
+    ci95_low: -5.25
+    ci95_high: -1.66
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: -3.30
+    ci95_low: -5.28
+    ci95_high: -1.29
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: -3.20
+    ci95_low: -5.32
+    ci95_high: -1.06
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: -3.50
+    ci95_low: -7.33
+    ci95_high: -1.89
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: -1.10
+    ci95_low: -2.35
+    ci95_high: -0.08
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -2.20
+    ci95_low: -9.51
+    ci95_high: 0.02
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: -1.30
+    ci95_low: -2.77
+    ci95_high: 0.02
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: -2.50
+    ci95_low: -3.54
+    ci95_high: -1.46
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: -1.60
+    ci95_low: -3.11
+    ci95_high: -0.59
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -26.50
+    ci95_low: -65.31
+    ci95_high: -11.25
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -22.00
+    ci95_low: -70.70
+    ci95_high: -8.54
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -19.80
+    ci95_low: -33.86
+    ci95_high: -9.83
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -18.60
+    ci95_low: -50.60
+    ci95_high: -6.46
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -10.80
+    ci95_low: -22.54
+    ci95_high: -3.11
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -3.00
+    ci95_low: -5.77
+    ci95_high: 0.47
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -5.90
+    ci95_low: -12.11
+    ci95_high: -1.62
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -4.70
+    ci95_low: -12.45
+    ci95_high: -1.54
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -10.60
+    ci95_low: -40.57
+    ci95_high: -4.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -9.90
+    ci95_low: -22.92
+    ci95_high: -4.01
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -7.10
+    ci95_low: -18.24
+    ci95_high: -3.15
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -5.30
+    ci95_low: -12.68
+    ci95_high: -1.53
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -5.00
+    ci95_low: -8.38
+    ci95_high: -2.82
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -3.70
+    ci95_low: -6.32
+    ci95_high: -1.62
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -2.60
+    ci95_low: -4.24
+    ci95_high: -1.15
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -2.60
+    ci95_low: -4.99
+    ci95_high: -0.81
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -1.70
+    ci95_low: -2.88
+    ci95_high: -0.18
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.60
+    ci95_low: -0.73
+    ci95_high: 2.42
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: -0.90
+    ci95_high: 1.19
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -0.70
+    ci95_low: -2.89
+    ci95_high: 0.87
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -1.50
+    ci95_low: -3.48
+    ci95_high: -0.15
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: -1.20
+    ci95_low: -2.53
+    ci95_high: 0.85
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.10
+    ci95_low: -1.58
+    ci95_high: 2.11
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: -0.10
+    ci95_low: -1.89
+    ci95_high: 1.43
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: -0.50
+    ci95_low: -4.34
+    ci95_high: 1.01
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.60
+    ci95_low: -0.60
+    ci95_high: 1.63
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -2.50
+    ci95_low: -10.97
+    ci95_high: -0.33
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.20
+    ci95_low: -0.73
+    ci95_high: 1.04
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: -0.30
+    ci95_low: -1.34
+    ci95_high: 0.50
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: -0.20
+    ci95_low: -1.51
+    ci95_high: 0.95
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: 1.20
+    ci95_low: -24.70
+    ci95_high: 22.55
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -6.10
+    ci95_low: -28.82
+    ci95_high: 16.60
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -19.10
+    ci95_low: -33.32
+    ci95_high: -9.04
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -17.40
+    ci95_low: -49.94
+    ci95_high: -5.30
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -12.90
+    ci95_low: -25.07
+    ci95_high: -5.32
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -3.60
+    ci95_low: -7.05
+    ci95_high: 0.29
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -4.30
+    ci95_low: -10.56
+    ci95_high: 0.01
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -4.40
+    ci95_low: -11.45
+    ci95_high: -1.18
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -10.10
+    ci95_low: -37.47
+    ci95_high: -3.50
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -9.70
+    ci95_low: -22.65
+    ci95_high: -3.77
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -7.80
+    ci95_low: -18.39
+    ci95_high: -3.79
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -6.70
+    ci95_low: -14.62
+    ci95_high: -3.02
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -5.00
+    ci95_low: -8.30
+    ci95_high: -2.79
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -4.50
+    ci95_low: -7.26
+    ci95_high: -2.32
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -1.40
+    ci95_low: -3.10
+    ci95_high: 0.20
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -2.10
+    ci95_low: -4.48
+    ci95_high: -0.21
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -1.10
+    ci95_low: -2.39
+    ci95_high: 0.52
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -1.60
+    ci95_low: -2.67
+    ci95_high: -0.36
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.10
+    ci95_low: -1.12
+    ci95_high: 2.16
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -1.50
+    ci95_low: -3.68
+    ci95_high: -0.07
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -1.30
+    ci95_low: -3.55
+    ci95_high: -0.05
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: -0.30
+    ci95_low: -1.74
+    ci95_high: 1.77
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 1.40
+    ci95_low: -0.30
+    ci95_high: 3.27
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: -0.20
+    ci95_low: -2.07
+    ci95_high: 1.16
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: -1.30
+    ci95_low: -4.72
+    ci95_high: 0.28
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.90
+    ci95_low: -0.36
+    ci95_high: 1.99
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -2.10
+    ci95_low: -10.39
+    ci95_high: 0.07
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 1.20
+    ci95_low: 0.15
+    ci95_high: 2.26
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.20
+    ci95_low: -0.98
+    ci95_high: 1.72
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: -0.10
+    ci95_low: -1.49
+    ci95_high: 0.91
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -35.70
+    ci95_low: -69.54
+    ci95_high: -19.88
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -26.70
+    ci95_low: -76.45
+    ci95_high: -13.22
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -18.20
+    ci95_low: -31.98
+    ci95_high: -8.09
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -18.60
+    ci95_low: -50.47
+    ci95_high: -6.42
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -10.10
+    ci95_low: -22.18
+    ci95_high: -2.40
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -6.00
+    ci95_low: -10.80
+    ci95_high: -1.65
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -6.50
+    ci95_low: -12.94
+    ci95_high: -1.82
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -7.70
+    ci95_low: -14.21
+    ci95_high: -3.76
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -10.80
+    ci95_low: -34.95
+    ci95_high: -4.07
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -10.50
+    ci95_low: -23.07
+    ci95_high: -4.22
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -7.00
+    ci95_low: -18.66
+    ci95_high: -2.93
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -6.50
+    ci95_low: -14.37
+    ci95_high: -2.81
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -3.80
+    ci95_low: -7.25
+    ci95_high: -1.30
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -3.50
+    ci95_low: -7.22
+    ci95_high: -0.74
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -1.30
+    ci95_low: -4.57
+    ci95_high: 1.02
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -2.30
+    ci95_low: -5.26
+    ci95_high: -0.09
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -1.30
+    ci95_low: -2.75
+    ci95_high: 0.17
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -0.70
+    ci95_low: -1.90
+    ci95_high: 0.49
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: -0.90
+    ci95_low: -6.49
+    ci95_high: 1.09
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -2.40
+    ci95_low: -5.48
+    ci95_high: -0.42
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -2.30
+    ci95_low: -4.58
+    ci95_high: -0.82
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: -5.60
+    ci95_low: -7.63
+    ci95_high: -3.46
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: -2.80
+    ci95_low: -4.58
+    ci95_high: -1.03
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: -1.50
+    ci95_low: -3.53
+    ci95_high: 0.45
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: -2.40
+    ci95_low: -5.68
+    ci95_high: -0.61
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: -0.80
+    ci95_low: -2.10
+    ci95_high: 0.17
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -2.10
+    ci95_low: -10.00
+    ci95_high: 0.13
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: -0.90
+    ci95_low: -1.97
+    ci95_high: 0.10
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: -1.90
+    ci95_low: -2.90
+    ci95_high: -1.23
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: -1.30
+    ci95_low: -3.23
+    ci95_high: 0.02
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -30.20
+    ci95_low: -66.64
+    ci95_high: -14.74
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -29.00
+    ci95_low: -84.00
+    ci95_high: -15.91
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -25.10
+    ci95_low: -39.39
+    ci95_high: -15.24
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -24.10
+    ci95_low: -58.00
+    ci95_high: -12.18
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -15.00
+    ci95_low: -27.28
+    ci95_high: -7.68
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -9.30
+    ci95_low: -11.80
+    ci95_high: -5.97
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: -8.90
+    ci95_low: -15.21
+    ci95_high: -4.62
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: -7.90
+    ci95_low: -13.93
+    ci95_high: -4.41
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: -14.80
+    ci95_low: -43.68
+    ci95_high: -8.18
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: -13.50
+    ci95_low: -26.73
+    ci95_high: -7.64
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: -11.20
+    ci95_low: -21.78
+    ci95_high: -7.25
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: -10.50
+    ci95_low: -18.45
+    ci95_high: -6.84
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: -9.10
+    ci95_low: -12.48
+    ci95_high: -6.99
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: -6.70
+    ci95_low: -9.35
+    ci95_high: -4.65
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: -6.60
+    ci95_low: -8.20
+    ci95_high: -5.39
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: -5.80
+    ci95_low: -8.32
+    ci95_high: -4.09
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: -3.80
+    ci95_low: -5.24
+    ci95_high: -2.16
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: -3.00
+    ci95_low: -3.67
+    ci95_high: -2.18
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: -4.20
+    ci95_low: -5.10
+    ci95_high: -2.96
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: -3.80
+    ci95_low: -5.86
+    ci95_high: -2.41
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: -4.10
+    ci95_low: -6.18
+    ci95_high: -2.86
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: -1.40
+    ci95_low: -2.66
+    ci95_high: 0.45
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.10
+    ci95_low: -1.53
+    ci95_high: 1.85
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.10
+    ci95_low: -1.78
+    ci95_high: 1.46
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: -0.80
+    ci95_low: -4.28
+    ci95_high: 0.80
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.90
+    ci95_low: -0.35
+    ci95_high: 1.87
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: -3.50
+    ci95_low: -12.85
+    ci95_high: -1.37
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: -0.30
+    ci95_low: -1.34
+    ci95_high: 0.56
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: -0.70
+    ci95_low: -1.73
+    ci95_high: -0.01
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: -0.30
+    ci95_low: -1.67
+    ci95_high: 0.82
 max_goal_reach:
   - learner: esfq
     delay: 1

@@ -698,6 +698,186 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -88.00
+    ci95_low: -90.00
+    ci95_high: -86.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -59.50
+    ci95_low: -60.00
+    ci95_high: -59.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -6.00
+    ci95_low: -8.00
+    ci95_high: -4.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -7.00
+    ci95_low: -14.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -54.00
+    ci95_low: -57.00
+    ci95_high: -51.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -5.50
+    ci95_low: -8.00
+    ci95_high: -3.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -89.00
+    ci95_low: -89.00
+    ci95_high: -89.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -61.00
+    ci95_low: -62.00
+    ci95_high: -60.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -6.00
+    ci95_low: -8.00
+    ci95_high: -4.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -84.00
+    ci95_low: -85.00
+    ci95_high: -83.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -59.00
+    ci95_low: -60.00
+    ci95_high: -58.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -5.50
+    ci95_low: -8.00
+    ci95_high: -3.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -58.00
+    ci95_low: -67.00
+    ci95_high: -49.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -58.50
+    ci95_low: -59.00
+    ci95_high: -58.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -5.00
+    ci95_low: -7.00
+    ci95_high: -3.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 1

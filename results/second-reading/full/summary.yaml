@@ -3508,6 +3508,1494 @@ bootstrap_differences:
     difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -25.10
+    ci95_low: -77.96
+    ci95_high: -9.43
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -87.10
+    ci95_low: -88.86
+    ci95_high: -85.97
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -84.70
+    ci95_low: -87.59
+    ci95_high: -81.85
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -52.90
+    ci95_low: -57.54
+    ci95_high: -36.49
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -27.60
+    ci95_low: -31.65
+    ci95_high: -19.59
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.80
+    ci95_low: -7.07
+    ci95_high: -3.28
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.50
+    ci95_low: -1.08
+    ci95_high: 0.04
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -2.10
+    ci95_low: -14.00
+    ci95_high: -0.09
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -26.30
+    ci95_low: -39.22
+    ci95_high: -19.21
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -45.00
+    ci95_low: -51.04
+    ci95_high: -30.62
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -27.50
+    ci95_low: -31.54
+    ci95_high: -19.64
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.60
+    ci95_low: -6.94
+    ci95_high: -3.09
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.60
+    ci95_low: -1.26
+    ci95_high: -0.18
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-action-feedback
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -74.90
+    ci95_low: -79.24
+    ci95_high: -69.25
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -84.20
+    ci95_low: -87.05
+    ci95_high: -81.40
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -52.70
+    ci95_low: -57.31
+    ci95_high: -36.28
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -27.50
+    ci95_low: -31.56
+    ci95_high: -19.77
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -5.20
+    ci95_low: -7.59
+    ci95_high: -3.70
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.60
+    ci95_low: -1.26
+    ci95_high: -0.18
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -0.30
+    ci95_low: -3.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -15.10
+    ci95_low: -27.55
+    ci95_high: -6.65
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -47.30
+    ci95_low: -52.41
+    ci95_high: -35.74
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -27.40
+    ci95_low: -31.46
+    ci95_high: -19.47
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -5.00
+    ci95_low: -7.31
+    ci95_high: -3.48
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.50
+    ci95_low: -1.08
+    ci95_high: 0.04
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-extended-action-feedback
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: -57.40
+    ci95_low: -83.08
+    ci95_high: -19.43
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -88.70
+    ci95_low: -91.12
+    ci95_high: -85.48
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -87.00
+    ci95_low: -89.86
+    ci95_high: -84.23
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -52.60
+    ci95_low: -57.21
+    ci95_high: -35.94
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -28.40
+    ci95_low: -32.45
+    ci95_high: -20.37
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.90
+    ci95_low: -7.21
+    ci95_high: -3.37
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.50
+    ci95_low: -1.08
+    ci95_high: 0.04
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-searched
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -80.40
+    ci95_low: -83.33
+    ci95_high: -72.67
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -84.20
+    ci95_low: -87.06
+    ci95_high: -81.42
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -52.10
+    ci95_low: -56.73
+    ci95_high: -36.25
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -28.00
+    ci95_low: -32.05
+    ci95_high: -20.13
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.90
+    ci95_low: -7.17
+    ci95_high: -3.37
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.50
+    ci95_low: -1.08
+    ci95_high: 0.03
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: esfq-washout-1
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -53.60
+    ci95_low: -60.19
+    ci95_high: -47.24
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -81.80
+    ci95_low: -84.74
+    ci95_high: -78.91
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -51.30
+    ci95_low: -55.98
+    ci95_high: -35.28
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -27.40
+    ci95_low: -31.44
+    ci95_high: -19.36
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.60
+    ci95_low: -6.90
+    ci95_high: -3.10
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.50
+    ci95_low: -1.08
+    ci95_high: 0.03
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-delay-line
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 0
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 1
+    difference_pct: -51.10
+    ci95_low: -61.11
+    ci95_high: -45.14
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 2
+    difference_pct: -82.40
+    ci95_low: -85.32
+    ci95_high: -79.52
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 3
+    difference_pct: -52.20
+    ci95_low: -56.82
+    ci95_high: -35.67
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 4
+    difference_pct: -27.40
+    ci95_low: -31.45
+    ci95_high: -19.53
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 5
+    difference_pct: -4.90
+    ci95_low: -7.20
+    ci95_high: -3.38
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 6
+    difference_pct: -0.60
+    ci95_low: -1.26
+    ci95_high: -0.18
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 7
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 8
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 9
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 10
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 11
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 12
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 13
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 14
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 15
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 16
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 17
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 18
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 19
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 20
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 21
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 22
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 23
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 24
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 25
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 26
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 27
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 28
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 29
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+  - learner: nfq-memoryless
+    versus: nfq-augmented
+    delay: 30
+    difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
 max_goal_reach:
   - learner: esfq
     delay: 0

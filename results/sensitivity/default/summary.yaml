@@ -3,6 +3,24 @@ target: sensitivity
 profile: default
 sensitivity:
   - learner: esfq-washout-1
+    factor: clamp-targets
+    delay: 1
+    measure: best
+    pairs: 2
+    mean_difference_pct: -1.50
+    ci95_low: -4.00
+    ci95_high: 1.00
+    p_holm: 1.00
+  - learner: esfq-washout-1
+    factor: clamp-targets
+    delay: 5
+    measure: best
+    pairs: 2
+    mean_difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+    p_holm: 1.00
+  - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 1
     measure: best
@@ -10,6 +28,7 @@ sensitivity:
     mean_difference_pct: 10.00
     ci95_low: 8.00
     ci95_high: 12.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 5
@@ -18,6 +37,7 @@ sensitivity:
     mean_difference_pct: 9.50
     ci95_low: 9.00
     ci95_high: 10.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 1
@@ -26,6 +46,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 5
@@ -34,6 +55,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 1
@@ -42,6 +64,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -1.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 5
@@ -50,6 +73,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 1
@@ -58,6 +82,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 5
@@ -66,6 +91,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 1
@@ -74,6 +100,7 @@ sensitivity:
     mean_difference_pct: -8.50
     ci95_low: -10.00
     ci95_high: -7.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 5
@@ -82,6 +109,7 @@ sensitivity:
     mean_difference_pct: -3.50
     ci95_low: -4.00
     ci95_high: -3.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 1
@@ -90,6 +118,7 @@ sensitivity:
     mean_difference_pct: 5.00
     ci95_low: 5.00
     ci95_high: 5.00
+    p_holm: 0.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 5
@@ -98,6 +127,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 1
@@ -106,6 +136,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 3.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 5
@@ -114,6 +145,7 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 2.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 1
@@ -122,6 +154,7 @@ sensitivity:
     mean_difference_pct: 20.50
     ci95_low: 19.00
     ci95_high: 22.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 5
@@ -130,6 +163,7 @@ sensitivity:
     mean_difference_pct: 2.00
     ci95_low: 1.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 1
@@ -138,6 +172,7 @@ sensitivity:
     mean_difference_pct: 10.00
     ci95_low: 2.00
     ci95_high: 18.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 5
@@ -146,6 +181,7 @@ sensitivity:
     mean_difference_pct: 9.50
     ci95_low: 8.00
     ci95_high: 11.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 1
@@ -154,6 +190,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -1.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 5
@@ -162,6 +199,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 3.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 1
@@ -170,6 +208,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -1.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 5
@@ -178,6 +217,25 @@ sensitivity:
     mean_difference_pct: 4.50
     ci95_low: 4.00
     ci95_high: 5.00
+    p_holm: 1.00
+  - learner: nfq-delay-line
+    factor: clamp-targets
+    delay: 1
+    measure: best
+    pairs: 2
+    mean_difference_pct: 1.50
+    ci95_low: 1.00
+    ci95_high: 2.00
+    p_holm: 1.00
+  - learner: nfq-delay-line
+    factor: clamp-targets
+    delay: 5
+    measure: best
+    pairs: 2
+    mean_difference_pct: -1.00
+    ci95_low: -1.00
+    ci95_high: -1.00
+    p_holm: 0.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 1
@@ -186,6 +244,7 @@ sensitivity:
     mean_difference_pct: 18.50
     ci95_low: 15.00
     ci95_high: 22.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 5
@@ -194,6 +253,7 @@ sensitivity:
     mean_difference_pct: 2.00
     ci95_low: 0.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 1
@@ -202,6 +262,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: 0.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 5
@@ -210,6 +271,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 1
@@ -218,6 +280,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 1.00
     ci95_high: 1.00
+    p_holm: 0.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 5
@@ -226,6 +289,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 1
@@ -234,6 +298,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: 1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 5
@@ -242,6 +307,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -2.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 1
@@ -250,6 +316,7 @@ sensitivity:
     mean_difference_pct: -8.50
     ci95_low: -9.00
     ci95_high: -8.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 5
@@ -258,6 +325,7 @@ sensitivity:
     mean_difference_pct: -7.00
     ci95_low: -8.00
     ci95_high: -6.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 1
@@ -266,6 +334,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 5
@@ -274,6 +343,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 1
@@ -282,6 +352,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: 1.00
     ci95_high: 5.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 5
@@ -290,6 +361,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -3.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 1
@@ -298,6 +370,7 @@ sensitivity:
     mean_difference_pct: 42.50
     ci95_low: 30.00
     ci95_high: 55.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 5
@@ -306,6 +379,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -2.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 1
@@ -314,6 +388,7 @@ sensitivity:
     mean_difference_pct: 7.00
     ci95_low: 2.00
     ci95_high: 12.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 5
@@ -322,6 +397,7 @@ sensitivity:
     mean_difference_pct: -2.00
     ci95_low: -2.00
     ci95_high: -2.00
+    p_holm: 0.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 1
@@ -330,6 +406,7 @@ sensitivity:
     mean_difference_pct: 5.00
     ci95_low: 4.00
     ci95_high: 6.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 5
@@ -338,6 +415,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 1
@@ -346,6 +424,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 3.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 5
@@ -354,6 +433,25 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
+  - learner: nfq-memoryless
+    factor: clamp-targets
+    delay: 1
+    measure: best
+    pairs: 2
+    mean_difference_pct: 0.50
+    ci95_low: -1.00
+    ci95_high: 2.00
+    p_holm: 1.00
+  - learner: nfq-memoryless
+    factor: clamp-targets
+    delay: 5
+    measure: best
+    pairs: 2
+    mean_difference_pct: 1.00
+    ci95_low: 0.00
+    ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 1
@@ -362,6 +460,7 @@ sensitivity:
     mean_difference_pct: 7.50
     ci95_low: -1.00
     ci95_high: 16.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 5
@@ -370,6 +469,7 @@ sensitivity:
     mean_difference_pct: 7.00
     ci95_low: 7.00
     ci95_high: 7.00
+    p_holm: 0.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 1
@@ -378,6 +478,7 @@ sensitivity:
     mean_difference_pct: 7.50
     ci95_low: 3.00
     ci95_high: 12.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 5
@@ -386,6 +487,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: 1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 1
@@ -394,6 +496,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -3.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 5
@@ -402,6 +505,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 1.00
     ci95_high: 1.00
+    p_holm: 0.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 1
@@ -410,6 +514,7 @@ sensitivity:
     mean_difference_pct: 4.50
     ci95_low: -4.00
     ci95_high: 13.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 5
@@ -418,6 +523,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 1
@@ -426,6 +532,7 @@ sensitivity:
     mean_difference_pct: -10.50
     ci95_low: -12.00
     ci95_high: -9.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 5
@@ -434,6 +541,7 @@ sensitivity:
     mean_difference_pct: -5.00
     ci95_low: -6.00
     ci95_high: -4.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 1
@@ -442,6 +550,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 5
@@ -450,6 +559,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -2.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 1
@@ -458,6 +568,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -4.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 5
@@ -466,6 +577,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 1
@@ -474,6 +586,7 @@ sensitivity:
     mean_difference_pct: 49.00
     ci95_low: 45.00
     ci95_high: 53.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 5
@@ -482,6 +595,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 1
@@ -490,6 +604,7 @@ sensitivity:
     mean_difference_pct: 7.00
     ci95_low: 6.00
     ci95_high: 8.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 5
@@ -498,6 +613,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 1
@@ -506,6 +622,7 @@ sensitivity:
     mean_difference_pct: 2.00
     ci95_low: -4.00
     ci95_high: 8.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 5
@@ -514,6 +631,7 @@ sensitivity:
     mean_difference_pct: 2.00
     ci95_low: 1.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 1
@@ -522,6 +640,7 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 0.00
     ci95_high: 5.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 5
@@ -530,6 +649,25 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 1.00
     ci95_high: 4.00
+    p_holm: 1.00
+  - learner: nfq-augmented
+    factor: clamp-targets
+    delay: 1
+    measure: best
+    pairs: 2
+    mean_difference_pct: 18.50
+    ci95_low: -14.00
+    ci95_high: 51.00
+    p_holm: 1.00
+  - learner: nfq-augmented
+    factor: clamp-targets
+    delay: 5
+    measure: best
+    pairs: 2
+    mean_difference_pct: 1.50
+    ci95_low: 1.00
+    ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 1
@@ -538,6 +676,7 @@ sensitivity:
     mean_difference_pct: -16.50
     ci95_low: -31.00
     ci95_high: -2.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 5
@@ -546,6 +685,7 @@ sensitivity:
     mean_difference_pct: 21.00
     ci95_low: 7.00
     ci95_high: 35.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 1
@@ -554,6 +694,7 @@ sensitivity:
     mean_difference_pct: 20.00
     ci95_low: 0.00
     ci95_high: 40.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 5
@@ -562,6 +703,7 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 0.00
     ci95_high: 5.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 1
@@ -570,6 +712,7 @@ sensitivity:
     mean_difference_pct: -30.50
     ci95_low: -52.00
     ci95_high: -9.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 5
@@ -578,6 +721,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 1
@@ -586,6 +730,7 @@ sensitivity:
     mean_difference_pct: -40.00
     ci95_low: -79.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 5
@@ -594,6 +739,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: 0.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 1
@@ -602,6 +748,7 @@ sensitivity:
     mean_difference_pct: -61.00
     ci95_low: -98.00
     ci95_high: -24.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 5
@@ -610,6 +757,7 @@ sensitivity:
     mean_difference_pct: -5.00
     ci95_low: -5.00
     ci95_high: -5.00
+    p_holm: 0.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 1
@@ -618,6 +766,7 @@ sensitivity:
     mean_difference_pct: -11.00
     ci95_low: -70.00
     ci95_high: 48.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 5
@@ -626,6 +775,7 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 2.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 1
@@ -634,6 +784,7 @@ sensitivity:
     mean_difference_pct: 9.50
     ci95_low: -43.00
     ci95_high: 62.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 5
@@ -642,6 +793,7 @@ sensitivity:
     mean_difference_pct: 4.50
     ci95_low: 4.00
     ci95_high: 5.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 1
@@ -650,6 +802,7 @@ sensitivity:
     mean_difference_pct: 37.50
     ci95_low: 1.00
     ci95_high: 74.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 5
@@ -658,6 +811,7 @@ sensitivity:
     mean_difference_pct: 43.50
     ci95_low: 43.00
     ci95_high: 44.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 1
@@ -666,6 +820,7 @@ sensitivity:
     mean_difference_pct: -33.50
     ci95_low: -60.00
     ci95_high: -7.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 5
@@ -674,6 +829,7 @@ sensitivity:
     mean_difference_pct: 9.50
     ci95_low: 4.00
     ci95_high: 15.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 1
@@ -682,6 +838,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -3.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 5
@@ -690,6 +847,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: 3.00
     ci95_high: 3.00
+    p_holm: 0.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 1
@@ -698,6 +856,7 @@ sensitivity:
     mean_difference_pct: -36.50
     ci95_low: -62.00
     ci95_high: -11.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 5
@@ -706,6 +865,25 @@ sensitivity:
     mean_difference_pct: 8.00
     ci95_low: 4.00
     ci95_high: 12.00
+    p_holm: 1.00
+  - learner: esfq-washout-1
+    factor: clamp-targets
+    delay: 1
+    measure: final
+    pairs: 2
+    mean_difference_pct: 0.00
+    ci95_low: 0.00
+    ci95_high: 0.00
+    p_holm: 1.00
+  - learner: esfq-washout-1
+    factor: clamp-targets
+    delay: 5
+    measure: final
+    pairs: 2
+    mean_difference_pct: -1.50
+    ci95_low: -3.00
+    ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 1
@@ -714,6 +892,7 @@ sensitivity:
     mean_difference_pct: -2.50
     ci95_low: -5.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 5
@@ -722,6 +901,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -1.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 1
@@ -730,6 +910,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 5
@@ -738,6 +919,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 1
@@ -746,6 +928,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 5
@@ -754,6 +937,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 1
@@ -762,6 +946,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 5
@@ -770,6 +955,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -3.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 1
@@ -778,6 +964,7 @@ sensitivity:
     mean_difference_pct: -5.00
     ci95_low: -5.00
     ci95_high: -5.00
+    p_holm: 0.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 5
@@ -786,6 +973,7 @@ sensitivity:
     mean_difference_pct: -3.00
     ci95_low: -3.00
     ci95_high: -3.00
+    p_holm: 0.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 1
@@ -794,6 +982,7 @@ sensitivity:
     mean_difference_pct: -2.50
     ci95_low: -5.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 5
@@ -802,6 +991,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -3.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 1
@@ -810,6 +1000,7 @@ sensitivity:
     mean_difference_pct: -2.00
     ci95_low: -3.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 5
@@ -818,6 +1009,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 1
@@ -826,6 +1018,7 @@ sensitivity:
     mean_difference_pct: 11.00
     ci95_low: 8.00
     ci95_high: 14.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 5
@@ -834,6 +1027,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 1
@@ -842,6 +1036,7 @@ sensitivity:
     mean_difference_pct: -3.00
     ci95_low: -5.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 5
@@ -850,6 +1045,7 @@ sensitivity:
     mean_difference_pct: -3.00
     ci95_low: -3.00
     ci95_high: -3.00
+    p_holm: 0.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 1
@@ -858,6 +1054,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -4.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 5
@@ -866,6 +1063,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 3.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 1
@@ -874,6 +1072,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 5
@@ -882,6 +1081,25 @@ sensitivity:
     mean_difference_pct: 4.00
     ci95_low: 4.00
     ci95_high: 4.00
+    p_holm: 0.00
+  - learner: nfq-delay-line
+    factor: clamp-targets
+    delay: 1
+    measure: final
+    pairs: 2
+    mean_difference_pct: -1.50
+    ci95_low: -2.00
+    ci95_high: -1.00
+    p_holm: 1.00
+  - learner: nfq-delay-line
+    factor: clamp-targets
+    delay: 5
+    measure: final
+    pairs: 2
+    mean_difference_pct: -0.50
+    ci95_low: -1.00
+    ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 1
@@ -890,6 +1108,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -4.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 5
@@ -898,6 +1117,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: 1.00
     ci95_high: 5.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 1
@@ -906,6 +1126,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -2.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 5
@@ -914,6 +1135,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -4.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 1
@@ -922,6 +1144,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 5
@@ -930,6 +1153,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 1
@@ -938,6 +1162,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -2.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 5
@@ -946,6 +1171,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 1
@@ -954,6 +1180,7 @@ sensitivity:
     mean_difference_pct: -6.00
     ci95_low: -7.00
     ci95_high: -5.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 5
@@ -962,6 +1189,7 @@ sensitivity:
     mean_difference_pct: -2.50
     ci95_low: -4.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 1
@@ -970,6 +1198,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 5
@@ -978,6 +1207,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -1.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 1
@@ -986,6 +1216,7 @@ sensitivity:
     mean_difference_pct: -2.50
     ci95_low: -3.00
     ci95_high: -2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 5
@@ -994,6 +1225,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 1
@@ -1002,6 +1234,7 @@ sensitivity:
     mean_difference_pct: 10.50
     ci95_low: 0.00
     ci95_high: 21.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 5
@@ -1010,6 +1243,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -1.00
     ci95_high: -1.00
+    p_holm: 0.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 1
@@ -1018,6 +1252,7 @@ sensitivity:
     mean_difference_pct: -3.50
     ci95_low: -4.00
     ci95_high: -3.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 5
@@ -1026,6 +1261,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -4.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 1
@@ -1034,6 +1270,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 5
@@ -1042,6 +1279,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 3.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 1
@@ -1050,6 +1288,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -6.00
     ci95_high: 7.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 5
@@ -1058,6 +1297,25 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -1.00
     ci95_high: 3.00
+    p_holm: 1.00
+  - learner: nfq-memoryless
+    factor: clamp-targets
+    delay: 1
+    measure: final
+    pairs: 2
+    mean_difference_pct: 0.50
+    ci95_low: -3.00
+    ci95_high: 4.00
+    p_holm: 1.00
+  - learner: nfq-memoryless
+    factor: clamp-targets
+    delay: 5
+    measure: final
+    pairs: 2
+    mean_difference_pct: 1.00
+    ci95_low: 0.00
+    ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 1
@@ -1066,6 +1324,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -5.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 5
@@ -1074,6 +1333,7 @@ sensitivity:
     mean_difference_pct: 4.50
     ci95_low: 3.00
     ci95_high: 6.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 1
@@ -1082,6 +1342,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -2.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 5
@@ -1090,6 +1351,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 1
@@ -1098,6 +1360,7 @@ sensitivity:
     mean_difference_pct: -3.50
     ci95_low: -7.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 5
@@ -1106,6 +1369,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 3.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 1
@@ -1114,6 +1378,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 5
@@ -1122,6 +1387,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 1.00
     ci95_high: 1.00
+    p_holm: 0.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 1
@@ -1130,6 +1396,7 @@ sensitivity:
     mean_difference_pct: -7.00
     ci95_low: -8.00
     ci95_high: -6.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 5
@@ -1138,6 +1405,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -1.00
     ci95_high: -1.00
+    p_holm: 0.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 1
@@ -1146,6 +1414,7 @@ sensitivity:
     mean_difference_pct: -5.50
     ci95_low: -6.00
     ci95_high: -5.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 5
@@ -1154,6 +1423,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 1
@@ -1162,6 +1432,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 5
@@ -1170,6 +1441,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 1
@@ -1178,6 +1450,7 @@ sensitivity:
     mean_difference_pct: 20.00
     ci95_low: 19.00
     ci95_high: 21.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 5
@@ -1186,6 +1459,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 1
@@ -1194,6 +1468,7 @@ sensitivity:
     mean_difference_pct: -6.50
     ci95_low: -8.00
     ci95_high: -5.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 5
@@ -1202,6 +1477,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: 1.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 1
@@ -1210,6 +1486,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -2.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 5
@@ -1218,6 +1495,7 @@ sensitivity:
     mean_difference_pct: 6.00
     ci95_low: 6.00
     ci95_high: 6.00
+    p_holm: 0.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 1
@@ -1226,6 +1504,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -2.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 5
@@ -1234,6 +1513,25 @@ sensitivity:
     mean_difference_pct: 5.50
     ci95_low: 5.00
     ci95_high: 6.00
+    p_holm: 1.00
+  - learner: nfq-augmented
+    factor: clamp-targets
+    delay: 1
+    measure: final
+    pairs: 2
+    mean_difference_pct: -35.00
+    ci95_low: -82.00
+    ci95_high: 12.00
+    p_holm: 1.00
+  - learner: nfq-augmented
+    factor: clamp-targets
+    delay: 5
+    measure: final
+    pairs: 2
+    mean_difference_pct: -4.00
+    ci95_low: -5.00
+    ci95_high: -3.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 1
@@ -1242,6 +1540,7 @@ sensitivity:
     mean_difference_pct: -37.50
     ci95_low: -70.00
     ci95_high: -5.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 5
@@ -1250,6 +1549,7 @@ sensitivity:
     mean_difference_pct: 13.00
     ci95_low: 4.00
     ci95_high: 22.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 1
@@ -1258,6 +1558,7 @@ sensitivity:
     mean_difference_pct: -45.00
     ci95_low: -91.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 5
@@ -1266,6 +1567,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 1
@@ -1274,6 +1576,7 @@ sensitivity:
     mean_difference_pct: -39.00
     ci95_low: -86.00
     ci95_high: 8.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 5
@@ -1282,6 +1585,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 1
@@ -1290,6 +1594,7 @@ sensitivity:
     mean_difference_pct: -43.50
     ci95_low: -87.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 5
@@ -1298,6 +1603,7 @@ sensitivity:
     mean_difference_pct: -3.00
     ci95_low: -5.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 1
@@ -1306,6 +1612,7 @@ sensitivity:
     mean_difference_pct: -48.00
     ci95_low: -91.00
     ci95_high: -5.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 5
@@ -1314,6 +1621,7 @@ sensitivity:
     mean_difference_pct: -4.00
     ci95_low: -5.00
     ci95_high: -3.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 1
@@ -1322,6 +1630,7 @@ sensitivity:
     mean_difference_pct: -10.50
     ci95_low: -89.00
     ci95_high: 68.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 5
@@ -1330,6 +1639,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -2.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 1
@@ -1338,6 +1648,7 @@ sensitivity:
     mean_difference_pct: -21.50
     ci95_low: -81.00
     ci95_high: 38.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 5
@@ -1346,6 +1657,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -2.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 1
@@ -1354,6 +1666,7 @@ sensitivity:
     mean_difference_pct: 24.00
     ci95_low: 2.00
     ci95_high: 46.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 5
@@ -1362,6 +1675,7 @@ sensitivity:
     mean_difference_pct: 30.00
     ci95_low: 17.00
     ci95_high: 43.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 1
@@ -1370,6 +1684,7 @@ sensitivity:
     mean_difference_pct: -46.50
     ci95_low: -91.00
     ci95_high: -2.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 5
@@ -1378,6 +1693,7 @@ sensitivity:
     mean_difference_pct: -2.50
     ci95_low: -3.00
     ci95_high: -2.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 1
@@ -1386,6 +1702,7 @@ sensitivity:
     mean_difference_pct: -33.00
     ci95_low: -69.00
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 5
@@ -1394,6 +1711,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: 2.00
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 1
@@ -1402,6 +1720,7 @@ sensitivity:
     mean_difference_pct: -41.00
     ci95_low: -84.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 5
@@ -1410,6 +1729,25 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 1.00
     ci95_high: 4.00
+    p_holm: 1.00
+  - learner: esfq-washout-1
+    factor: clamp-targets
+    delay: 1
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: -1.55
+    ci95_low: -3.60
+    ci95_high: 0.50
+    p_holm: 1.00
+  - learner: esfq-washout-1
+    factor: clamp-targets
+    delay: 5
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: 0.70
+    ci95_low: 0.00
+    ci95_high: 1.40
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 1
@@ -1418,6 +1756,7 @@ sensitivity:
     mean_difference_pct: 9.60
     ci95_low: 8.10
     ci95_high: 11.10
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 5
@@ -1426,6 +1765,7 @@ sensitivity:
     mean_difference_pct: 8.40
     ci95_low: 8.00
     ci95_high: 8.80
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 1
@@ -1434,6 +1774,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 5
@@ -1442,6 +1783,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 1
@@ -1450,6 +1792,7 @@ sensitivity:
     mean_difference_pct: -1.80
     ci95_low: -3.60
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 5
@@ -1458,6 +1801,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -0.40
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 1
@@ -1466,6 +1810,7 @@ sensitivity:
     mean_difference_pct: -1.95
     ci95_low: -3.10
     ci95_high: -0.80
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 5
@@ -1474,6 +1819,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.10
     ci95_high: 0.30
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 1
@@ -1482,6 +1828,7 @@ sensitivity:
     mean_difference_pct: -5.55
     ci95_low: -8.20
     ci95_high: -2.90
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 5
@@ -1490,6 +1837,7 @@ sensitivity:
     mean_difference_pct: -1.80
     ci95_low: -2.20
     ci95_high: -1.40
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 1
@@ -1498,6 +1846,7 @@ sensitivity:
     mean_difference_pct: 2.35
     ci95_low: -1.60
     ci95_high: 6.30
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 5
@@ -1506,6 +1855,7 @@ sensitivity:
     mean_difference_pct: 0.45
     ci95_low: 0.10
     ci95_high: 0.80
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 1
@@ -1514,6 +1864,7 @@ sensitivity:
     mean_difference_pct: 0.45
     ci95_low: -3.10
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 5
@@ -1522,6 +1873,7 @@ sensitivity:
     mean_difference_pct: 0.65
     ci95_low: 0.60
     ci95_high: 0.70
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 1
@@ -1530,6 +1882,7 @@ sensitivity:
     mean_difference_pct: 16.20
     ci95_low: 14.50
     ci95_high: 17.90
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 5
@@ -1538,6 +1891,7 @@ sensitivity:
     mean_difference_pct: 0.25
     ci95_low: 0.00
     ci95_high: 0.50
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 1
@@ -1546,6 +1900,7 @@ sensitivity:
     mean_difference_pct: 12.75
     ci95_low: 2.00
     ci95_high: 23.50
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 5
@@ -1554,6 +1909,7 @@ sensitivity:
     mean_difference_pct: 12.20
     ci95_low: 9.70
     ci95_high: 14.70
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 1
@@ -1562,6 +1918,7 @@ sensitivity:
     mean_difference_pct: -0.70
     ci95_low: -1.70
     ci95_high: 0.30
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 5
@@ -1570,6 +1927,7 @@ sensitivity:
     mean_difference_pct: 1.90
     ci95_low: 1.50
     ci95_high: 2.30
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 1
@@ -1578,6 +1936,7 @@ sensitivity:
     mean_difference_pct: -1.05
     ci95_low: -3.70
     ci95_high: 1.60
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 5
@@ -1586,6 +1945,25 @@ sensitivity:
     mean_difference_pct: 2.75
     ci95_low: 2.40
     ci95_high: 3.10
+    p_holm: 1.00
+  - learner: nfq-delay-line
+    factor: clamp-targets
+    delay: 1
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: 0.65
+    ci95_low: 0.10
+    ci95_high: 1.20
+    p_holm: 1.00
+  - learner: nfq-delay-line
+    factor: clamp-targets
+    delay: 5
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: -0.15
+    ci95_low: -1.00
+    ci95_high: 0.70
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 1
@@ -1594,6 +1972,7 @@ sensitivity:
     mean_difference_pct: 14.05
     ci95_low: 11.80
     ci95_high: 16.30
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 5
@@ -1602,6 +1981,7 @@ sensitivity:
     mean_difference_pct: 2.40
     ci95_low: 1.90
     ci95_high: 2.90
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 1
@@ -1610,6 +1990,7 @@ sensitivity:
     mean_difference_pct: 0.45
     ci95_low: 0.00
     ci95_high: 0.90
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 5
@@ -1618,6 +1999,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 1
@@ -1626,6 +2008,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -1.30
     ci95_high: 0.90
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 5
@@ -1634,6 +2017,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.40
     ci95_high: 0.40
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 1
@@ -1642,6 +2026,7 @@ sensitivity:
     mean_difference_pct: 1.15
     ci95_low: 1.10
     ci95_high: 1.20
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 5
@@ -1650,6 +2035,7 @@ sensitivity:
     mean_difference_pct: -0.35
     ci95_low: -1.50
     ci95_high: 0.80
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 1
@@ -1658,6 +2044,7 @@ sensitivity:
     mean_difference_pct: -4.15
     ci95_low: -4.40
     ci95_high: -3.90
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 5
@@ -1666,6 +2053,7 @@ sensitivity:
     mean_difference_pct: -2.45
     ci95_low: -2.90
     ci95_high: -2.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 1
@@ -1674,6 +2062,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: 1.20
     ci95_high: 1.40
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 5
@@ -1682,6 +2071,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -0.60
     ci95_high: 1.20
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 1
@@ -1690,6 +2080,7 @@ sensitivity:
     mean_difference_pct: 1.25
     ci95_low: -1.90
     ci95_high: 4.40
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 5
@@ -1698,6 +2089,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: 0.10
     ci95_high: 0.50
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 1
@@ -1706,6 +2098,7 @@ sensitivity:
     mean_difference_pct: 42.70
     ci95_low: 26.20
     ci95_high: 59.20
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 5
@@ -1714,6 +2107,7 @@ sensitivity:
     mean_difference_pct: 0.75
     ci95_low: 0.00
     ci95_high: 1.50
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 1
@@ -1722,6 +2116,7 @@ sensitivity:
     mean_difference_pct: 5.60
     ci95_low: -1.70
     ci95_high: 12.90
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 5
@@ -1730,6 +2125,7 @@ sensitivity:
     mean_difference_pct: 1.45
     ci95_low: 1.30
     ci95_high: 1.60
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 1
@@ -1738,6 +2134,7 @@ sensitivity:
     mean_difference_pct: 4.10
     ci95_low: 3.90
     ci95_high: 4.30
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 5
@@ -1746,6 +2143,7 @@ sensitivity:
     mean_difference_pct: 2.60
     ci95_low: 0.80
     ci95_high: 4.40
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 1
@@ -1754,6 +2152,7 @@ sensitivity:
     mean_difference_pct: 5.50
     ci95_low: 4.80
     ci95_high: 6.20
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 5
@@ -1762,6 +2161,25 @@ sensitivity:
     mean_difference_pct: 1.25
     ci95_low: 0.80
     ci95_high: 1.70
+    p_holm: 1.00
+  - learner: nfq-memoryless
+    factor: clamp-targets
+    delay: 1
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: 0.50
+    ci95_low: -2.80
+    ci95_high: 3.80
+    p_holm: 1.00
+  - learner: nfq-memoryless
+    factor: clamp-targets
+    delay: 5
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: 0.65
+    ci95_low: -0.80
+    ci95_high: 2.10
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 1
@@ -1770,6 +2188,7 @@ sensitivity:
     mean_difference_pct: 9.25
     ci95_low: 1.10
     ci95_high: 17.40
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 5
@@ -1778,6 +2197,7 @@ sensitivity:
     mean_difference_pct: 6.15
     ci95_low: 4.20
     ci95_high: 8.10
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 1
@@ -1786,6 +2206,7 @@ sensitivity:
     mean_difference_pct: 5.10
     ci95_low: 1.70
     ci95_high: 8.50
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 5
@@ -1794,6 +2215,7 @@ sensitivity:
     mean_difference_pct: 0.15
     ci95_low: -0.30
     ci95_high: 0.60
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 1
@@ -1802,6 +2224,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.90
     ci95_high: 1.90
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 5
@@ -1810,6 +2233,7 @@ sensitivity:
     mean_difference_pct: -0.05
     ci95_low: -1.00
     ci95_high: 0.90
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 1
@@ -1818,6 +2242,7 @@ sensitivity:
     mean_difference_pct: 4.70
     ci95_low: -4.20
     ci95_high: 13.60
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 5
@@ -1826,6 +2251,7 @@ sensitivity:
     mean_difference_pct: 0.55
     ci95_low: 0.10
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 1
@@ -1834,6 +2260,7 @@ sensitivity:
     mean_difference_pct: -5.60
     ci95_low: -7.90
     ci95_high: -3.30
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 5
@@ -1842,6 +2269,7 @@ sensitivity:
     mean_difference_pct: -2.00
     ci95_low: -2.70
     ci95_high: -1.30
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 1
@@ -1850,6 +2278,7 @@ sensitivity:
     mean_difference_pct: 1.65
     ci95_low: -1.40
     ci95_high: 4.70
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 5
@@ -1858,6 +2287,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: -0.20
     ci95_high: 2.40
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 1
@@ -1866,6 +2296,7 @@ sensitivity:
     mean_difference_pct: -2.35
     ci95_low: -5.00
     ci95_high: 0.30
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 5
@@ -1874,6 +2305,7 @@ sensitivity:
     mean_difference_pct: 0.65
     ci95_low: 0.30
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 1
@@ -1882,6 +2314,7 @@ sensitivity:
     mean_difference_pct: 48.05
     ci95_low: 44.80
     ci95_high: 51.30
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 5
@@ -1890,6 +2323,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -0.30
     ci95_high: 1.50
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 1
@@ -1898,6 +2332,7 @@ sensitivity:
     mean_difference_pct: 8.80
     ci95_low: 8.10
     ci95_high: 9.50
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 5
@@ -1906,6 +2341,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -0.20
     ci95_high: 1.40
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 1
@@ -1914,6 +2350,7 @@ sensitivity:
     mean_difference_pct: 3.05
     ci95_low: -2.70
     ci95_high: 8.80
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 5
@@ -1922,6 +2359,7 @@ sensitivity:
     mean_difference_pct: 4.00
     ci95_low: 2.30
     ci95_high: 5.70
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 1
@@ -1930,6 +2368,7 @@ sensitivity:
     mean_difference_pct: 1.60
     ci95_low: -2.10
     ci95_high: 5.30
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 5
@@ -1938,6 +2377,25 @@ sensitivity:
     mean_difference_pct: 4.55
     ci95_low: 3.40
     ci95_high: 5.70
+    p_holm: 1.00
+  - learner: nfq-augmented
+    factor: clamp-targets
+    delay: 1
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: 16.35
+    ci95_low: -16.50
+    ci95_high: 49.20
+    p_holm: 1.00
+  - learner: nfq-augmented
+    factor: clamp-targets
+    delay: 5
+    measure: held_out_best
+    pairs: 2
+    mean_difference_pct: -0.80
+    ci95_low: -1.00
+    ci95_high: -0.60
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 1
@@ -1946,6 +2404,7 @@ sensitivity:
     mean_difference_pct: -15.95
     ci95_low: -28.70
     ci95_high: -3.20
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 5
@@ -1954,6 +2413,7 @@ sensitivity:
     mean_difference_pct: 15.15
     ci95_low: 3.00
     ci95_high: 27.30
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 1
@@ -1962,6 +2422,7 @@ sensitivity:
     mean_difference_pct: 20.35
     ci95_low: 0.00
     ci95_high: 40.70
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 5
@@ -1970,6 +2431,7 @@ sensitivity:
     mean_difference_pct: 1.25
     ci95_low: 0.00
     ci95_high: 2.50
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 1
@@ -1978,6 +2440,7 @@ sensitivity:
     mean_difference_pct: -33.15
     ci95_low: -60.60
     ci95_high: -5.70
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 5
@@ -1986,6 +2449,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: 0.10
     ci95_high: 1.50
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 1
@@ -1994,6 +2458,7 @@ sensitivity:
     mean_difference_pct: -36.90
     ci95_low: -81.80
     ci95_high: 8.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 5
@@ -2002,6 +2467,7 @@ sensitivity:
     mean_difference_pct: -1.15
     ci95_low: -1.60
     ci95_high: -0.70
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 1
@@ -2010,6 +2476,7 @@ sensitivity:
     mean_difference_pct: -55.60
     ci95_low: -96.30
     ci95_high: -14.90
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 5
@@ -2018,6 +2485,7 @@ sensitivity:
     mean_difference_pct: -2.50
     ci95_low: -2.60
     ci95_high: -2.40
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 1
@@ -2026,6 +2494,7 @@ sensitivity:
     mean_difference_pct: -11.55
     ci95_low: -72.40
     ci95_high: 49.30
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 5
@@ -2034,6 +2503,7 @@ sensitivity:
     mean_difference_pct: 0.15
     ci95_low: -0.60
     ci95_high: 0.90
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 1
@@ -2042,6 +2512,7 @@ sensitivity:
     mean_difference_pct: 9.20
     ci95_low: -48.90
     ci95_high: 67.30
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 5
@@ -2050,6 +2521,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: 0.60
     ci95_high: 1.60
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 1
@@ -2058,6 +2530,7 @@ sensitivity:
     mean_difference_pct: 41.55
     ci95_low: 1.60
     ci95_high: 81.50
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 5
@@ -2066,6 +2539,7 @@ sensitivity:
     mean_difference_pct: 39.25
     ci95_low: 38.40
     ci95_high: 40.10
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 1
@@ -2074,6 +2548,7 @@ sensitivity:
     mean_difference_pct: -29.60
     ci95_low: -59.50
     ci95_high: 0.30
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 5
@@ -2082,6 +2557,7 @@ sensitivity:
     mean_difference_pct: 9.65
     ci95_low: 3.50
     ci95_high: 15.80
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 1
@@ -2090,6 +2566,7 @@ sensitivity:
     mean_difference_pct: 2.55
     ci95_low: -0.50
     ci95_high: 5.60
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 5
@@ -2098,6 +2575,7 @@ sensitivity:
     mean_difference_pct: 4.95
     ci95_low: 4.60
     ci95_high: 5.30
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 1
@@ -2106,6 +2584,7 @@ sensitivity:
     mean_difference_pct: -36.75
     ci95_low: -67.50
     ci95_high: -6.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 5
@@ -2114,3 +2593,4 @@ sensitivity:
     mean_difference_pct: 4.95
     ci95_low: 1.30
     ci95_high: 8.60
+    p_holm: 1.00

@@ -10,6 +10,7 @@ sensitivity:
     mean_difference_pct: -1.20
     ci95_low: -28.65
     ci95_high: 12.85
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 1
@@ -18,6 +19,7 @@ sensitivity:
     mean_difference_pct: 11.50
     ci95_low: 5.69
     ci95_high: 18.37
+    p_holm: 0.06
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 3
@@ -26,6 +28,7 @@ sensitivity:
     mean_difference_pct: 6.20
     ci95_low: 3.59
     ci95_high: 9.70
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 5
@@ -34,6 +37,7 @@ sensitivity:
     mean_difference_pct: 6.50
     ci95_low: 4.73
     ci95_high: 8.43
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 10
@@ -42,6 +46,7 @@ sensitivity:
     mean_difference_pct: 8.20
     ci95_low: 6.55
     ci95_high: 10.12
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 0
@@ -50,6 +55,7 @@ sensitivity:
     mean_difference_pct: 5.40
     ci95_low: 0.00
     ci95_high: 43.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 1
@@ -58,6 +64,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 3
@@ -66,6 +73,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 5
@@ -74,6 +82,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 10
@@ -82,6 +91,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 0
@@ -90,6 +100,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -7.58
     ci95_high: 7.60
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 1
@@ -98,6 +109,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -1.77
     ci95_high: 1.56
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 3
@@ -106,6 +118,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.66
     ci95_high: 2.14
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 5
@@ -114,6 +127,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -0.68
     ci95_high: 1.42
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 10
@@ -122,6 +136,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.27
     ci95_high: 0.80
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 0
@@ -130,6 +145,7 @@ sensitivity:
     mean_difference_pct: -6.00
     ci95_low: -52.74
     ci95_high: 4.57
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 1
@@ -138,6 +154,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.52
     ci95_high: 0.73
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 3
@@ -146,6 +163,7 @@ sensitivity:
     mean_difference_pct: 1.70
     ci95_low: 0.34
     ci95_high: 3.79
+    p_holm: 0.51
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 5
@@ -154,6 +172,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.36
     ci95_high: 1.07
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 10
@@ -162,6 +181,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -0.70
     ci95_high: 0.41
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 0
@@ -170,6 +190,7 @@ sensitivity:
     mean_difference_pct: -18.40
     ci95_low: -70.00
     ci95_high: -8.41
+    p_holm: 0.03
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 1
@@ -178,6 +199,7 @@ sensitivity:
     mean_difference_pct: -7.70
     ci95_low: -9.46
     ci95_high: -6.21
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 3
@@ -186,6 +208,7 @@ sensitivity:
     mean_difference_pct: -5.60
     ci95_low: -8.23
     ci95_high: -4.42
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 5
@@ -194,6 +217,7 @@ sensitivity:
     mean_difference_pct: -3.80
     ci95_low: -4.41
     ci95_high: -3.30
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 10
@@ -202,6 +226,7 @@ sensitivity:
     mean_difference_pct: -0.40
     ci95_low: -0.89
     ci95_high: -0.08
+    p_holm: 0.63
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 0
@@ -210,6 +235,7 @@ sensitivity:
     mean_difference_pct: -0.60
     ci95_low: -41.17
     ci95_high: 12.12
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 1
@@ -218,6 +244,7 @@ sensitivity:
     mean_difference_pct: 3.30
     ci95_low: 1.10
     ci95_high: 5.57
+    p_holm: 0.28
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 3
@@ -226,6 +253,7 @@ sensitivity:
     mean_difference_pct: 1.20
     ci95_low: -0.11
     ci95_high: 2.85
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 5
@@ -234,6 +262,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.79
     ci95_high: 1.48
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 10
@@ -242,6 +271,7 @@ sensitivity:
     mean_difference_pct: 0.40
     ci95_low: -0.37
     ci95_high: 1.05
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 0
@@ -250,6 +280,7 @@ sensitivity:
     mean_difference_pct: 22.90
     ci95_low: 0.43
     ci95_high: 42.61
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 1
@@ -258,6 +289,7 @@ sensitivity:
     mean_difference_pct: 3.80
     ci95_low: 1.91
     ci95_high: 5.58
+    p_holm: 0.06
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 3
@@ -266,6 +298,7 @@ sensitivity:
     mean_difference_pct: 2.40
     ci95_low: 0.73
     ci95_high: 3.73
+    p_holm: 0.46
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 5
@@ -274,6 +307,7 @@ sensitivity:
     mean_difference_pct: 2.40
     ci95_low: 1.69
     ci95_high: 3.05
+    p_holm: 0.03
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 10
@@ -282,6 +316,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.53
     ci95_high: 1.52
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 0
@@ -290,6 +325,7 @@ sensitivity:
     mean_difference_pct: 67.60
     ci95_low: 33.18
     ci95_high: 83.84
+    p_holm: 0.20
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 1
@@ -298,6 +334,7 @@ sensitivity:
     mean_difference_pct: 14.00
     ci95_low: 10.25
     ci95_high: 18.35
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 3
@@ -306,6 +343,7 @@ sensitivity:
     mean_difference_pct: 4.20
     ci95_low: 2.67
     ci95_high: 5.72
+    p_holm: 0.04
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 5
@@ -314,6 +352,7 @@ sensitivity:
     mean_difference_pct: 2.10
     ci95_low: 1.03
     ci95_high: 2.76
+    p_holm: 0.31
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 10
@@ -322,6 +361,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: 0.18
     ci95_high: 1.26
+    p_holm: 0.51
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 0
@@ -330,6 +370,7 @@ sensitivity:
     mean_difference_pct: 13.20
     ci95_low: -8.08
     ci95_high: 69.23
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 1
@@ -338,6 +379,7 @@ sensitivity:
     mean_difference_pct: 14.30
     ci95_low: 8.55
     ci95_high: 20.81
+    p_holm: 0.04
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 3
@@ -346,6 +388,7 @@ sensitivity:
     mean_difference_pct: 8.80
     ci95_low: 5.18
     ci95_high: 11.17
+    p_holm: 0.02
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 5
@@ -354,6 +397,7 @@ sensitivity:
     mean_difference_pct: 8.90
     ci95_low: 2.87
     ci95_high: 12.49
+    p_holm: 0.20
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 10
@@ -362,6 +406,7 @@ sensitivity:
     mean_difference_pct: 8.10
     ci95_low: 6.45
     ci95_high: 9.35
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 0
@@ -370,6 +415,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 1
@@ -378,6 +424,7 @@ sensitivity:
     mean_difference_pct: 2.80
     ci95_low: 0.59
     ci95_high: 5.47
+    p_holm: 0.56
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 3
@@ -386,6 +433,7 @@ sensitivity:
     mean_difference_pct: 2.60
     ci95_low: -1.05
     ci95_high: 4.21
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 5
@@ -394,6 +442,7 @@ sensitivity:
     mean_difference_pct: 3.20
     ci95_low: 2.59
     ci95_high: 3.70
+    p_holm: 0.02
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 10
@@ -402,6 +451,7 @@ sensitivity:
     mean_difference_pct: 6.60
     ci95_low: 6.11
     ci95_high: 6.92
+    p_holm: 0.33
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 0
@@ -410,6 +460,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 1
@@ -418,6 +469,7 @@ sensitivity:
     mean_difference_pct: 2.30
     ci95_low: 0.27
     ci95_high: 4.76
+    p_holm: 0.79
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 3
@@ -426,6 +478,7 @@ sensitivity:
     mean_difference_pct: 3.80
     ci95_low: 1.77
     ci95_high: 5.80
+    p_holm: 0.06
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 5
@@ -434,6 +487,7 @@ sensitivity:
     mean_difference_pct: 4.80
     ci95_low: 3.53
     ci95_high: 5.47
+    p_holm: 0.05
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 10
@@ -442,6 +496,7 @@ sensitivity:
     mean_difference_pct: 8.60
     ci95_low: 6.93
     ci95_high: 10.22
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 0
@@ -450,6 +505,7 @@ sensitivity:
     mean_difference_pct: 18.90
     ci95_low: -3.73
     ci95_high: 41.39
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 1
@@ -458,6 +514,7 @@ sensitivity:
     mean_difference_pct: 8.80
     ci95_low: 2.99
     ci95_high: 17.99
+    p_holm: 0.21
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 3
@@ -466,6 +523,7 @@ sensitivity:
     mean_difference_pct: 5.90
     ci95_low: 1.68
     ci95_high: 11.69
+    p_holm: 0.51
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 5
@@ -474,6 +532,7 @@ sensitivity:
     mean_difference_pct: 4.40
     ci95_low: 2.75
     ci95_high: 5.69
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 10
@@ -482,6 +541,7 @@ sensitivity:
     mean_difference_pct: 7.10
     ci95_low: 6.39
     ci95_high: 8.56
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 0
@@ -490,6 +550,7 @@ sensitivity:
     mean_difference_pct: 49.50
     ci95_low: 28.58
     ci95_high: 61.70
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 1
@@ -498,6 +559,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: 0.36
     ci95_high: 2.30
+    p_holm: 0.27
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 3
@@ -506,6 +568,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: 0.12
     ci95_high: 0.88
+    p_holm: 0.63
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 5
@@ -514,6 +577,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: 0.11
     ci95_high: 2.71
+    p_holm: 0.79
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 10
@@ -522,6 +586,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: 0.02
     ci95_high: 1.00
+    p_holm: 0.77
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 0
@@ -530,6 +595,7 @@ sensitivity:
     mean_difference_pct: -6.40
     ci95_low: -22.22
     ci95_high: 8.34
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 1
@@ -538,6 +604,7 @@ sensitivity:
     mean_difference_pct: 0.40
     ci95_low: -2.17
     ci95_high: 2.85
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 3
@@ -546,6 +613,7 @@ sensitivity:
     mean_difference_pct: -0.40
     ci95_low: -1.21
     ci95_high: 3.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 5
@@ -554,6 +622,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -0.38
     ci95_high: 0.82
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 10
@@ -562,6 +631,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.52
     ci95_high: 0.41
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 0
@@ -570,6 +640,7 @@ sensitivity:
     mean_difference_pct: 5.40
     ci95_low: -29.39
     ci95_high: 39.45
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 1
@@ -578,6 +649,7 @@ sensitivity:
     mean_difference_pct: -1.30
     ci95_low: -3.41
     ci95_high: 0.75
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 3
@@ -586,6 +658,7 @@ sensitivity:
     mean_difference_pct: -0.40
     ci95_low: -2.18
     ci95_high: 1.18
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 5
@@ -594,6 +667,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.80
     ci95_high: 2.04
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 10
@@ -602,6 +676,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.67
     ci95_high: 0.67
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 0
@@ -610,6 +685,7 @@ sensitivity:
     mean_difference_pct: -31.60
     ci95_low: -52.92
     ci95_high: -11.80
+    p_holm: 0.13
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 1
@@ -618,6 +694,7 @@ sensitivity:
     mean_difference_pct: -10.40
     ci95_low: -12.82
     ci95_high: -8.91
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 3
@@ -626,6 +703,7 @@ sensitivity:
     mean_difference_pct: -7.80
     ci95_low: -8.68
     ci95_high: -7.08
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 5
@@ -634,6 +712,7 @@ sensitivity:
     mean_difference_pct: -5.90
     ci95_low: -6.86
     ci95_high: -5.31
+    p_holm: 0.02
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 10
@@ -642,6 +721,7 @@ sensitivity:
     mean_difference_pct: -1.60
     ci95_low: -1.92
     ci95_high: -1.11
+    p_holm: 0.56
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 0
@@ -650,6 +730,7 @@ sensitivity:
     mean_difference_pct: 21.50
     ci95_low: -25.84
     ci95_high: 51.99
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 1
@@ -658,6 +739,7 @@ sensitivity:
     mean_difference_pct: -0.60
     ci95_low: -3.32
     ci95_high: 1.76
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 3
@@ -666,6 +748,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.42
     ci95_high: 1.30
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 5
@@ -674,6 +757,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.36
     ci95_high: 1.07
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 10
@@ -682,6 +766,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -0.63
     ci95_high: 0.46
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 0
@@ -690,6 +775,7 @@ sensitivity:
     mean_difference_pct: 17.00
     ci95_low: -5.33
     ci95_high: 36.27
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 1
@@ -698,6 +784,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: -1.29
     ci95_high: 3.44
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 3
@@ -706,6 +793,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -0.98
     ci95_high: 1.11
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 5
@@ -714,6 +802,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -1.10
     ci95_high: 1.33
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 10
@@ -722,6 +811,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.23
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 0
@@ -730,6 +820,7 @@ sensitivity:
     mean_difference_pct: 57.40
     ci95_low: 36.57
     ci95_high: 69.16
+    p_holm: 0.08
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 1
@@ -738,6 +829,7 @@ sensitivity:
     mean_difference_pct: 41.40
     ci95_low: 35.29
     ci95_high: 52.12
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 3
@@ -746,6 +838,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -0.66
     ci95_high: 1.76
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 5
@@ -754,6 +847,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -1.20
     ci95_high: 1.32
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 10
@@ -762,6 +856,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -0.88
     ci95_high: 0.39
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 0
@@ -770,6 +865,7 @@ sensitivity:
     mean_difference_pct: 12.60
     ci95_low: -26.74
     ci95_high: 31.18
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 1
@@ -778,6 +874,7 @@ sensitivity:
     mean_difference_pct: 2.90
     ci95_low: -0.59
     ci95_high: 6.62
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 3
@@ -786,6 +883,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -1.85
     ci95_high: 0.69
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 5
@@ -794,6 +892,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -1.50
     ci95_high: 0.87
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 10
@@ -802,6 +901,7 @@ sensitivity:
     mean_difference_pct: 3.20
     ci95_low: 2.19
     ci95_high: 4.74
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 0
@@ -810,6 +910,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 1
@@ -818,6 +919,7 @@ sensitivity:
     mean_difference_pct: 2.00
     ci95_low: -1.03
     ci95_high: 4.48
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 3
@@ -826,6 +928,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: 0.37
     ci95_high: 1.39
+    p_holm: 0.06
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 5
@@ -834,6 +937,7 @@ sensitivity:
     mean_difference_pct: 1.40
     ci95_low: 0.07
     ci95_high: 1.88
+    p_holm: 0.56
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 10
@@ -842,6 +946,7 @@ sensitivity:
     mean_difference_pct: 5.40
     ci95_low: 5.08
     ci95_high: 5.89
+    p_holm: 0.04
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 0
@@ -850,6 +955,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 1
@@ -858,6 +964,7 @@ sensitivity:
     mean_difference_pct: 1.70
     ci95_low: -1.42
     ci95_high: 3.26
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 3
@@ -866,6 +973,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.22
     ci95_high: 1.60
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 5
@@ -874,6 +982,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: 0.24
     ci95_high: 1.99
+    p_holm: 0.58
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 10
@@ -882,6 +991,7 @@ sensitivity:
     mean_difference_pct: 5.40
     ci95_low: 5.08
     ci95_high: 5.89
+    p_holm: 0.05
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 0
@@ -890,6 +1000,7 @@ sensitivity:
     mean_difference_pct: -7.10
     ci95_low: -40.86
     ci95_high: 27.17
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 1
@@ -898,6 +1009,7 @@ sensitivity:
     mean_difference_pct: 9.20
     ci95_low: 4.62
     ci95_high: 12.90
+    p_holm: 0.06
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 3
@@ -906,6 +1018,7 @@ sensitivity:
     mean_difference_pct: 6.60
     ci95_low: 5.23
     ci95_high: 10.22
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 5
@@ -914,6 +1027,7 @@ sensitivity:
     mean_difference_pct: 5.60
     ci95_low: 4.61
     ci95_high: 7.30
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 10
@@ -922,6 +1036,7 @@ sensitivity:
     mean_difference_pct: 8.10
     ci95_low: 7.05
     ci95_high: 9.22
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 0
@@ -930,6 +1045,7 @@ sensitivity:
     mean_difference_pct: 31.20
     ci95_low: 11.86
     ci95_high: 49.07
+    p_holm: 0.24
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 1
@@ -938,6 +1054,7 @@ sensitivity:
     mean_difference_pct: 7.50
     ci95_low: 1.24
     ci95_high: 45.00
+    p_holm: 0.79
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 3
@@ -946,6 +1063,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: 0.43
     ci95_high: 3.72
+    p_holm: 0.24
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 5
@@ -954,6 +1072,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: 0.36
     ci95_high: 2.30
+    p_holm: 0.27
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 10
@@ -962,6 +1081,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: 0.12
     ci95_high: 0.88
+    p_holm: 0.65
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 0
@@ -970,6 +1090,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -21.07
     ci95_high: 24.48
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 1
@@ -978,6 +1099,7 @@ sensitivity:
     mean_difference_pct: -1.80
     ci95_low: -5.20
     ci95_high: 0.96
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 3
@@ -986,6 +1108,7 @@ sensitivity:
     mean_difference_pct: 0.40
     ci95_low: -0.42
     ci95_high: 1.68
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 5
@@ -994,6 +1117,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -0.37
     ci95_high: 1.64
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 10
@@ -1002,6 +1126,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -0.63
     ci95_high: 0.46
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 0
@@ -1010,6 +1135,7 @@ sensitivity:
     mean_difference_pct: 13.00
     ci95_low: -23.09
     ci95_high: 37.39
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 1
@@ -1018,6 +1144,7 @@ sensitivity:
     mean_difference_pct: -0.60
     ci95_low: -3.42
     ci95_high: 5.98
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 3
@@ -1026,6 +1153,7 @@ sensitivity:
     mean_difference_pct: 0.90
     ci95_low: -0.22
     ci95_high: 2.95
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 5
@@ -1034,6 +1162,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.09
     ci95_high: 1.07
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 10
@@ -1042,6 +1171,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.56
     ci95_high: 0.73
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 0
@@ -1050,6 +1180,7 @@ sensitivity:
     mean_difference_pct: -37.00
     ci95_low: -56.40
     ci95_high: -17.23
+    p_holm: 0.13
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 1
@@ -1058,6 +1189,7 @@ sensitivity:
     mean_difference_pct: -12.60
     ci95_low: -16.14
     ci95_high: -10.55
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 3
@@ -1066,6 +1198,7 @@ sensitivity:
     mean_difference_pct: -7.30
     ci95_low: -8.05
     ci95_high: -6.65
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 5
@@ -1074,6 +1207,7 @@ sensitivity:
     mean_difference_pct: -5.40
     ci95_low: -5.88
     ci95_high: -4.07
+    p_holm: 0.41
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 10
@@ -1082,6 +1216,7 @@ sensitivity:
     mean_difference_pct: -1.30
     ci95_low: -2.00
     ci95_high: -1.02
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 0
@@ -1090,6 +1225,7 @@ sensitivity:
     mean_difference_pct: 16.40
     ci95_low: -23.07
     ci95_high: 45.11
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 1
@@ -1098,6 +1234,7 @@ sensitivity:
     mean_difference_pct: -1.30
     ci95_low: -5.63
     ci95_high: 0.73
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 3
@@ -1106,6 +1243,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.19
     ci95_high: 0.63
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 5
@@ -1114,6 +1252,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.89
     ci95_high: 1.13
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 10
@@ -1122,6 +1261,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.47
     ci95_high: 0.52
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 0
@@ -1130,6 +1270,7 @@ sensitivity:
     mean_difference_pct: 15.50
     ci95_low: -3.60
     ci95_high: 45.65
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 1
@@ -1138,6 +1279,7 @@ sensitivity:
     mean_difference_pct: -1.90
     ci95_low: -7.20
     ci95_high: 0.24
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 3
@@ -1146,6 +1288,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -1.06
     ci95_high: 1.41
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 5
@@ -1154,6 +1297,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: -0.03
     ci95_high: 1.66
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 10
@@ -1162,6 +1306,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.58
     ci95_high: 0.58
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 0
@@ -1170,6 +1315,7 @@ sensitivity:
     mean_difference_pct: 44.00
     ci95_low: 22.72
     ci95_high: 64.69
+    p_holm: 0.17
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 1
@@ -1178,6 +1324,7 @@ sensitivity:
     mean_difference_pct: 42.70
     ci95_low: 30.41
     ci95_high: 52.66
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 3
@@ -1186,6 +1333,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: -0.13
     ci95_high: 2.04
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 5
@@ -1194,6 +1342,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -0.28
     ci95_high: 1.73
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 10
@@ -1202,6 +1351,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -1.00
     ci95_high: -0.02
+    p_holm: 0.68
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 0
@@ -1210,6 +1360,7 @@ sensitivity:
     mean_difference_pct: 20.10
     ci95_low: -5.77
     ci95_high: 40.27
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 1
@@ -1218,6 +1369,7 @@ sensitivity:
     mean_difference_pct: 5.80
     ci95_low: 2.96
     ci95_high: 9.03
+    p_holm: 0.09
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 3
@@ -1226,6 +1378,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -1.97
     ci95_high: 1.73
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 5
@@ -1234,6 +1387,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: 0.17
     ci95_high: 2.83
+    p_holm: 0.79
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 10
@@ -1242,6 +1396,7 @@ sensitivity:
     mean_difference_pct: 4.30
     ci95_low: 3.44
     ci95_high: 5.41
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 0
@@ -1250,6 +1405,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 1
@@ -1258,6 +1414,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: -2.78
     ci95_high: 4.14
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 3
@@ -1266,6 +1423,7 @@ sensitivity:
     mean_difference_pct: 1.80
     ci95_low: 0.65
     ci95_high: 2.85
+    p_holm: 0.26
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 5
@@ -1274,6 +1432,7 @@ sensitivity:
     mean_difference_pct: 1.90
     ci95_low: 1.20
     ci95_high: 2.78
+    p_holm: 0.09
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 10
@@ -1282,6 +1441,7 @@ sensitivity:
     mean_difference_pct: 5.70
     ci95_low: 5.00
     ci95_high: 5.98
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 0
@@ -1290,6 +1450,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 1
@@ -1298,6 +1459,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -1.96
     ci95_high: 3.07
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 3
@@ -1306,6 +1468,7 @@ sensitivity:
     mean_difference_pct: 1.60
     ci95_low: 0.92
     ci95_high: 3.26
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 5
@@ -1314,6 +1477,7 @@ sensitivity:
     mean_difference_pct: 1.70
     ci95_low: 1.11
     ci95_high: 2.96
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 10
@@ -1322,6 +1486,7 @@ sensitivity:
     mean_difference_pct: 5.60
     ci95_low: 5.11
     ci95_high: 5.92
+    p_holm: 0.52
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 0
@@ -1330,6 +1495,7 @@ sensitivity:
     mean_difference_pct: -2.80
     ci95_low: -40.61
     ci95_high: 30.94
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 1
@@ -1338,6 +1504,7 @@ sensitivity:
     mean_difference_pct: 11.60
     ci95_low: -15.19
     ci95_high: 42.58
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 3
@@ -1346,6 +1513,7 @@ sensitivity:
     mean_difference_pct: 8.40
     ci95_low: 1.57
     ci95_high: 33.41
+    p_holm: 0.58
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 5
@@ -1354,6 +1522,7 @@ sensitivity:
     mean_difference_pct: 7.40
     ci95_low: 2.29
     ci95_high: 29.63
+    p_holm: 0.20
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 10
@@ -1362,6 +1531,7 @@ sensitivity:
     mean_difference_pct: 6.10
     ci95_low: 4.45
     ci95_high: 8.04
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 0
@@ -1370,6 +1540,7 @@ sensitivity:
     mean_difference_pct: 44.70
     ci95_low: 21.38
     ci95_high: 62.82
+    p_holm: 0.42
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 1
@@ -1378,6 +1549,7 @@ sensitivity:
     mean_difference_pct: 42.60
     ci95_low: 19.26
     ci95_high: 61.75
+    p_holm: 0.18
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 3
@@ -1386,6 +1558,7 @@ sensitivity:
     mean_difference_pct: 27.80
     ci95_low: 7.59
     ci95_high: 48.65
+    p_holm: 0.73
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 5
@@ -1394,6 +1567,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: 0.40
     ci95_high: 3.52
+    p_holm: 0.20
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 10
@@ -1402,6 +1576,7 @@ sensitivity:
     mean_difference_pct: 1.40
     ci95_low: 0.18
     ci95_high: 7.59
+    p_holm: 0.88
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 0
@@ -1410,6 +1585,7 @@ sensitivity:
     mean_difference_pct: 17.50
     ci95_low: -11.64
     ci95_high: 39.64
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 1
@@ -1418,6 +1594,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -23.40
     ci95_high: 23.85
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 3
@@ -1426,6 +1603,7 @@ sensitivity:
     mean_difference_pct: 8.00
     ci95_low: -4.43
     ci95_high: 52.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 5
@@ -1434,6 +1612,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -1.06
     ci95_high: 1.26
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 10
@@ -1442,6 +1621,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.29
     ci95_high: 0.29
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 0
@@ -1450,6 +1630,7 @@ sensitivity:
     mean_difference_pct: 21.30
     ci95_low: -7.11
     ci95_high: 50.08
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 1
@@ -1458,6 +1639,7 @@ sensitivity:
     mean_difference_pct: -5.60
     ci95_low: -44.30
     ci95_high: 9.81
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 3
@@ -1466,6 +1648,7 @@ sensitivity:
     mean_difference_pct: -2.10
     ci95_low: -12.00
     ci95_high: 0.50
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 5
@@ -1474,6 +1657,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: -0.74
     ci95_high: 3.27
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 10
@@ -1482,6 +1666,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.56
     ci95_high: 0.73
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 0
@@ -1490,6 +1675,7 @@ sensitivity:
     mean_difference_pct: -39.20
     ci95_low: -73.49
     ci95_high: -25.97
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 1
@@ -1498,6 +1684,7 @@ sensitivity:
     mean_difference_pct: -30.40
     ci95_low: -73.47
     ci95_high: -15.14
+    p_holm: 0.03
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 3
@@ -1506,6 +1693,7 @@ sensitivity:
     mean_difference_pct: -11.70
     ci95_low: -19.50
     ci95_high: -8.62
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 5
@@ -1514,6 +1702,7 @@ sensitivity:
     mean_difference_pct: -6.60
     ci95_low: -7.46
     ci95_high: -5.71
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 10
@@ -1522,6 +1711,7 @@ sensitivity:
     mean_difference_pct: -1.40
     ci95_low: -1.89
     ci95_high: -1.08
+    p_holm: 0.02
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 0
@@ -1530,6 +1720,7 @@ sensitivity:
     mean_difference_pct: 19.40
     ci95_low: -26.50
     ci95_high: 46.99
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 1
@@ -1538,6 +1729,7 @@ sensitivity:
     mean_difference_pct: 14.20
     ci95_low: -22.09
     ci95_high: 40.32
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 3
@@ -1546,6 +1738,7 @@ sensitivity:
     mean_difference_pct: -3.00
     ci95_low: -8.28
     ci95_high: -0.18
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 5
@@ -1554,6 +1747,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: -0.47
     ci95_high: 2.62
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 10
@@ -1562,6 +1756,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -0.10
     ci95_high: 1.53
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 0
@@ -1570,6 +1765,7 @@ sensitivity:
     mean_difference_pct: 41.90
     ci95_low: 25.43
     ci95_high: 59.85
+    p_holm: 0.04
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 1
@@ -1578,6 +1774,7 @@ sensitivity:
     mean_difference_pct: 9.60
     ci95_low: -21.79
     ci95_high: 34.84
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 3
@@ -1586,6 +1783,7 @@ sensitivity:
     mean_difference_pct: 15.20
     ci95_low: -0.31
     ci95_high: 36.97
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 5
@@ -1594,6 +1792,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: -0.61
     ci95_high: 3.37
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 10
@@ -1602,6 +1801,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.36
     ci95_high: 1.07
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 0
@@ -1610,6 +1810,7 @@ sensitivity:
     mean_difference_pct: 58.10
     ci95_low: 22.89
     ci95_high: 71.56
+    p_holm: 0.12
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 1
@@ -1618,6 +1819,7 @@ sensitivity:
     mean_difference_pct: 66.20
     ci95_low: 6.91
     ci95_high: 80.29
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 3
@@ -1626,6 +1828,7 @@ sensitivity:
     mean_difference_pct: 58.30
     ci95_low: 51.71
     ci95_high: 61.56
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 5
@@ -1634,6 +1837,7 @@ sensitivity:
     mean_difference_pct: 41.40
     ci95_low: 39.98
     ci95_high: 42.54
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 10
@@ -1642,6 +1846,7 @@ sensitivity:
     mean_difference_pct: 3.30
     ci95_low: 1.91
     ci95_high: 5.24
+    p_holm: 0.03
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 0
@@ -1650,6 +1855,7 @@ sensitivity:
     mean_difference_pct: 34.10
     ci95_low: -30.29
     ci95_high: 56.93
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 1
@@ -1658,6 +1864,7 @@ sensitivity:
     mean_difference_pct: 13.60
     ci95_low: -17.84
     ci95_high: 32.70
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 3
@@ -1666,6 +1873,7 @@ sensitivity:
     mean_difference_pct: 16.80
     ci95_low: 10.09
     ci95_high: 34.30
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 5
@@ -1674,6 +1882,7 @@ sensitivity:
     mean_difference_pct: 11.50
     ci95_low: 7.06
     ci95_high: 17.00
+    p_holm: 0.03
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 10
@@ -1682,6 +1891,7 @@ sensitivity:
     mean_difference_pct: 10.90
     ci95_low: 8.76
     ci95_high: 13.44
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 0
@@ -1690,6 +1900,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 1
@@ -1698,6 +1909,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: -11.17
     ci95_high: 22.15
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 3
@@ -1706,6 +1918,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -1.70
     ci95_high: 6.52
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 5
@@ -1714,6 +1927,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: 0.06
     ci95_high: 2.05
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 10
@@ -1722,6 +1936,7 @@ sensitivity:
     mean_difference_pct: 5.60
     ci95_low: 5.11
     ci95_high: 5.92
+    p_holm: 0.43
   - learner: nfq-augmented
     factor: queue-wait
     delay: 0
@@ -1730,6 +1945,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 1
@@ -1738,6 +1954,7 @@ sensitivity:
     mean_difference_pct: -0.90
     ci95_low: -26.08
     ci95_high: 13.20
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 3
@@ -1746,6 +1963,7 @@ sensitivity:
     mean_difference_pct: 3.90
     ci95_low: -2.32
     ci95_high: 17.80
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 5
@@ -1754,6 +1972,7 @@ sensitivity:
     mean_difference_pct: 5.40
     ci95_low: 4.02
     ci95_high: 10.84
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-wait
     delay: 10
@@ -1762,6 +1981,7 @@ sensitivity:
     mean_difference_pct: 8.40
     ci95_low: 7.29
     ci95_high: 9.62
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 0
@@ -1770,6 +1990,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -3.46
     ci95_high: 3.21
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 1
@@ -1778,6 +1999,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -2.59
     ci95_high: 3.48
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 3
@@ -1786,6 +2008,7 @@ sensitivity:
     mean_difference_pct: 3.10
     ci95_low: 0.76
     ci95_high: 9.82
+    p_holm: 0.49
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 5
@@ -1794,6 +2017,7 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 0.52
     ci95_high: 4.21
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 10
@@ -1802,6 +2026,7 @@ sensitivity:
     mean_difference_pct: 4.90
     ci95_low: 3.00
     ci95_high: 5.53
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 0
@@ -1810,6 +2035,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -2.44
     ci95_high: 2.38
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 1
@@ -1818,6 +2044,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -5.00
     ci95_high: 1.14
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 3
@@ -1826,6 +2053,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: 0.00
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 5
@@ -1834,6 +2062,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -3.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 10
@@ -1842,6 +2071,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 0
@@ -1850,6 +2080,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.62
     ci95_high: 4.58
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 1
@@ -1858,6 +2089,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -0.32
     ci95_high: 4.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 3
@@ -1866,6 +2098,7 @@ sensitivity:
     mean_difference_pct: -0.90
     ci95_low: -4.00
     ci95_high: -0.16
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 5
@@ -1874,6 +2107,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.03
     ci95_high: 0.49
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 10
@@ -1882,6 +2116,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 0
@@ -1890,6 +2125,7 @@ sensitivity:
     mean_difference_pct: 0.90
     ci95_low: -0.29
     ci95_high: 6.81
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 1
@@ -1898,6 +2134,7 @@ sensitivity:
     mean_difference_pct: -0.70
     ci95_low: -2.28
     ci95_high: 0.95
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 3
@@ -1906,6 +2143,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -4.00
     ci95_high: 0.85
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 5
@@ -1914,6 +2152,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -3.00
     ci95_high: 0.56
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 10
@@ -1922,6 +2161,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 0
@@ -1930,6 +2170,7 @@ sensitivity:
     mean_difference_pct: -6.00
     ci95_low: -7.08
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 1
@@ -1938,6 +2179,7 @@ sensitivity:
     mean_difference_pct: -4.60
     ci95_low: -5.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 3
@@ -1946,6 +2188,7 @@ sensitivity:
     mean_difference_pct: -3.50
     ci95_low: -4.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 5
@@ -1954,6 +2197,7 @@ sensitivity:
     mean_difference_pct: -2.80
     ci95_low: -3.00
     ci95_high: -1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 10
@@ -1962,6 +2206,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 0
@@ -1970,6 +2215,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -3.58
     ci95_high: 2.32
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 1
@@ -1978,6 +2224,7 @@ sensitivity:
     mean_difference_pct: -0.80
     ci95_low: -3.24
     ci95_high: 0.77
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 3
@@ -1986,6 +2233,7 @@ sensitivity:
     mean_difference_pct: -0.40
     ci95_low: -2.12
     ci95_high: 1.04
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 5
@@ -1994,6 +2242,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -3.00
     ci95_high: 0.56
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 10
@@ -2002,6 +2251,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 0
@@ -2010,6 +2260,7 @@ sensitivity:
     mean_difference_pct: 12.10
     ci95_low: 4.14
     ci95_high: 26.33
+    p_holm: 0.29
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 1
@@ -2018,6 +2269,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.89
     ci95_high: 1.91
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 3
@@ -2026,6 +2278,7 @@ sensitivity:
     mean_difference_pct: -0.80
     ci95_low: -1.86
     ci95_high: 1.08
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 5
@@ -2034,6 +2287,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.85
     ci95_high: 2.37
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 10
@@ -2042,6 +2296,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 0
@@ -2050,6 +2305,7 @@ sensitivity:
     mean_difference_pct: 21.20
     ci95_low: 6.19
     ci95_high: 45.16
+    p_holm: 0.36
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 1
@@ -2058,6 +2314,7 @@ sensitivity:
     mean_difference_pct: 4.90
     ci95_low: 1.25
     ci95_high: 10.41
+    p_holm: 0.85
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 3
@@ -2066,6 +2323,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: -1.41
     ci95_high: 4.04
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 5
@@ -2074,6 +2332,7 @@ sensitivity:
     mean_difference_pct: -1.60
     ci95_low: -2.40
     ci95_high: -0.55
+    p_holm: 0.87
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 10
@@ -2082,6 +2341,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 0
@@ -2090,6 +2350,7 @@ sensitivity:
     mean_difference_pct: -6.00
     ci95_low: -7.08
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 1
@@ -2098,6 +2359,7 @@ sensitivity:
     mean_difference_pct: -3.60
     ci95_low: -4.80
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 3
@@ -2106,6 +2368,7 @@ sensitivity:
     mean_difference_pct: -1.40
     ci95_low: -3.22
     ci95_high: 2.63
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 5
@@ -2114,6 +2377,7 @@ sensitivity:
     mean_difference_pct: -2.30
     ci95_low: -2.98
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 10
@@ -2122,6 +2386,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 0
@@ -2130,6 +2395,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 1
@@ -2138,6 +2404,7 @@ sensitivity:
     mean_difference_pct: 1.20
     ci95_low: -4.00
     ci95_high: 2.75
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 3
@@ -2146,6 +2413,7 @@ sensitivity:
     mean_difference_pct: 2.60
     ci95_low: -0.17
     ci95_high: 3.94
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 5
@@ -2154,6 +2422,7 @@ sensitivity:
     mean_difference_pct: 3.40
     ci95_low: -3.00
     ci95_high: 4.54
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 10
@@ -2162,6 +2431,7 @@ sensitivity:
     mean_difference_pct: 4.10
     ci95_low: 1.07
     ci95_high: 6.29
+    p_holm: 0.53
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 0
@@ -2170,6 +2440,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 1
@@ -2178,6 +2449,7 @@ sensitivity:
     mean_difference_pct: 1.40
     ci95_low: -5.00
     ci95_high: 2.92
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 3
@@ -2186,6 +2458,7 @@ sensitivity:
     mean_difference_pct: 2.20
     ci95_low: -0.73
     ci95_high: 3.72
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 5
@@ -2194,6 +2467,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: -2.00
     ci95_high: 4.42
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 10
@@ -2202,6 +2476,7 @@ sensitivity:
     mean_difference_pct: 6.40
     ci95_low: 1.00
     ci95_high: 7.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 0
@@ -2210,6 +2485,7 @@ sensitivity:
     mean_difference_pct: -0.60
     ci95_low: -15.08
     ci95_high: 11.69
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 1
@@ -2218,6 +2494,7 @@ sensitivity:
     mean_difference_pct: 2.10
     ci95_low: -2.00
     ci95_high: 8.08
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 3
@@ -2226,6 +2503,7 @@ sensitivity:
     mean_difference_pct: 4.10
     ci95_low: 0.68
     ci95_high: 12.32
+    p_holm: 0.80
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 5
@@ -2234,6 +2512,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: 1.27
     ci95_high: 5.21
+    p_holm: 0.19
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 10
@@ -2242,6 +2521,7 @@ sensitivity:
     mean_difference_pct: 2.40
     ci95_low: 1.30
     ci95_high: 3.20
+    p_holm: 0.12
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 0
@@ -2250,6 +2530,7 @@ sensitivity:
     mean_difference_pct: 26.10
     ci95_low: -4.07
     ci95_high: 58.21
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 1
@@ -2258,6 +2539,7 @@ sensitivity:
     mean_difference_pct: -0.70
     ci95_low: -4.17
     ci95_high: 2.42
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 3
@@ -2266,6 +2548,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -2.19
     ci95_high: 2.20
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 5
@@ -2274,6 +2557,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.82
     ci95_high: 1.09
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 10
@@ -2282,6 +2566,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 0
@@ -2290,6 +2575,7 @@ sensitivity:
     mean_difference_pct: -5.10
     ci95_low: -38.00
     ci95_high: 4.28
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 1
@@ -2298,6 +2584,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -3.73
     ci95_high: 2.49
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 3
@@ -2306,6 +2593,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -2.50
     ci95_high: 0.92
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 5
@@ -2314,6 +2602,7 @@ sensitivity:
     mean_difference_pct: 0.40
     ci95_low: -0.93
     ci95_high: 2.19
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 10
@@ -2322,6 +2611,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 0
@@ -2330,6 +2620,7 @@ sensitivity:
     mean_difference_pct: 6.00
     ci95_low: -9.62
     ci95_high: 30.48
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 1
@@ -2338,6 +2629,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -1.91
     ci95_high: 2.98
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 3
@@ -2346,6 +2638,7 @@ sensitivity:
     mean_difference_pct: 0.40
     ci95_low: -1.01
     ci95_high: 1.76
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 5
@@ -2354,6 +2647,7 @@ sensitivity:
     mean_difference_pct: 0.40
     ci95_low: -0.90
     ci95_high: 2.19
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 10
@@ -2362,6 +2656,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: 0.02
     ci95_high: 1.00
+    p_holm: 0.86
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 0
@@ -2370,6 +2665,7 @@ sensitivity:
     mean_difference_pct: -11.10
     ci95_low: -25.85
     ci95_high: 7.30
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 1
@@ -2378,6 +2674,7 @@ sensitivity:
     mean_difference_pct: -4.80
     ci95_low: -7.34
     ci95_high: -2.73
+    p_holm: 0.03
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 3
@@ -2386,6 +2683,7 @@ sensitivity:
     mean_difference_pct: -3.10
     ci95_low: -4.29
     ci95_high: -1.75
+    p_holm: 0.20
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 5
@@ -2394,6 +2692,7 @@ sensitivity:
     mean_difference_pct: -1.80
     ci95_low: -3.32
     ci95_high: -0.96
+    p_holm: 0.09
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 10
@@ -2402,6 +2701,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 0
@@ -2410,6 +2710,7 @@ sensitivity:
     mean_difference_pct: 2.00
     ci95_low: -17.07
     ci95_high: 13.32
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 1
@@ -2418,6 +2719,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -2.34
     ci95_high: 2.26
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 3
@@ -2426,6 +2728,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.55
     ci95_high: 2.52
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 5
@@ -2434,6 +2737,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.49
     ci95_high: 2.25
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 10
@@ -2442,6 +2746,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 0
@@ -2450,6 +2755,7 @@ sensitivity:
     mean_difference_pct: 4.90
     ci95_low: -15.19
     ci95_high: 24.91
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 1
@@ -2458,6 +2764,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -2.32
     ci95_high: 6.57
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 3
@@ -2466,6 +2773,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: -1.34
     ci95_high: 4.12
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 5
@@ -2474,6 +2782,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -1.78
     ci95_high: 1.57
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 10
@@ -2482,6 +2791,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: 0.00
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 0
@@ -2490,6 +2800,7 @@ sensitivity:
     mean_difference_pct: 65.20
     ci95_low: 46.26
     ci95_high: 82.69
+    p_holm: 0.02
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 1
@@ -2498,6 +2809,7 @@ sensitivity:
     mean_difference_pct: 24.10
     ci95_low: 14.22
     ci95_high: 36.33
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 3
@@ -2506,6 +2818,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.55
     ci95_high: 1.83
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 5
@@ -2514,6 +2827,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -1.63
     ci95_high: 0.40
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 10
@@ -2522,6 +2836,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 0
@@ -2530,6 +2845,7 @@ sensitivity:
     mean_difference_pct: 4.40
     ci95_low: -14.65
     ci95_high: 33.93
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 1
@@ -2538,6 +2854,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -3.34
     ci95_high: 4.45
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 3
@@ -2546,6 +2863,7 @@ sensitivity:
     mean_difference_pct: -1.10
     ci95_low: -2.43
     ci95_high: 0.81
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 5
@@ -2554,6 +2872,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -1.48
     ci95_high: 1.85
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 10
@@ -2562,6 +2881,7 @@ sensitivity:
     mean_difference_pct: 1.30
     ci95_low: 0.65
     ci95_high: 2.05
+    p_holm: 0.14
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 0
@@ -2570,6 +2890,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 1
@@ -2578,6 +2899,7 @@ sensitivity:
     mean_difference_pct: 1.40
     ci95_low: -1.86
     ci95_high: 4.23
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 3
@@ -2586,6 +2908,7 @@ sensitivity:
     mean_difference_pct: 3.10
     ci95_low: 2.39
     ci95_high: 4.56
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 5
@@ -2594,6 +2917,7 @@ sensitivity:
     mean_difference_pct: 4.50
     ci95_low: 3.33
     ci95_high: 5.77
+    p_holm: 0.02
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 10
@@ -2602,6 +2926,7 @@ sensitivity:
     mean_difference_pct: 5.30
     ci95_low: 4.41
     ci95_high: 6.49
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 0
@@ -2610,6 +2935,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 1
@@ -2618,6 +2944,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: -5.42
     ci95_high: 4.40
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 3
@@ -2626,6 +2953,7 @@ sensitivity:
     mean_difference_pct: 3.10
     ci95_low: 0.90
     ci95_high: 4.68
+    p_holm: 0.71
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 5
@@ -2634,6 +2962,7 @@ sensitivity:
     mean_difference_pct: 3.20
     ci95_low: 1.41
     ci95_high: 4.60
+    p_holm: 0.16
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 10
@@ -2642,6 +2971,7 @@ sensitivity:
     mean_difference_pct: 4.60
     ci95_low: 2.59
     ci95_high: 6.11
+    p_holm: 0.12
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 0
@@ -2650,6 +2980,7 @@ sensitivity:
     mean_difference_pct: 14.60
     ci95_low: 0.70
     ci95_high: 43.52
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 1
@@ -2658,6 +2989,7 @@ sensitivity:
     mean_difference_pct: 0.90
     ci95_low: -2.36
     ci95_high: 14.06
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 3
@@ -2666,6 +2998,7 @@ sensitivity:
     mean_difference_pct: 3.10
     ci95_low: 0.62
     ci95_high: 4.89
+    p_holm: 0.99
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 5
@@ -2674,6 +3007,7 @@ sensitivity:
     mean_difference_pct: 3.90
     ci95_low: 1.82
     ci95_high: 5.96
+    p_holm: 0.07
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 10
@@ -2682,6 +3016,7 @@ sensitivity:
     mean_difference_pct: 3.30
     ci95_low: 2.10
     ci95_high: 5.41
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 0
@@ -2690,6 +3025,7 @@ sensitivity:
     mean_difference_pct: 8.10
     ci95_low: -3.58
     ci95_high: 29.82
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 1
@@ -2698,6 +3034,7 @@ sensitivity:
     mean_difference_pct: 3.70
     ci95_low: -1.39
     ci95_high: 19.45
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 3
@@ -2706,6 +3043,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -0.64
     ci95_high: 2.91
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 5
@@ -2714,6 +3052,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.18
     ci95_high: 1.73
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 10
@@ -2722,6 +3061,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -2.00
     ci95_high: 0.28
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 0
@@ -2730,6 +3070,7 @@ sensitivity:
     mean_difference_pct: 14.80
     ci95_low: -1.00
     ci95_high: 68.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 1
@@ -2738,6 +3079,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -3.83
     ci95_high: 3.77
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 3
@@ -2746,6 +3088,7 @@ sensitivity:
     mean_difference_pct: -0.50
     ci95_low: -1.69
     ci95_high: 0.99
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 5
@@ -2754,6 +3097,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: -0.01
     ci95_high: 2.48
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 10
@@ -2762,6 +3106,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.23
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 0
@@ -2770,6 +3115,7 @@ sensitivity:
     mean_difference_pct: 3.00
     ci95_low: -2.50
     ci95_high: 9.31
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 1
@@ -2778,6 +3124,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -1.25
     ci95_high: 4.03
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 3
@@ -2786,6 +3133,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -1.52
     ci95_high: 2.42
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 5
@@ -2794,6 +3142,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: -0.22
     ci95_high: 2.29
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 10
@@ -2802,6 +3151,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -2.00
     ci95_high: 0.28
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 0
@@ -2810,6 +3160,7 @@ sensitivity:
     mean_difference_pct: -7.20
     ci95_low: -11.12
     ci95_high: -3.44
+    p_holm: 0.15
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 1
@@ -2818,6 +3169,7 @@ sensitivity:
     mean_difference_pct: -4.90
     ci95_low: -6.99
     ci95_high: -2.42
+    p_holm: 0.08
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 3
@@ -2826,6 +3178,7 @@ sensitivity:
     mean_difference_pct: -2.70
     ci95_low: -3.67
     ci95_high: -1.67
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 5
@@ -2834,6 +3187,7 @@ sensitivity:
     mean_difference_pct: -1.30
     ci95_low: -2.05
     ci95_high: -0.65
+    p_holm: 0.16
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 10
@@ -2842,6 +3196,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 0
@@ -2850,6 +3205,7 @@ sensitivity:
     mean_difference_pct: 22.60
     ci95_low: 9.35
     ci95_high: 35.13
+    p_holm: 0.26
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 1
@@ -2858,6 +3214,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -3.25
     ci95_high: 4.88
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 3
@@ -2866,6 +3223,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -0.64
     ci95_high: 1.99
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 5
@@ -2874,6 +3232,7 @@ sensitivity:
     mean_difference_pct: 0.90
     ci95_low: 0.24
     ci95_high: 1.97
+    p_holm: 0.46
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 10
@@ -2882,6 +3241,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 0
@@ -2890,6 +3250,7 @@ sensitivity:
     mean_difference_pct: 11.40
     ci95_low: 0.55
     ci95_high: 43.39
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 1
@@ -2898,6 +3259,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -3.45
     ci95_high: 1.25
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 3
@@ -2906,6 +3268,7 @@ sensitivity:
     mean_difference_pct: 1.50
     ci95_low: -0.43
     ci95_high: 2.71
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 5
@@ -2914,6 +3277,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -0.82
     ci95_high: 2.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 10
@@ -2922,6 +3286,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -2.00
     ci95_high: 0.28
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 0
@@ -2930,6 +3295,7 @@ sensitivity:
     mean_difference_pct: 69.90
     ci95_low: 37.92
     ci95_high: 87.92
+    p_holm: 0.29
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 1
@@ -2938,6 +3304,7 @@ sensitivity:
     mean_difference_pct: 24.70
     ci95_low: 19.23
     ci95_high: 39.32
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 3
@@ -2946,6 +3313,7 @@ sensitivity:
     mean_difference_pct: 1.20
     ci95_low: -0.33
     ci95_high: 2.68
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 5
@@ -2954,6 +3322,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.14
     ci95_high: 2.05
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 10
@@ -2962,6 +3331,7 @@ sensitivity:
     mean_difference_pct: -0.20
     ci95_low: -2.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 0
@@ -2970,6 +3340,7 @@ sensitivity:
     mean_difference_pct: 23.10
     ci95_low: 7.27
     ci95_high: 51.27
+    p_holm: 0.26
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 1
@@ -2978,6 +3349,7 @@ sensitivity:
     mean_difference_pct: -2.40
     ci95_low: -5.42
     ci95_high: 0.72
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 3
@@ -2986,6 +3358,7 @@ sensitivity:
     mean_difference_pct: -1.00
     ci95_low: -2.10
     ci95_high: 0.10
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 5
@@ -2994,6 +3367,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: -0.50
     ci95_high: 2.87
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 10
@@ -3002,6 +3376,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: -0.07
     ci95_high: 1.36
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 0
@@ -3010,6 +3385,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 1
@@ -3018,6 +3394,7 @@ sensitivity:
     mean_difference_pct: 1.40
     ci95_low: -1.46
     ci95_high: 5.08
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 3
@@ -3026,6 +3403,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 1.07
     ci95_high: 4.68
+    p_holm: 0.34
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 5
@@ -3034,6 +3412,7 @@ sensitivity:
     mean_difference_pct: 4.70
     ci95_low: 2.48
     ci95_high: 5.57
+    p_holm: 0.06
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 10
@@ -3042,6 +3421,7 @@ sensitivity:
     mean_difference_pct: 6.10
     ci95_low: 3.45
     ci95_high: 6.89
+    p_holm: 0.45
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 0
@@ -3050,6 +3430,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 1
@@ -3058,6 +3439,7 @@ sensitivity:
     mean_difference_pct: 1.00
     ci95_low: -3.49
     ci95_high: 5.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 3
@@ -3066,6 +3448,7 @@ sensitivity:
     mean_difference_pct: 2.60
     ci95_low: 1.43
     ci95_high: 5.54
+    p_holm: 0.05
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 5
@@ -3074,6 +3457,7 @@ sensitivity:
     mean_difference_pct: 4.10
     ci95_low: 2.85
     ci95_high: 4.98
+    p_holm: 0.05
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 10
@@ -3082,6 +3466,7 @@ sensitivity:
     mean_difference_pct: 3.60
     ci95_low: 2.65
     ci95_high: 4.73
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 0
@@ -3090,6 +3475,7 @@ sensitivity:
     mean_difference_pct: -1.50
     ci95_low: -21.69
     ci95_high: 17.80
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 1
@@ -3098,6 +3484,7 @@ sensitivity:
     mean_difference_pct: -5.60
     ci95_low: -31.04
     ci95_high: 13.12
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 3
@@ -3106,6 +3493,7 @@ sensitivity:
     mean_difference_pct: 6.20
     ci95_low: 0.46
     ci95_high: 43.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 5
@@ -3114,6 +3502,7 @@ sensitivity:
     mean_difference_pct: 4.80
     ci95_low: 1.61
     ci95_high: 12.17
+    p_holm: 0.18
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 10
@@ -3122,6 +3511,7 @@ sensitivity:
     mean_difference_pct: 3.10
     ci95_low: 1.66
     ci95_high: 4.26
+    p_holm: 0.17
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 0
@@ -3130,6 +3520,7 @@ sensitivity:
     mean_difference_pct: 18.50
     ci95_low: 2.11
     ci95_high: 95.00
+    p_holm: 0.99
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 1
@@ -3138,6 +3529,7 @@ sensitivity:
     mean_difference_pct: -5.60
     ci95_low: -43.27
     ci95_high: 15.80
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 3
@@ -3146,6 +3538,7 @@ sensitivity:
     mean_difference_pct: 15.50
     ci95_low: 2.01
     ci95_high: 59.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 5
@@ -3154,6 +3547,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: -1.10
     ci95_high: 2.33
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 10
@@ -3162,6 +3556,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: -0.44
     ci95_high: 8.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 0
@@ -3170,6 +3565,7 @@ sensitivity:
     mean_difference_pct: 13.50
     ci95_low: -10.94
     ci95_high: 33.69
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 1
@@ -3178,6 +3574,7 @@ sensitivity:
     mean_difference_pct: -8.70
     ci95_low: -58.13
     ci95_high: 7.38
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 3
@@ -3186,6 +3583,7 @@ sensitivity:
     mean_difference_pct: 4.00
     ci95_low: -1.01
     ci95_high: 23.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 5
@@ -3194,6 +3592,7 @@ sensitivity:
     mean_difference_pct: 0.20
     ci95_low: -0.72
     ci95_high: 1.60
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 10
@@ -3202,6 +3601,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 0
@@ -3210,6 +3610,7 @@ sensitivity:
     mean_difference_pct: 0.60
     ci95_low: -14.10
     ci95_high: 18.29
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 1
@@ -3218,6 +3619,7 @@ sensitivity:
     mean_difference_pct: -5.80
     ci95_low: -49.87
     ci95_high: 11.44
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 3
@@ -3226,6 +3628,7 @@ sensitivity:
     mean_difference_pct: -0.80
     ci95_low: -3.05
     ci95_high: 1.23
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 5
@@ -3234,6 +3637,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -2.03
     ci95_high: 1.32
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 10
@@ -3242,6 +3646,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 0
@@ -3250,6 +3655,7 @@ sensitivity:
     mean_difference_pct: -14.30
     ci95_low: -61.61
     ci95_high: -3.81
+    p_holm: 0.39
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 1
@@ -3258,6 +3664,7 @@ sensitivity:
     mean_difference_pct: -19.10
     ci95_low: -91.00
     ci95_high: -6.36
+    p_holm: 0.21
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 3
@@ -3266,6 +3673,7 @@ sensitivity:
     mean_difference_pct: -3.90
     ci95_low: -6.03
     ci95_high: -2.31
+    p_holm: 0.02
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 5
@@ -3274,6 +3682,7 @@ sensitivity:
     mean_difference_pct: -2.40
     ci95_low: -3.48
     ci95_high: -1.15
+    p_holm: 0.04
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 10
@@ -3282,6 +3691,7 @@ sensitivity:
     mean_difference_pct: -0.10
     ci95_low: -1.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 0
@@ -3290,6 +3700,7 @@ sensitivity:
     mean_difference_pct: 8.00
     ci95_low: -18.07
     ci95_high: 30.17
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 1
@@ -3298,6 +3709,7 @@ sensitivity:
     mean_difference_pct: 7.10
     ci95_low: -26.57
     ci95_high: 45.99
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 3
@@ -3306,6 +3718,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -2.58
     ci95_high: 2.88
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 5
@@ -3314,6 +3727,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -1.89
     ci95_high: 4.06
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 10
@@ -3322,6 +3736,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.29
     ci95_high: 0.29
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 0
@@ -3330,6 +3745,7 @@ sensitivity:
     mean_difference_pct: 8.60
     ci95_low: -18.03
     ci95_high: 39.06
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 1
@@ -3338,6 +3754,7 @@ sensitivity:
     mean_difference_pct: -3.90
     ci95_low: -34.60
     ci95_high: 17.64
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 3
@@ -3346,6 +3763,7 @@ sensitivity:
     mean_difference_pct: 8.30
     ci95_low: 0.89
     ci95_high: 23.89
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 5
@@ -3354,6 +3772,7 @@ sensitivity:
     mean_difference_pct: 0.50
     ci95_low: -0.56
     ci95_high: 1.95
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 10
@@ -3362,6 +3781,7 @@ sensitivity:
     mean_difference_pct: 0.10
     ci95_low: -0.23
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 0
@@ -3370,6 +3790,7 @@ sensitivity:
     mean_difference_pct: 56.00
     ci95_low: 33.57
     ci95_high: 82.89
+    p_holm: 0.07
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 1
@@ -3378,6 +3799,7 @@ sensitivity:
     mean_difference_pct: 69.60
     ci95_low: 37.99
     ci95_high: 86.36
+    p_holm: 0.33
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 3
@@ -3386,6 +3808,7 @@ sensitivity:
     mean_difference_pct: 42.50
     ci95_low: 29.35
     ci95_high: 57.47
+    p_holm: 0.02
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 5
@@ -3394,6 +3817,7 @@ sensitivity:
     mean_difference_pct: 29.60
     ci95_low: 19.88
     ci95_high: 39.02
+    p_holm: 0.08
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 10
@@ -3402,6 +3826,7 @@ sensitivity:
     mean_difference_pct: 1.70
     ci95_low: 0.78
     ci95_high: 2.49
+    p_holm: 0.43
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 0
@@ -3410,6 +3835,7 @@ sensitivity:
     mean_difference_pct: 23.20
     ci95_low: -4.68
     ci95_high: 98.87
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 1
@@ -3418,6 +3844,7 @@ sensitivity:
     mean_difference_pct: -1.80
     ci95_low: -31.01
     ci95_high: 21.77
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 3
@@ -3426,6 +3853,7 @@ sensitivity:
     mean_difference_pct: 4.30
     ci95_low: -0.98
     ci95_high: 11.62
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 5
@@ -3434,6 +3862,7 @@ sensitivity:
     mean_difference_pct: 1.90
     ci95_low: -0.93
     ci95_high: 9.97
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 10
@@ -3442,6 +3871,7 @@ sensitivity:
     mean_difference_pct: 0.90
     ci95_low: 0.31
     ci95_high: 1.86
+    p_holm: 0.23
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 0
@@ -3450,6 +3880,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 1
@@ -3458,6 +3889,7 @@ sensitivity:
     mean_difference_pct: -8.10
     ci95_low: -45.29
     ci95_high: 5.65
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 3
@@ -3466,6 +3898,7 @@ sensitivity:
     mean_difference_pct: 5.40
     ci95_low: 2.39
     ci95_high: 7.51
+    p_holm: 0.37
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 5
@@ -3474,6 +3907,7 @@ sensitivity:
     mean_difference_pct: 4.80
     ci95_low: 3.54
     ci95_high: 6.13
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 10
@@ -3482,6 +3916,7 @@ sensitivity:
     mean_difference_pct: 6.60
     ci95_low: 5.00
     ci95_high: 6.95
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 0
@@ -3490,6 +3925,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 1
@@ -3498,6 +3934,7 @@ sensitivity:
     mean_difference_pct: -7.20
     ci95_low: -46.13
     ci95_high: 7.87
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 3
@@ -3506,6 +3943,7 @@ sensitivity:
     mean_difference_pct: 0.30
     ci95_low: -1.24
     ci95_high: 1.77
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 5
@@ -3514,6 +3952,7 @@ sensitivity:
     mean_difference_pct: 4.70
     ci95_low: 3.23
     ci95_high: 7.12
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-wait
     delay: 10
@@ -3522,6 +3961,7 @@ sensitivity:
     mean_difference_pct: 4.50
     ci95_low: 2.71
     ci95_high: 5.92
+    p_holm: 0.02
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 0
@@ -3530,6 +3970,7 @@ sensitivity:
     mean_difference_pct: -2.37
     ci95_low: -30.33
     ci95_high: 11.44
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 1
@@ -3538,6 +3979,7 @@ sensitivity:
     mean_difference_pct: 9.65
     ci95_low: 4.38
     ci95_high: 15.65
+    p_holm: 0.05
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 3
@@ -3546,6 +3988,7 @@ sensitivity:
     mean_difference_pct: 5.25
     ci95_low: 2.06
     ci95_high: 20.60
+    p_holm: 0.10
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 5
@@ -3554,6 +3997,7 @@ sensitivity:
     mean_difference_pct: 4.99
     ci95_low: 3.26
     ci95_high: 7.23
+    p_holm: 0.02
   - learner: esfq-washout-1
     factor: cycle-0-02s
     delay: 10
@@ -3562,6 +4006,7 @@ sensitivity:
     mean_difference_pct: 4.14
     ci95_low: 2.58
     ci95_high: 5.05
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 0
@@ -3570,6 +4015,7 @@ sensitivity:
     mean_difference_pct: 4.84
     ci95_low: 0.00
     ci95_high: 38.50
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 1
@@ -3578,6 +4024,7 @@ sensitivity:
     mean_difference_pct: -0.18
     ci95_low: -1.80
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 3
@@ -3586,6 +4033,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 5
@@ -3594,6 +4042,7 @@ sensitivity:
     mean_difference_pct: 0.04
     ci95_low: 0.00
     ci95_high: 0.40
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: episodes-1000
     delay: 10
@@ -3602,6 +4051,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 0
@@ -3610,6 +4060,7 @@ sensitivity:
     mean_difference_pct: 0.85
     ci95_low: -8.46
     ci95_high: 8.76
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 1
@@ -3618,6 +4069,7 @@ sensitivity:
     mean_difference_pct: -1.11
     ci95_low: -2.73
     ci95_high: 0.65
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 3
@@ -3626,6 +4078,7 @@ sensitivity:
     mean_difference_pct: -0.01
     ci95_low: -0.70
     ci95_high: 0.51
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 5
@@ -3634,6 +4087,7 @@ sensitivity:
     mean_difference_pct: -0.23
     ci95_low: -0.51
     ci95_high: 0.50
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: epsilon-0-1
     delay: 10
@@ -3642,6 +4096,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.19
     ci95_high: 0.20
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 0
@@ -3650,6 +4105,7 @@ sensitivity:
     mean_difference_pct: -7.54
     ci95_low: -57.87
     ci95_high: 2.70
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 1
@@ -3658,6 +4114,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -2.22
     ci95_high: 1.88
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 3
@@ -3666,6 +4123,7 @@ sensitivity:
     mean_difference_pct: 0.65
     ci95_low: 0.04
     ci95_high: 2.04
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 5
@@ -3674,6 +4132,7 @@ sensitivity:
     mean_difference_pct: -0.15
     ci95_low: -0.93
     ci95_high: 0.40
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: failure-cost-1
     delay: 10
@@ -3682,6 +4141,7 @@ sensitivity:
     mean_difference_pct: -0.03
     ci95_low: -0.20
     ci95_high: 0.11
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 0
@@ -3690,6 +4150,7 @@ sensitivity:
     mean_difference_pct: -15.62
     ci95_low: -66.20
     ci95_high: -6.02
+    p_holm: 0.09
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 1
@@ -3698,6 +4159,7 @@ sensitivity:
     mean_difference_pct: -4.34
     ci95_low: -6.00
     ci95_high: -3.12
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 3
@@ -3706,6 +4168,7 @@ sensitivity:
     mean_difference_pct: -2.78
     ci95_low: -3.36
     ci95_high: -2.27
+    p_holm: 0.02
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 5
@@ -3714,6 +4177,7 @@ sensitivity:
     mean_difference_pct: -2.06
     ci95_low: -2.37
     ci95_high: -1.74
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: goal-not-terminal
     delay: 10
@@ -3722,6 +4186,7 @@ sensitivity:
     mean_difference_pct: -0.40
     ci95_low: -0.52
     ci95_high: -0.27
+    p_holm: 0.04
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 0
@@ -3730,6 +4195,7 @@ sensitivity:
     mean_difference_pct: 0.78
     ci95_low: -39.78
     ci95_high: 13.90
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 1
@@ -3738,6 +4204,7 @@ sensitivity:
     mean_difference_pct: 2.09
     ci95_low: 0.31
     ci95_high: 5.43
+    p_holm: 0.66
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 3
@@ -3746,6 +4213,7 @@ sensitivity:
     mean_difference_pct: 1.04
     ci95_low: 0.05
     ci95_high: 2.21
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 5
@@ -3754,6 +4222,7 @@ sensitivity:
     mean_difference_pct: 0.02
     ci95_low: -0.82
     ci95_high: 0.44
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: hint-to-goal
     delay: 10
@@ -3762,6 +4231,7 @@ sensitivity:
     mean_difference_pct: 0.03
     ci95_low: -0.12
     ci95_high: 0.26
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 0
@@ -3770,6 +4240,7 @@ sensitivity:
     mean_difference_pct: 20.07
     ci95_low: 2.14
     ci95_high: 39.08
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 1
@@ -3778,6 +4249,7 @@ sensitivity:
     mean_difference_pct: 0.57
     ci95_low: -1.13
     ci95_high: 2.06
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 3
@@ -3786,6 +4258,7 @@ sensitivity:
     mean_difference_pct: 0.95
     ci95_low: 0.09
     ci95_high: 1.93
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 5
@@ -3794,6 +4267,7 @@ sensitivity:
     mean_difference_pct: 0.62
     ci95_low: 0.24
     ci95_high: 1.23
+    p_holm: 0.10
   - learner: esfq-washout-1
     factor: mlp-autoscale
     delay: 10
@@ -3802,6 +4276,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: -0.12
     ci95_high: 0.18
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 0
@@ -3810,6 +4285,7 @@ sensitivity:
     mean_difference_pct: 68.87
     ci95_low: 33.02
     ci95_high: 85.79
+    p_holm: 0.48
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 1
@@ -3818,6 +4294,7 @@ sensitivity:
     mean_difference_pct: 11.90
     ci95_low: 9.24
     ci95_high: 14.14
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 3
@@ -3826,6 +4303,7 @@ sensitivity:
     mean_difference_pct: 1.92
     ci95_low: 1.02
     ci95_high: 2.80
+    p_holm: 0.03
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 5
@@ -3834,6 +4312,7 @@ sensitivity:
     mean_difference_pct: 0.41
     ci95_low: -0.06
     ci95_high: 1.04
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: mlp-reinit
     delay: 10
@@ -3842,6 +4321,7 @@ sensitivity:
     mean_difference_pct: 0.02
     ci95_low: -0.11
     ci95_high: 0.34
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 0
@@ -3850,6 +4330,7 @@ sensitivity:
     mean_difference_pct: 15.61
     ci95_low: -5.91
     ci95_high: 80.96
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 1
@@ -3858,6 +4339,7 @@ sensitivity:
     mean_difference_pct: 17.08
     ci95_low: 9.67
     ci95_high: 25.21
+    p_holm: 0.03
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 3
@@ -3866,6 +4348,7 @@ sensitivity:
     mean_difference_pct: 10.65
     ci95_low: 7.70
     ci95_high: 16.63
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 5
@@ -3874,6 +4357,7 @@ sensitivity:
     mean_difference_pct: 10.15
     ci95_low: 5.58
     ci95_high: 14.26
+    p_holm: 0.10
   - learner: esfq-washout-1
     factor: narrow-starts
     delay: 10
@@ -3882,6 +4366,7 @@ sensitivity:
     mean_difference_pct: 6.43
     ci95_low: 4.10
     ci95_high: 7.10
+    p_holm: 0.02
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 0
@@ -3890,6 +4375,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 1
@@ -3898,6 +4384,7 @@ sensitivity:
     mean_difference_pct: 1.78
     ci95_low: -0.25
     ci95_high: 3.75
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 3
@@ -3906,6 +4393,7 @@ sensitivity:
     mean_difference_pct: 3.10
     ci95_low: 1.09
     ci95_high: 4.57
+    p_holm: 0.65
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 5
@@ -3914,6 +4402,7 @@ sensitivity:
     mean_difference_pct: 2.50
     ci95_low: 1.74
     ci95_high: 4.58
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: queue-first-choice
     delay: 10
@@ -3922,6 +4411,7 @@ sensitivity:
     mean_difference_pct: 3.98
     ci95_low: 3.37
     ci95_high: 6.80
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 0
@@ -3930,6 +4420,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 1
@@ -3938,6 +4429,7 @@ sensitivity:
     mean_difference_pct: 1.68
     ci95_low: -0.38
     ci95_high: 3.11
+    p_holm: 1.00
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 3
@@ -3946,6 +4438,7 @@ sensitivity:
     mean_difference_pct: 1.65
     ci95_low: 1.01
     ci95_high: 2.09
+    p_holm: 0.05
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 5
@@ -3954,6 +4447,7 @@ sensitivity:
     mean_difference_pct: 2.47
     ci95_low: 1.91
     ci95_high: 3.16
+    p_holm: 0.01
   - learner: esfq-washout-1
     factor: queue-wait
     delay: 10
@@ -3962,6 +4456,7 @@ sensitivity:
     mean_difference_pct: 4.89
     ci95_low: 3.79
     ci95_high: 6.67
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 0
@@ -3970,6 +4465,7 @@ sensitivity:
     mean_difference_pct: 18.72
     ci95_low: -4.05
     ci95_high: 40.76
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 1
@@ -3978,6 +4474,7 @@ sensitivity:
     mean_difference_pct: 8.35
     ci95_low: 3.23
     ci95_high: 14.87
+    p_holm: 0.22
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 3
@@ -3986,6 +4483,7 @@ sensitivity:
     mean_difference_pct: 4.55
     ci95_low: 1.75
     ci95_high: 10.52
+    p_holm: 0.11
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 5
@@ -3994,6 +4492,7 @@ sensitivity:
     mean_difference_pct: 3.42
     ci95_low: 2.41
     ci95_high: 5.54
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: cycle-0-02s
     delay: 10
@@ -4002,6 +4501,7 @@ sensitivity:
     mean_difference_pct: 3.52
     ci95_low: 2.19
     ci95_high: 5.06
+    p_holm: 0.03
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 0
@@ -4010,6 +4510,7 @@ sensitivity:
     mean_difference_pct: 50.64
     ci95_low: 31.21
     ci95_high: 63.52
+    p_holm: 0.03
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 1
@@ -4018,6 +4519,7 @@ sensitivity:
     mean_difference_pct: 0.12
     ci95_low: -1.68
     ci95_high: 1.09
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 3
@@ -4026,6 +4528,7 @@ sensitivity:
     mean_difference_pct: -0.32
     ci95_low: -1.92
     ci95_high: 0.04
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 5
@@ -4034,6 +4537,7 @@ sensitivity:
     mean_difference_pct: -0.11
     ci95_low: -0.59
     ci95_high: 0.24
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: episodes-1000
     delay: 10
@@ -4042,6 +4546,7 @@ sensitivity:
     mean_difference_pct: 0.02
     ci95_low: -0.14
     ci95_high: 0.50
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 0
@@ -4050,6 +4555,7 @@ sensitivity:
     mean_difference_pct: -6.32
     ci95_low: -23.59
     ci95_high: 10.22
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 1
@@ -4058,6 +4564,7 @@ sensitivity:
     mean_difference_pct: 0.38
     ci95_low: -1.06
     ci95_high: 1.71
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 3
@@ -4066,6 +4573,7 @@ sensitivity:
     mean_difference_pct: -0.09
     ci95_low: -0.97
     ci95_high: 0.80
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 5
@@ -4074,6 +4582,7 @@ sensitivity:
     mean_difference_pct: 0.27
     ci95_low: -0.30
     ci95_high: 1.39
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: epsilon-0-1
     delay: 10
@@ -4082,6 +4591,7 @@ sensitivity:
     mean_difference_pct: -0.11
     ci95_low: -0.44
     ci95_high: 0.16
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 0
@@ -4090,6 +4600,7 @@ sensitivity:
     mean_difference_pct: 4.44
     ci95_low: -30.03
     ci95_high: 37.14
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 1
@@ -4098,6 +4609,7 @@ sensitivity:
     mean_difference_pct: -0.33
     ci95_low: -1.56
     ci95_high: 1.51
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 3
@@ -4106,6 +4618,7 @@ sensitivity:
     mean_difference_pct: 0.58
     ci95_low: -0.16
     ci95_high: 1.68
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 5
@@ -4114,6 +4627,7 @@ sensitivity:
     mean_difference_pct: -0.07
     ci95_low: -1.02
     ci95_high: 0.77
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: failure-cost-1
     delay: 10
@@ -4122,6 +4636,7 @@ sensitivity:
     mean_difference_pct: 0.03
     ci95_low: -0.17
     ci95_high: 0.20
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 0
@@ -4130,6 +4645,7 @@ sensitivity:
     mean_difference_pct: -28.29
     ci95_low: -49.64
     ci95_high: -9.11
+    p_holm: 0.23
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 1
@@ -4138,6 +4654,7 @@ sensitivity:
     mean_difference_pct: -5.09
     ci95_low: -6.75
     ci95_high: -4.25
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 3
@@ -4146,6 +4663,7 @@ sensitivity:
     mean_difference_pct: -3.68
     ci95_low: -4.26
     ci95_high: -3.04
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 5
@@ -4154,6 +4672,7 @@ sensitivity:
     mean_difference_pct: -2.21
     ci95_low: -2.65
     ci95_high: -1.24
+    p_holm: 0.45
   - learner: nfq-delay-line
     factor: goal-not-terminal
     delay: 10
@@ -4162,6 +4681,7 @@ sensitivity:
     mean_difference_pct: -0.45
     ci95_low: -0.71
     ci95_high: -0.29
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 0
@@ -4170,6 +4690,7 @@ sensitivity:
     mean_difference_pct: 21.30
     ci95_low: -23.53
     ci95_high: 53.22
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 1
@@ -4178,6 +4699,7 @@ sensitivity:
     mean_difference_pct: 0.38
     ci95_low: -2.56
     ci95_high: 1.91
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 3
@@ -4186,6 +4708,7 @@ sensitivity:
     mean_difference_pct: 0.70
     ci95_low: 0.12
     ci95_high: 1.89
+    p_holm: 0.53
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 5
@@ -4194,6 +4717,7 @@ sensitivity:
     mean_difference_pct: 0.38
     ci95_low: -0.19
     ci95_high: 1.34
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: hint-to-goal
     delay: 10
@@ -4202,6 +4726,7 @@ sensitivity:
     mean_difference_pct: -0.15
     ci95_low: -0.25
     ci95_high: -0.05
+    p_holm: 0.44
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 0
@@ -4210,6 +4735,7 @@ sensitivity:
     mean_difference_pct: 14.92
     ci95_low: -5.24
     ci95_high: 37.25
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 1
@@ -4218,6 +4744,7 @@ sensitivity:
     mean_difference_pct: 1.93
     ci95_low: -0.34
     ci95_high: 3.76
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 3
@@ -4226,6 +4753,7 @@ sensitivity:
     mean_difference_pct: 0.09
     ci95_low: -1.24
     ci95_high: 0.66
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 5
@@ -4234,6 +4762,7 @@ sensitivity:
     mean_difference_pct: -0.01
     ci95_low: -0.95
     ci95_high: 0.82
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-autoscale
     delay: 10
@@ -4242,6 +4771,7 @@ sensitivity:
     mean_difference_pct: -0.17
     ci95_low: -0.35
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 0
@@ -4250,6 +4780,7 @@ sensitivity:
     mean_difference_pct: 60.23
     ci95_low: 39.31
     ci95_high: 72.47
+    p_holm: 0.04
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 1
@@ -4258,6 +4789,7 @@ sensitivity:
     mean_difference_pct: 45.51
     ci95_low: 36.46
     ci95_high: 54.48
+    p_holm: 0.04
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 3
@@ -4266,6 +4798,7 @@ sensitivity:
     mean_difference_pct: 0.80
     ci95_low: 0.18
     ci95_high: 1.63
+    p_holm: 0.57
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 5
@@ -4274,6 +4807,7 @@ sensitivity:
     mean_difference_pct: 0.96
     ci95_low: 0.35
     ci95_high: 1.67
+    p_holm: 0.23
   - learner: nfq-delay-line
     factor: mlp-reinit
     delay: 10
@@ -4282,6 +4816,7 @@ sensitivity:
     mean_difference_pct: -0.14
     ci95_low: -0.42
     ci95_high: 0.09
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 0
@@ -4290,6 +4825,7 @@ sensitivity:
     mean_difference_pct: 16.40
     ci95_low: -24.81
     ci95_high: 34.79
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 1
@@ -4298,6 +4834,7 @@ sensitivity:
     mean_difference_pct: 5.57
     ci95_low: 2.69
     ci95_high: 8.30
+    p_holm: 0.02
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 3
@@ -4306,6 +4843,7 @@ sensitivity:
     mean_difference_pct: 0.84
     ci95_low: -0.28
     ci95_high: 2.29
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 5
@@ -4314,6 +4852,7 @@ sensitivity:
     mean_difference_pct: 1.79
     ci95_low: 1.21
     ci95_high: 3.14
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: narrow-starts
     delay: 10
@@ -4322,6 +4861,7 @@ sensitivity:
     mean_difference_pct: 2.16
     ci95_low: 1.58
     ci95_high: 3.05
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 0
@@ -4330,6 +4870,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 1
@@ -4338,6 +4879,7 @@ sensitivity:
     mean_difference_pct: 2.93
     ci95_low: 0.79
     ci95_high: 4.98
+    p_holm: 0.65
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 3
@@ -4346,6 +4888,7 @@ sensitivity:
     mean_difference_pct: 3.50
     ci95_low: 2.32
     ci95_high: 4.53
+    p_holm: 0.02
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 5
@@ -4354,6 +4897,7 @@ sensitivity:
     mean_difference_pct: 2.73
     ci95_low: 1.51
     ci95_high: 4.09
+    p_holm: 0.07
   - learner: nfq-delay-line
     factor: queue-first-choice
     delay: 10
@@ -4362,6 +4906,7 @@ sensitivity:
     mean_difference_pct: 5.06
     ci95_low: 3.70
     ci95_high: 6.37
+    p_holm: 0.06
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 0
@@ -4370,6 +4915,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 1
@@ -4378,6 +4924,7 @@ sensitivity:
     mean_difference_pct: 3.78
     ci95_low: 1.65
     ci95_high: 6.54
+    p_holm: 0.12
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 3
@@ -4386,6 +4933,7 @@ sensitivity:
     mean_difference_pct: 2.75
     ci95_low: 1.73
     ci95_high: 3.47
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 5
@@ -4394,6 +4942,7 @@ sensitivity:
     mean_difference_pct: 2.04
     ci95_low: 1.37
     ci95_high: 3.19
+    p_holm: 0.01
   - learner: nfq-delay-line
     factor: queue-wait
     delay: 10
@@ -4402,6 +4951,7 @@ sensitivity:
     mean_difference_pct: 4.94
     ci95_low: 3.70
     ci95_high: 6.21
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 0
@@ -4410,6 +4960,7 @@ sensitivity:
     mean_difference_pct: -9.01
     ci95_low: -42.07
     ci95_high: 27.36
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 1
@@ -4418,6 +4969,7 @@ sensitivity:
     mean_difference_pct: 10.97
     ci95_low: 6.54
     ci95_high: 17.23
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 3
@@ -4426,6 +4978,7 @@ sensitivity:
     mean_difference_pct: 4.48
     ci95_low: 1.58
     ci95_high: 7.23
+    p_holm: 0.27
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 5
@@ -4434,6 +4987,7 @@ sensitivity:
     mean_difference_pct: 4.04
     ci95_low: 2.64
     ci95_high: 5.64
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: cycle-0-02s
     delay: 10
@@ -4442,6 +4996,7 @@ sensitivity:
     mean_difference_pct: 4.96
     ci95_low: 3.69
     ci95_high: 5.70
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 0
@@ -4450,6 +5005,7 @@ sensitivity:
     mean_difference_pct: 32.56
     ci95_low: 12.02
     ci95_high: 52.40
+    p_holm: 0.34
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 1
@@ -4458,6 +5014,7 @@ sensitivity:
     mean_difference_pct: 6.86
     ci95_low: 0.65
     ci95_high: 43.43
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 3
@@ -4466,6 +5023,7 @@ sensitivity:
     mean_difference_pct: -0.67
     ci95_low: -1.91
     ci95_high: 0.24
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 5
@@ -4474,6 +5032,7 @@ sensitivity:
     mean_difference_pct: 0.03
     ci95_low: -0.33
     ci95_high: 0.38
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: episodes-1000
     delay: 10
@@ -4482,6 +5041,7 @@ sensitivity:
     mean_difference_pct: 0.02
     ci95_low: -0.16
     ci95_high: 0.16
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 0
@@ -4490,6 +5050,7 @@ sensitivity:
     mean_difference_pct: 1.81
     ci95_low: -19.94
     ci95_high: 27.23
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 1
@@ -4498,6 +5059,7 @@ sensitivity:
     mean_difference_pct: -1.98
     ci95_low: -5.90
     ci95_high: 0.79
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 3
@@ -4506,6 +5068,7 @@ sensitivity:
     mean_difference_pct: -0.84
     ci95_low: -1.55
     ci95_high: -0.01
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 5
@@ -4514,6 +5077,7 @@ sensitivity:
     mean_difference_pct: -0.71
     ci95_low: -1.27
     ci95_high: 0.01
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: epsilon-0-1
     delay: 10
@@ -4522,6 +5086,7 @@ sensitivity:
     mean_difference_pct: 0.03
     ci95_low: -0.13
     ci95_high: 0.37
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 0
@@ -4530,6 +5095,7 @@ sensitivity:
     mean_difference_pct: 13.16
     ci95_low: -25.05
     ci95_high: 37.77
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 1
@@ -4538,6 +5104,7 @@ sensitivity:
     mean_difference_pct: 0.26
     ci95_low: -3.35
     ci95_high: 5.27
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 3
@@ -4546,6 +5113,7 @@ sensitivity:
     mean_difference_pct: -0.49
     ci95_low: -1.31
     ci95_high: 0.95
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 5
@@ -4554,6 +5122,7 @@ sensitivity:
     mean_difference_pct: -0.25
     ci95_low: -1.26
     ci95_high: 0.47
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: failure-cost-1
     delay: 10
@@ -4562,6 +5131,7 @@ sensitivity:
     mean_difference_pct: 0.01
     ci95_low: -0.21
     ci95_high: 0.32
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 0
@@ -4570,6 +5140,7 @@ sensitivity:
     mean_difference_pct: -35.99
     ci95_low: -57.93
     ci95_high: -17.52
+    p_holm: 0.05
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 1
@@ -4578,6 +5149,7 @@ sensitivity:
     mean_difference_pct: -7.50
     ci95_low: -12.22
     ci95_high: -5.26
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 3
@@ -4586,6 +5158,7 @@ sensitivity:
     mean_difference_pct: -4.51
     ci95_low: -5.61
     ci95_high: -3.59
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 5
@@ -4594,6 +5167,7 @@ sensitivity:
     mean_difference_pct: -2.80
     ci95_low: -3.35
     ci95_high: -2.09
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: goal-not-terminal
     delay: 10
@@ -4602,6 +5176,7 @@ sensitivity:
     mean_difference_pct: -0.30
     ci95_low: -0.43
     ci95_high: -0.17
+    p_holm: 0.04
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 0
@@ -4610,6 +5185,7 @@ sensitivity:
     mean_difference_pct: 16.87
     ci95_low: -24.70
     ci95_high: 47.49
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 1
@@ -4618,6 +5194,7 @@ sensitivity:
     mean_difference_pct: -0.66
     ci95_low: -7.37
     ci95_high: 1.83
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 3
@@ -4626,6 +5203,7 @@ sensitivity:
     mean_difference_pct: -0.93
     ci95_low: -2.13
     ci95_high: 0.30
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 5
@@ -4634,6 +5212,7 @@ sensitivity:
     mean_difference_pct: -0.12
     ci95_low: -0.96
     ci95_high: 0.83
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: hint-to-goal
     delay: 10
@@ -4642,6 +5221,7 @@ sensitivity:
     mean_difference_pct: -0.04
     ci95_low: -0.23
     ci95_high: 0.32
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 0
@@ -4650,6 +5230,7 @@ sensitivity:
     mean_difference_pct: 13.81
     ci95_low: -5.29
     ci95_high: 40.44
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 1
@@ -4658,6 +5239,7 @@ sensitivity:
     mean_difference_pct: -1.16
     ci95_low: -5.63
     ci95_high: 1.08
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 3
@@ -4666,6 +5248,7 @@ sensitivity:
     mean_difference_pct: -0.80
     ci95_low: -1.74
     ci95_high: 0.10
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 5
@@ -4674,6 +5257,7 @@ sensitivity:
     mean_difference_pct: -0.27
     ci95_low: -1.12
     ci95_high: 0.70
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-autoscale
     delay: 10
@@ -4682,6 +5266,7 @@ sensitivity:
     mean_difference_pct: 0.04
     ci95_low: -0.19
     ci95_high: 0.24
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 0
@@ -4690,6 +5275,7 @@ sensitivity:
     mean_difference_pct: 46.58
     ci95_low: 22.66
     ci95_high: 68.49
+    p_holm: 0.19
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 1
@@ -4698,6 +5284,7 @@ sensitivity:
     mean_difference_pct: 41.78
     ci95_low: 30.53
     ci95_high: 51.37
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 3
@@ -4706,6 +5293,7 @@ sensitivity:
     mean_difference_pct: -0.22
     ci95_low: -1.46
     ci95_high: 2.27
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 5
@@ -4714,6 +5302,7 @@ sensitivity:
     mean_difference_pct: -0.27
     ci95_low: -1.05
     ci95_high: 0.76
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: mlp-reinit
     delay: 10
@@ -4722,6 +5311,7 @@ sensitivity:
     mean_difference_pct: 0.05
     ci95_low: -0.19
     ci95_high: 0.41
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 0
@@ -4730,6 +5320,7 @@ sensitivity:
     mean_difference_pct: 20.69
     ci95_low: -2.58
     ci95_high: 40.67
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 1
@@ -4738,6 +5329,7 @@ sensitivity:
     mean_difference_pct: 9.83
     ci95_low: 6.51
     ci95_high: 18.26
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 3
@@ -4746,6 +5338,7 @@ sensitivity:
     mean_difference_pct: -0.11
     ci95_low: -1.12
     ci95_high: 1.79
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 5
@@ -4754,6 +5347,7 @@ sensitivity:
     mean_difference_pct: 1.10
     ci95_low: 0.42
     ci95_high: 2.77
+    p_holm: 0.09
   - learner: nfq-memoryless
     factor: narrow-starts
     delay: 10
@@ -4762,6 +5356,7 @@ sensitivity:
     mean_difference_pct: 2.06
     ci95_low: 1.71
     ci95_high: 2.48
+    p_holm: 0.01
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 0
@@ -4770,6 +5365,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 1
@@ -4778,6 +5374,7 @@ sensitivity:
     mean_difference_pct: 1.78
     ci95_low: -2.61
     ci95_high: 4.93
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 3
@@ -4786,6 +5383,7 @@ sensitivity:
     mean_difference_pct: 2.37
     ci95_low: 0.92
     ci95_high: 3.74
+    p_holm: 0.11
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 5
@@ -4794,6 +5392,7 @@ sensitivity:
     mean_difference_pct: 3.16
     ci95_low: 1.57
     ci95_high: 4.37
+    p_holm: 0.05
   - learner: nfq-memoryless
     factor: queue-first-choice
     delay: 10
@@ -4802,6 +5401,7 @@ sensitivity:
     mean_difference_pct: 4.91
     ci95_low: 3.83
     ci95_high: 6.26
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 0
@@ -4810,6 +5410,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 1
@@ -4818,6 +5419,7 @@ sensitivity:
     mean_difference_pct: 2.01
     ci95_low: -0.79
     ci95_high: 5.28
+    p_holm: 1.00
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 3
@@ -4826,6 +5428,7 @@ sensitivity:
     mean_difference_pct: 1.72
     ci95_low: 0.84
     ci95_high: 3.07
+    p_holm: 0.08
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 5
@@ -4834,6 +5437,7 @@ sensitivity:
     mean_difference_pct: 3.03
     ci95_low: 1.94
     ci95_high: 4.14
+    p_holm: 0.02
   - learner: nfq-memoryless
     factor: queue-wait
     delay: 10
@@ -4842,6 +5446,7 @@ sensitivity:
     mean_difference_pct: 4.36
     ci95_low: 3.52
     ci95_high: 7.50
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 0
@@ -4850,6 +5455,7 @@ sensitivity:
     mean_difference_pct: -0.82
     ci95_low: -37.97
     ci95_high: 34.11
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 1
@@ -4858,6 +5464,7 @@ sensitivity:
     mean_difference_pct: 9.71
     ci95_low: -19.21
     ci95_high: 42.74
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 3
@@ -4866,6 +5473,7 @@ sensitivity:
     mean_difference_pct: 7.33
     ci95_low: 0.59
     ci95_high: 31.32
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 5
@@ -4874,6 +5482,7 @@ sensitivity:
     mean_difference_pct: 5.97
     ci95_low: 2.38
     ci95_high: 27.30
+    p_holm: 0.04
   - learner: nfq-augmented
     factor: cycle-0-02s
     delay: 10
@@ -4882,6 +5491,7 @@ sensitivity:
     mean_difference_pct: 3.22
     ci95_low: 2.02
     ci95_high: 4.65
+    p_holm: 0.03
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 0
@@ -4890,6 +5500,7 @@ sensitivity:
     mean_difference_pct: 47.21
     ci95_low: 23.51
     ci95_high: 65.39
+    p_holm: 0.27
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 1
@@ -4898,6 +5509,7 @@ sensitivity:
     mean_difference_pct: 41.46
     ci95_low: 17.66
     ci95_high: 61.22
+    p_holm: 0.21
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 3
@@ -4906,6 +5518,7 @@ sensitivity:
     mean_difference_pct: 27.25
     ci95_low: 7.27
     ci95_high: 48.44
+    p_holm: 0.61
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 5
@@ -4914,6 +5527,7 @@ sensitivity:
     mean_difference_pct: 1.33
     ci95_low: 0.39
     ci95_high: 2.72
+    p_holm: 0.35
   - learner: nfq-augmented
     factor: episodes-1000
     delay: 10
@@ -4922,6 +5536,7 @@ sensitivity:
     mean_difference_pct: 0.93
     ci95_low: -0.37
     ci95_high: 9.60
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 0
@@ -4930,6 +5545,7 @@ sensitivity:
     mean_difference_pct: 17.50
     ci95_low: -8.52
     ci95_high: 39.44
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 1
@@ -4938,6 +5554,7 @@ sensitivity:
     mean_difference_pct: -2.07
     ci95_low: -31.39
     ci95_high: 24.09
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 3
@@ -4946,6 +5563,7 @@ sensitivity:
     mean_difference_pct: 6.86
     ci95_low: -4.72
     ci95_high: 49.30
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 5
@@ -4954,6 +5572,7 @@ sensitivity:
     mean_difference_pct: -0.02
     ci95_low: -0.70
     ci95_high: 1.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: epsilon-0-1
     delay: 10
@@ -4962,6 +5581,7 @@ sensitivity:
     mean_difference_pct: 0.04
     ci95_low: -0.11
     ci95_high: 0.18
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 0
@@ -4970,6 +5590,7 @@ sensitivity:
     mean_difference_pct: 22.84
     ci95_low: -6.08
     ci95_high: 51.88
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 1
@@ -4978,6 +5599,7 @@ sensitivity:
     mean_difference_pct: -7.19
     ci95_low: -49.80
     ci95_high: 8.78
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 3
@@ -4986,6 +5608,7 @@ sensitivity:
     mean_difference_pct: -2.37
     ci95_low: -13.20
     ci95_high: 0.37
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 5
@@ -4994,6 +5617,7 @@ sensitivity:
     mean_difference_pct: 1.19
     ci95_low: -0.11
     ci95_high: 3.65
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: failure-cost-1
     delay: 10
@@ -5002,6 +5626,7 @@ sensitivity:
     mean_difference_pct: 0.07
     ci95_low: -0.08
     ci95_high: 0.25
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 0
@@ -5010,6 +5635,7 @@ sensitivity:
     mean_difference_pct: -36.10
     ci95_low: -66.83
     ci95_high: -22.80
+    p_holm: 0.02
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 1
@@ -5018,6 +5644,7 @@ sensitivity:
     mean_difference_pct: -28.10
     ci95_low: -73.03
     ci95_high: -11.97
+    p_holm: 0.08
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 3
@@ -5026,6 +5653,7 @@ sensitivity:
     mean_difference_pct: -7.32
     ci95_low: -19.20
     ci95_high: -4.48
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 5
@@ -5034,6 +5662,7 @@ sensitivity:
     mean_difference_pct: -2.42
     ci95_low: -2.90
     ci95_high: -1.77
+    p_holm: 0.03
   - learner: nfq-augmented
     factor: goal-not-terminal
     delay: 10
@@ -5042,6 +5671,7 @@ sensitivity:
     mean_difference_pct: -0.37
     ci95_low: -0.46
     ci95_high: -0.26
+    p_holm: 0.05
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 0
@@ -5050,6 +5680,7 @@ sensitivity:
     mean_difference_pct: 18.99
     ci95_low: -25.96
     ci95_high: 44.93
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 1
@@ -5058,6 +5689,7 @@ sensitivity:
     mean_difference_pct: 11.95
     ci95_low: -26.23
     ci95_high: 39.32
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 3
@@ -5066,6 +5698,7 @@ sensitivity:
     mean_difference_pct: -2.43
     ci95_low: -9.67
     ci95_high: 0.04
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 5
@@ -5074,6 +5707,7 @@ sensitivity:
     mean_difference_pct: 0.78
     ci95_low: 0.01
     ci95_high: 1.85
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: hint-to-goal
     delay: 10
@@ -5082,6 +5716,7 @@ sensitivity:
     mean_difference_pct: 0.01
     ci95_low: -0.14
     ci95_high: 0.13
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 0
@@ -5090,6 +5725,7 @@ sensitivity:
     mean_difference_pct: 46.27
     ci95_low: 29.98
     ci95_high: 63.30
+    p_holm: 0.02
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 1
@@ -5098,6 +5734,7 @@ sensitivity:
     mean_difference_pct: 7.49
     ci95_low: -28.31
     ci95_high: 33.15
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 3
@@ -5106,6 +5743,7 @@ sensitivity:
     mean_difference_pct: 14.19
     ci95_low: 1.36
     ci95_high: 34.01
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 5
@@ -5114,6 +5752,7 @@ sensitivity:
     mean_difference_pct: 0.29
     ci95_low: -0.51
     ci95_high: 0.86
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-autoscale
     delay: 10
@@ -5122,6 +5761,7 @@ sensitivity:
     mean_difference_pct: 0.08
     ci95_low: -0.05
     ci95_high: 0.18
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 0
@@ -5130,6 +5770,7 @@ sensitivity:
     mean_difference_pct: 61.79
     ci95_low: 32.91
     ci95_high: 75.03
+    p_holm: 0.07
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 1
@@ -5138,6 +5779,7 @@ sensitivity:
     mean_difference_pct: 67.33
     ci95_low: 18.57
     ci95_high: 83.14
+    p_holm: 0.59
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 3
@@ -5146,6 +5788,7 @@ sensitivity:
     mean_difference_pct: 58.07
     ci95_low: 49.79
     ci95_high: 61.19
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 5
@@ -5154,6 +5797,7 @@ sensitivity:
     mean_difference_pct: 38.24
     ci95_low: 36.51
     ci95_high: 39.89
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: mlp-reinit
     delay: 10
@@ -5162,6 +5806,7 @@ sensitivity:
     mean_difference_pct: 3.69
     ci95_low: 1.94
     ci95_high: 6.58
+    p_holm: 0.03
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 0
@@ -5170,6 +5815,7 @@ sensitivity:
     mean_difference_pct: 38.16
     ci95_low: -21.39
     ci95_high: 61.60
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 1
@@ -5178,6 +5824,7 @@ sensitivity:
     mean_difference_pct: 11.36
     ci95_low: -15.60
     ci95_high: 33.90
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 3
@@ -5186,6 +5833,7 @@ sensitivity:
     mean_difference_pct: 20.19
     ci95_low: 13.35
     ci95_high: 37.35
+    p_holm: 0.02
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 5
@@ -5194,6 +5842,7 @@ sensitivity:
     mean_difference_pct: 14.89
     ci95_low: 10.18
     ci95_high: 22.96
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: narrow-starts
     delay: 10
@@ -5202,6 +5851,7 @@ sensitivity:
     mean_difference_pct: 10.41
     ci95_low: 7.76
     ci95_high: 13.44
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 0
@@ -5210,6 +5860,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 1
@@ -5218,6 +5869,7 @@ sensitivity:
     mean_difference_pct: 0.63
     ci95_low: -16.10
     ci95_high: 18.80
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 3
@@ -5226,6 +5878,7 @@ sensitivity:
     mean_difference_pct: 2.91
     ci95_low: -1.29
     ci95_high: 5.95
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 5
@@ -5234,6 +5887,7 @@ sensitivity:
     mean_difference_pct: 3.45
     ci95_low: 1.83
     ci95_high: 4.85
+    p_holm: 0.27
   - learner: nfq-augmented
     factor: queue-first-choice
     delay: 10
@@ -5242,6 +5896,7 @@ sensitivity:
     mean_difference_pct: 4.35
     ci95_low: 3.43
     ci95_high: 7.13
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-wait
     delay: 0
@@ -5250,6 +5905,7 @@ sensitivity:
     mean_difference_pct: 0.00
     ci95_low: 0.00
     ci95_high: 0.00
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 1
@@ -5258,6 +5914,7 @@ sensitivity:
     mean_difference_pct: -2.68
     ci95_low: -29.26
     ci95_high: 11.10
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 3
@@ -5266,6 +5923,7 @@ sensitivity:
     mean_difference_pct: 3.21
     ci95_low: -3.07
     ci95_high: 12.94
+    p_holm: 1.00
   - learner: nfq-augmented
     factor: queue-wait
     delay: 5
@@ -5274,6 +5932,7 @@ sensitivity:
     mean_difference_pct: 4.14
     ci95_low: 2.67
     ci95_high: 6.40
+    p_holm: 0.01
   - learner: nfq-augmented
     factor: queue-wait
     delay: 10
@@ -5282,3 +5941,4 @@ sensitivity:
     mean_difference_pct: 4.44
     ci95_low: 3.80
     ci95_high: 5.43
+    p_holm: 0.01

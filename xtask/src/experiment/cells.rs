@@ -162,6 +162,7 @@ impl Experiment {
                     let grid_of = l.grids.iter().find(|g| g.members.iter().any(|m| m.0 == *name));
                     let seed_owner = l.seeds_of.get(name).or(grid_of.map(|g| &g.learner)).unwrap_or(name);
                     let run_seed = Identity {
+                        experiment: l.seeds_from.clone().unwrap_or_else(|| self.name.clone()),
                         learner: seed_owner.clone(),
                         ..identity.clone()
                     }

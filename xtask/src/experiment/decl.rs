@@ -16,6 +16,10 @@ use esfq::esn::ReservoirParams;
 #[serde(deny_unknown_fields)]
 pub(super) struct FileDecl {
     pub(super) description: String,
+    /// Draw every run seed as this other experiment's cell of the same learner, delay
+    /// and seed index would (`seeds_from`), so that its cells pair seed by seed with
+    /// that experiment's committed cells (the ablation against the second reading).
+    pub(super) seeds_from: Option<String>,
     pub(super) base: Option<Spanned<Table>>,
     #[serde(default)]
     pub(super) learner: Vec<Spanned<Table>>,
@@ -52,7 +56,8 @@ pub(super) struct SearchDecl {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct ProfileDecl {
-    pub(super) delays: Vec<usize>,
+    /// Read as signed so that a negative delay gets its own message, not "expected usize".
+    pub(super) delays: Vec<i64>,
     pub(super) seeds: u64,
     pub(super) learners: Option<Vec<String>>,
     /// The profile whose adopted search results this profile's searched learners use

@@ -35,6 +35,9 @@ pub struct Learning {
     pub(super) grids: Vec<Grid>,
     /// The one-at-a-time factor members (`[factor.*]`), in expansion order.
     pub(super) factors: Vec<FactorMember>,
+    /// The experiment whose name the run seeds hash instead of this one's
+    /// (`seeds_from`); none: its own.
+    pub(super) seeds_from: Option<String>,
 }
 
 /// One validated profile of a learning experiment.
@@ -55,6 +58,12 @@ type Learners = Vec<(String, Table, usize)>;
 /// Validate a learning experiment's declaration.
 pub(super) fn learning(path: &Path, text: &str, decl: FileDecl) -> Result<Learning> {
     let file = path.display();
+    let seeds_from = decl.seeds_from.clone();
+    if let Some(other) = &seeds_from
+        && (other.is_empty() || !other.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '.'))
+    {
+        bail!("{file}: `seeds_from` = {other:?} must name an experiment (a file stem in experiments/)");
+    }
     let base = decl
         .base
         .map(Spanned::into_inner)
@@ -77,6 +86,7 @@ pub(super) fn learning(path: &Path, text: &str, decl: FileDecl) -> Result<Learni
         searched,
         grids,
         factors,
+        seeds_from,
     })
 }
 
@@ -162,6 +172,12 @@ fn profiles(
         if p.delays.is_empty() || p.seeds == 0 {
             bail!("{file}:{line}: profile `{pname}`: `delays` and `seeds` must be non-empty (seeds is a count ≥ 1)");
         }
+        if let Some(bad) = p.delays.iter().find(|d| **d < 0) {
+            bail!(
+                "{file}:{line}: profile `{pname}`: delays = {:?}: {bad} is no delay (allowed: whole numbers of cycles ≥ 0)",
+                p.delays
+            );
+        }
         let chosen: Vec<String> = match p.learners {
             Some(listed) => listed
                 .into_iter()
@@ -194,7 +210,7 @@ fn profiles(
         profiles.insert(
             pname,
             Profile {
-                delays: p.delays,
+                delays: p.delays.iter().map(|&d| d as usize).collect(),
                 seeds: p.seeds,
                 learners: chosen,
                 searched_from: p.searched_from,

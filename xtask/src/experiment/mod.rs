@@ -220,8 +220,8 @@ impl Experiment {
 }
 
 /// Every experiment in `dir`, by name.
-pub fn load_all(dir: &Path) -> Result<BTreeMap<String, Experiment>> {
-    let mut out = BTreeMap::new();
+pub fn load_all(dir: &Path) -> Result<Catalog> {
+    let mut out = Catalog::default();
     let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
         .with_context(|| format!("reading {}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -229,8 +229,40 @@ pub fn load_all(dir: &Path) -> Result<BTreeMap<String, Experiment>> {
         .collect();
     paths.sort();
     for p in paths {
-        let e = Experiment::load(&p)?;
-        out.insert(e.name.clone(), e);
+        match Experiment::load(&p) {
+            Ok(e) => {
+                out.experiments.insert(e.name.clone(), e);
+            }
+            // One broken declaration fails only the targets that need it.
+            Err(e) => {
+                let stem = p
+                    .file_stem()
+                    .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+                out.broken.insert(stem, format!("{e:#}"));
+            }
+        }
     }
     Ok(out)
+}
+
+/// Every declaration in `experiments/`: those that load, by name, and those that do
+/// not, by file stem, with their error.
+#[derive(Debug, Default)]
+pub struct Catalog {
+    pub experiments: BTreeMap<String, Experiment>,
+    pub broken: BTreeMap<String, String>,
+}
+
+impl Catalog {
+    /// The experiment `name`, or why it cannot be had: a broken file's own error, or
+    /// that there is no such file.
+    pub fn get(&self, name: &str) -> Result<&Experiment> {
+        if let Some(e) = self.experiments.get(name) {
+            return Ok(e);
+        }
+        match self.broken.get(name) {
+            Some(why) => Err(anyhow::anyhow!("experiments/{name}.toml does not load: {why}")),
+            None => Err(anyhow::anyhow!("experiments/{name}.toml does not exist")),
+        }
+    }
 }

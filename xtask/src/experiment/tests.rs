@@ -232,6 +232,36 @@ fn seeds_of_runs_a_learner_on_another_learners_seeds_and_names_bad_values() {
     }
 }
 
+/// `seeds_from` draws every run seed as the named experiment's cell of the same
+/// learner, delay and seed index would: another file's cells pair with it seed by seed.
+#[test]
+fn seeds_from_draws_the_run_seeds_of_another_experiment() {
+    let other = Experiment::load(&write_in("seeds-from", "other", GOOD))
+        .unwrap()
+        .cells("full")
+        .unwrap();
+    let plain = Experiment::load(&write_in("seeds-from", "mine", GOOD))
+        .unwrap()
+        .cells("full")
+        .unwrap();
+    let text = GOOD.replace("description = \"t\"", "description = \"t\"\nseeds_from = \"other\"");
+    let borrowed = Experiment::load(&write_in("seeds-from", "borrowing", &text))
+        .unwrap()
+        .cells("full")
+        .unwrap();
+    let seeds = |cells: &[Cell]| cells.iter().map(|c| c.config.seed).collect::<Vec<_>>();
+    assert_eq!(seeds(&borrowed), seeds(&other));
+    assert_ne!(seeds(&plain), seeds(&other));
+    // The identity stays its own, so the cells are new cells.
+    assert!(borrowed.iter().all(|c| c.identity.experiment == "borrowing"));
+    assert!(borrowed.iter().zip(&other).all(|(a, b)| a.key != b.key));
+    let bad = GOOD.replace("description = \"t\"", "description = \"t\"\nseeds_from = \"a b\"");
+    let e = Experiment::load(&write_in("seeds-from", "bad", &bad))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("bad.toml") && e.contains("seeds_from"), "{e}");
+}
+
 #[test]
 fn run_seed_is_a_pure_function_of_the_identity() {
     let id = Identity {
@@ -363,8 +393,30 @@ fn dotted_keys_merge_as_nested_tables() {
 fn the_repository_experiments_all_validate() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments");
     let all = load_all(&dir).unwrap();
+    assert!(all.broken.is_empty(), "{:?}", all.broken);
+    let all = all.experiments;
     assert!(all.contains_key("esfq-vs-nfq") && all.contains_key("reservoir-matrices"));
     assert_eq!(all["hpo"].parameters().len(), 8, "Table 5.1 has eight rows");
+}
+
+/// One broken declaration is listed with its own error and fails only what needs it.
+#[test]
+fn a_broken_file_is_set_aside_with_its_error_and_the_others_load() {
+    let good = write_in("catalog", "good", GOOD);
+    let dir = good.parent().unwrap();
+    std::fs::write(
+        dir.join("my-study.toml"),
+        GOOD.replace("[base]", "[base]\nepisodez = 3"),
+    )
+    .unwrap();
+    let all = load_all(dir).unwrap();
+    assert!(all.experiments.contains_key("good"));
+    let why = &all.broken["my-study"];
+    assert!(why.contains("my-study.toml") && why.contains("episodez"), "{why}");
+    let e = all.get("my-study").unwrap_err().to_string();
+    assert!(e.contains("does not load") && e.contains("episodez"), "{e}");
+    assert!(all.get("good").is_ok());
+    assert!(all.get("nothing").unwrap_err().to_string().contains("does not exist"));
 }
 
 #[test]
@@ -583,5 +635,17 @@ memory = {{ kind = "reservoir" }}
     assert!(
         err.contains("d = 7") && err.contains("runs.toml") && err.contains("`nfq`"),
         "{err}"
+    );
+}
+
+#[test]
+fn a_negative_delay_is_named_as_no_delay_with_the_allowed_values() {
+    let bad = GOOD.replace("delays = [1, 2]", "delays = [-1, 2]");
+    let e = Experiment::load(&write_in("negative-delay", "good", &bad))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("good.toml:") && e.contains("profile `full`") && e.contains("-1 is no delay") && e.contains("≥ 0"),
+        "{e}"
     );
 }

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use super::capacity::{Capacity, SizeSeries};
-use super::charts::{ByDelay, BySize, CurvePanels, CurvesWithBatch, Effects, SearchProgress, Stacked, ToEighty};
+use super::charts::{BySize, CurvePanels, CurvesWithBatch, SearchProgress, ToEighty};
 use super::matrices::Matrices;
 use super::probes::{ProbeSeries, Probes};
 use super::runs::{Hill, MountainCarRun, Pendulum, best_trace};
@@ -27,13 +27,13 @@ pub(super) struct Job<'a> {
 
 impl Job<'_> {
     /// `<target> · <what> · profile <profile>, <seeds>`.
-    fn title(&self, what: &str, seeds: &str) -> String {
+    pub(super) fn title(&self, what: &str, seeds: &str) -> String {
         format!("{} · {what} · profile {}, {seeds}", self.name, self.profile)
     }
 }
 
 /// The thesis' statement for fig 5.7, drawn at its level.
-const THESIS_90: &str = "thesis: ESFQ's best run > 90 % at every delay";
+pub(super) const THESIS_90: &str = "thesis: ESFQ's best run > 90 % at every delay";
 
 /// The files drawn and the tables they were drawn from.
 pub(super) type Drawn = (Vec<PathBuf>, Vec<&'static str>);
@@ -52,7 +52,31 @@ pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
     f.floor = floor(job.table_dir)?;
     f.thesis = Some((90.0, THESIS_90));
     f.zoom = Some(10.0);
-    Ok((render(&f, job.stem)?, vec!["max_goal_reach", "upper_bound", "floors"]))
+    let mut files = render(&f, job.stem)?;
+    // What the verdict reads: the best seed's best-episode policy on the held-out starts.
+    if has_values(&df, "max_held_out_best") {
+        let mut h = by_delay(
+            &df,
+            "max_held_out_best",
+            Bars::None,
+            job.title(
+                "held-out goal reach, best seed's best-episode policy",
+                &seeds_label(&df)?,
+            ),
+            "max over seeds of held-out goal reach [%]",
+        )?;
+        (h.bound, h.oracle) = bounds(job.table_dir)?;
+        h.floor = floor_held_out(job.table_dir)?;
+        h.thesis = Some((90.0, THESIS_90));
+        h.zoom = Some(10.0);
+        files.extend(render(&h, &held_out_stem(job))?);
+    }
+    Ok((files, vec!["max_goal_reach", "upper_bound", "floors"]))
+}
+
+/// `<target>-held-out-<profile>`: the figure of the held-out figures beside the main one.
+fn held_out_stem(job: &Job) -> PathBuf {
+    job.out_dir.join(format!("{}-held-out-{}", job.name, job.profile))
 }
 
 /// §5.5.3: ridge ESFQ's goal reach against the reservoir size, a line per delay.
@@ -131,7 +155,25 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
             f.zoom = Some(10.0);
         }
     }
-    Ok((render(&f, job.stem)?, used))
+    let mut files = render(&f, job.stem)?;
+    // The held-out means with their intervals, which the verdicts read.
+    if judged && has_values(&df, "mean_held_out_best_pct") {
+        let mut h = by_delay(
+            &df,
+            "mean_held_out_best_pct",
+            Bars::Interval("held_out_ci95_low", "held_out_ci95_high"),
+            job.title(
+                "held-out goal reach of the best-episode policies, mean, 95 % interval",
+                &seeds_label(&df)?,
+            ),
+            "held-out goal reach [%]",
+        )?;
+        (h.bound, h.oracle) = bounds(job.table_dir)?;
+        h.floor = floor_held_out(job.table_dir)?;
+        h.zoom = Some(10.0);
+        files.extend(render(&h, &held_out_stem(job))?);
+    }
+    Ok((files, used))
 }
 
 /// Fig 5.4–5.6: what the search's evaluations say about its parameters.
@@ -269,177 +311,6 @@ pub(super) fn nfq_reference(job: &Job) -> Result<Drawn> {
         panels,
     };
     Ok((render(&f, job.stem)?, vec!["learning_curves", "episodes"]))
-}
-
-/// The sensitivity study (issue 18): per learner, each factor's paired effect on the
-/// mean best goal reach against the literal reading, with its 95 % interval, over delay
-/// (`sensitivity-<profile>`); and the same for the best episode's policy on the
-/// held-out starts (`sensitivity-held-out-<profile>`), the measure the second
-/// reading's rule judges and the write-up quotes.
-pub(super) fn sensitivity(job: &Job) -> Result<Drawn> {
-    let df = read_table(job.table_dir, "sensitivity")?;
-    let mut files = effects(
-        job,
-        &df,
-        "best",
-        "effect of each reading on the mean best goal reach (factor − literal, 95 % interval)",
-        job.stem,
-    )?;
-    let held_out_stem = job.out_dir.join(format!("{}-held-out-{}", job.name, job.profile));
-    files.extend(effects(
-        job,
-        &df,
-        "held_out_best",
-        "effect of each reading on held-out goal reach, best policy (factor − literal, 95 % interval)",
-        &held_out_stem,
-    )?);
-    Ok((files, vec!["sensitivity"]))
-}
-
-/// One figure of the sensitivity table's rows of `measure`: a panel per learner.
-fn effects(job: &Job, df: &DataFrame, measure: &str, what: &str, stem: &Path) -> Result<Vec<PathBuf>> {
-    let (learner, factor, delay, measures) = (
-        strings(df, "learner")?,
-        strings(df, "factor")?,
-        ints(df, "delay")?,
-        strings(df, "measure")?,
-    );
-    let (m, lo, hi, n) = (
-        floats(df, "mean_difference_pct")?,
-        floats(df, "ci95_low")?,
-        floats(df, "ci95_high")?,
-        ints(df, "pairs")?,
-    );
-    let mut panels: Vec<(String, BTreeMap<String, Vec<BarPoint>>)> = Vec::new();
-    let mut pairs = 0;
-    for i in 0..learner.len() {
-        if measures[i] != measure {
-            continue;
-        }
-        pairs = pairs.max(n[i].unwrap_or(0));
-        if !panels.iter().any(|p| p.0 == learner[i]) {
-            panels.push((learner[i].clone(), BTreeMap::new()));
-        }
-        let panel = panels.iter_mut().find(|p| p.0 == learner[i]).expect("pushed");
-        let (l, h) = (lo[i].unwrap_or(f64::NAN), hi[i].unwrap_or(f64::NAN));
-        panel.1.entry(factor[i].clone()).or_default().push((
-            delay[i].unwrap_or(0) as f64,
-            m[i].unwrap_or(0.0),
-            (l.is_finite() && h.is_finite()).then_some((l, h)),
-        ));
-    }
-    if panels.is_empty() {
-        anyhow::bail!(
-            "{}: the sensitivity table has no row of measure {measure}",
-            job.table_dir.display()
-        );
-    }
-    let f = Effects {
-        title: job.title(what, &format!("{pairs} seed pairs per point")),
-        panels,
-    };
-    render(&f, stem)
-}
-
-/// The second reading (issue 18), in four figures: fig 5.8's means with their
-/// intervals (`second-reading-<profile>`) and fig 5.7's best runs
-/// (`second-reading-max-<profile>`), each under the literal reading (fig 5.8's and fig
-/// 5.7's own tables, same profile) above the second, each reading with its own ceiling,
-/// oracle and floor; and under the second reading fig 5.9's learning curves
-/// (`-curves-`) and fig 5.10's episodes to 80 % (`-to80-`).
-pub(super) fn second_reading(job: &Job) -> Result<Drawn> {
-    /// Two fig 5.8 or fig 5.7 panels stacked: 1000 wide, 560 per panel and a title.
-    const STACKED: (u32, u32) = (1000, 1160);
-    let literal8 = sibling(job, "fig5.8");
-    let literal7 = sibling(job, "fig5.7");
-    let mean_row = |dir: &Path, reading: &str| -> Result<ByDelay> {
-        let df = read_table(dir, "bootstrap_means")?;
-        let mut f = by_delay(
-            &df,
-            "mean_max_goal_reach_pct",
-            Bars::Interval("ci95_low", "ci95_high"),
-            format!(
-                "{reading} · mean over seeds, 95 % bootstrap-t interval · {}",
-                seeds_label(&df)?
-            ),
-            "max over episodes of goal reach [%]",
-        )?;
-        (f.bound, f.oracle) = bounds(dir)?;
-        f.floor = floor(dir)?;
-        f.zoom = Some(10.0);
-        Ok(f)
-    };
-    let max_row = |dir: &Path, reading: &str| -> Result<ByDelay> {
-        let df = read_table(dir, "max_goal_reach")?;
-        let mut f = by_delay(
-            &df,
-            "max_over_seeds",
-            Bars::None,
-            format!("{reading} · best run over seeds · {}", seeds_label(&df)?),
-            "max over seeds and episodes of goal reach [%]",
-        )?;
-        (f.bound, f.oracle) = bounds(dir)?;
-        f.floor = floor(dir)?;
-        f.thesis = Some((90.0, THESIS_90));
-        f.zoom = Some(10.0);
-        Ok(f)
-    };
-    let means = Stacked {
-        title: format!("second-reading · fig 5.8 under both readings · profile {}", job.profile),
-        rows: vec![
-            mean_row(&literal8, "literal reading")?,
-            mean_row(job.table_dir, "second reading")?,
-        ],
-    };
-    let mut files = render_sized(&means, job.stem, STACKED)?;
-    let best = Stacked {
-        title: format!("second-reading · fig 5.7 under both readings · profile {}", job.profile),
-        rows: vec![
-            max_row(&literal7, "literal reading")?,
-            max_row(job.table_dir, "second reading")?,
-        ],
-    };
-    let max_stem = job.out_dir.join(format!("{}-max-{}", job.name, job.profile));
-    files.extend(render_sized(&best, &max_stem, STACKED)?);
-    let curves_stem = job.out_dir.join(format!("{}-curves-{}", job.name, job.profile));
-    files.extend(
-        fig5_9(&Job {
-            stem: &curves_stem,
-            ..*job
-        })?
-        .0,
-    );
-    let to80_stem = job.out_dir.join(format!("{}-to80-{}", job.name, job.profile));
-    files.extend(
-        fig5_10(&Job {
-            stem: &to80_stem,
-            ..*job
-        })?
-        .0,
-    );
-    Ok((
-        files,
-        vec![
-            "bootstrap_means",
-            "max_goal_reach",
-            "upper_bound",
-            "floors",
-            "learning_curves",
-            "per_seed",
-            "episodes_to_80",
-            "@fig5.8/bootstrap_means",
-            "@fig5.8/upper_bound",
-            "@fig5.8/floors",
-            "@fig5.7/max_goal_reach",
-            "@fig5.7/upper_bound",
-            "@fig5.7/floors",
-        ],
-    ))
-}
-
-/// The table folder of another target at the same profile (`results/<target>/<profile>`).
-fn sibling(job: &Job, target: &str) -> PathBuf {
-    sibling_dir(job.table_dir, target)
 }
 
 /// A declared experiment run under its own name: goal reach against delay (mean over

@@ -553,6 +553,12 @@ pub(super) struct Effects {
     pub(super) title: String,
     /// learner → factor → (delay, mean effect, interval)
     pub(super) panels: Vec<(String, BTreeMap<String, Vec<BarPoint>>)>,
+    /// The x axis: none, symmetric about 0 and just beyond the intervals (effects);
+    /// or a fixed range (levels, such as held-out means in [0, 100] %).
+    pub(super) range: Option<(f64, f64)>,
+    pub(super) x_desc: &'static str,
+    /// Pixels for the row labels (the factor names) left of each panel.
+    pub(super) label_width: u32,
 }
 
 impl Figure for Effects {
@@ -577,6 +583,7 @@ impl Figure for Effects {
             .filter(|v| v.is_finite())
             .fold(5.0f64, f64::max);
         let x = ((reach * 1.1 / 5.0).ceil() * 5.0).min(100.0);
+        let (x_lo, x_hi) = self.range.unwrap_or((-x, x));
         let factors: Vec<String> = {
             let mut f: Vec<String> = self.panels.iter().flat_map(|p| p.1.keys().cloned()).collect();
             f.sort();
@@ -600,11 +607,11 @@ impl Figure for Effects {
                 .caption(learner, ("sans-serif", 16))
                 .margin(8)
                 .x_label_area_size(32)
-                .y_label_area_size(120)
-                .build_cartesian_2d(-x..x, -0.5f64..rows - 0.5)?;
+                .y_label_area_size(self.label_width)
+                .build_cartesian_2d(x_lo..x_hi, -0.5f64..rows - 0.5)?;
             chart
                 .configure_mesh()
-                .x_desc("effect [points of goal reach]")
+                .x_desc(self.x_desc)
                 .y_labels(factors.len().max(1))
                 .y_label_formatter(&move |y: &f64| {
                     let i = y.round();
@@ -632,12 +639,12 @@ impl Figure for Effects {
                     let y = row as f64 + (j as f64 - (delays.len() as f64 - 1.0) / 2.0) * 0.14;
                     if let Some((lo, hi)) = e {
                         chart.draw_series(std::iter::once(PathElement::new(
-                            vec![(lo.max(-x), y), (hi.min(x), y)],
+                            vec![(lo.max(x_lo), y), (hi.min(x_hi), y)],
                             c.stroke_width(2),
                         )))?;
                     }
                     if m.is_finite() {
-                        chart.draw_series(std::iter::once(Circle::new((m.clamp(-x, x), y), 3, c.filled())))?;
+                        chart.draw_series(std::iter::once(Circle::new((m.clamp(x_lo, x_hi), y), 3, c.filled())))?;
                     }
                 }
             }

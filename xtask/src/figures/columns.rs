@@ -201,12 +201,30 @@ pub(super) fn bounds(table_dir: &Path) -> Result<(Line, Line)> {
 /// The floor line of fig 5.7, 5.8 and narrow-starts, (delay, %): the best policy that
 /// learns nothing, from the `floors` table.
 pub(super) fn floor(table_dir: &Path) -> Result<Line> {
+    floor_of(table_dir, "best_floor_pct")
+}
+
+/// The same floor on the held-out starts (empty where the table has none).
+pub(super) fn floor_held_out(table_dir: &Path) -> Result<Line> {
+    floor_of(table_dir, "best_floor_held_out_pct")
+}
+
+fn floor_of(table_dir: &Path, column: &str) -> Result<Line> {
     let df = read_table(table_dir, "floors")?;
+    if df.column(column).is_err() {
+        return Ok(Vec::new());
+    }
     Ok(ints(&df, "delay")?
         .iter()
-        .zip(floats(&df, "best_floor_pct")?)
+        .zip(floats(&df, column)?)
         .filter_map(|(d, v)| v.map(|v| (d.unwrap_or(0) as f64, v)))
         .collect())
+}
+
+/// Whether `column` of `df` holds a value in some row (cells without a held-out set
+/// leave the held-out columns null).
+pub(super) fn has_values(df: &DataFrame, column: &str) -> bool {
+    df.column(column).is_ok_and(|c| c.null_count() < c.len())
 }
 
 /// The delay fig 5.9 shows: 27 if present, else the largest one run.

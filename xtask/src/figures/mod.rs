@@ -14,6 +14,7 @@ mod charts;
 mod columns;
 mod matrices;
 mod probes;
+mod readings;
 mod runs;
 pub(crate) mod search;
 
@@ -89,6 +90,9 @@ pub fn has_figure(name: &str) -> bool {
             | "memory-capacity"
             | "probes"
             | "sensitivity"
+            | "literal-audit"
+            | "literal-audit-confirm"
+            | "ablation"
             | "second-reading"
             | "hpo"
             | "fig5.4"
@@ -115,8 +119,9 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "hpo" => build::hpo(&job)?,
         "precision" | "nfq-sanity" | "exploration" => build::curve_panels(&job)?,
         "nfq-reference" => build::nfq_reference(&job)?,
-        "sensitivity" => build::sensitivity(&job)?,
-        "second-reading" => build::second_reading(&job)?,
+        "sensitivity" | "literal-audit" | "literal-audit-confirm" => readings::sensitivity(&job)?,
+        "ablation" => readings::ablation(&job)?,
+        "second-reading" => readings::second_reading(&job)?,
         "memory-capacity" => build::memory_capacity(&job)?,
         "probes" => build::probes(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
@@ -267,6 +272,24 @@ mod tests {
         )
         .unwrap();
         write(dir, "sensitivity", &mut sensitivity).unwrap();
+        let arms = || {
+            ["literal", "second-without-mlp-reinit", "second"]
+                .map(String::from)
+                .to_vec()
+        };
+        let mut ablation = df!(
+            "arm" => [arms(), arms()].concat(), "learner" => [vec!["nfq".to_string(); 3], vec!["esfq".to_string(); 3]].concat(),
+            "delay" => [1i64; 6], "seeds" => [10i64; 6],
+            "held_out_mean_pct" => [20.0, 30.0, 95.0, 5.0, 6.0, 40.0],
+            "ci95_low" => [10.0, 20.0, 90.0, 2.0, 3.0, 30.0], "ci95_high" => [30.0, 40.0, 99.0, 8.0, 9.0, 50.0],
+            "floor_held_out_pct" => [2.0; 6],
+            "difference_to_second_pct" => [Some(-75.0), Some(-65.0), None, Some(-35.0), Some(-34.0), None],
+            "difference_ci95_low" => [Some(-85.0), Some(-75.0), None, Some(-45.0), Some(-44.0), None],
+            "difference_ci95_high" => [Some(-65.0), Some(-55.0), None, Some(-25.0), Some(-24.0), None],
+            "paired" => [false, true, true, false, true, true],
+        )
+        .unwrap();
+        write(dir, "ablation", &mut ablation).unwrap();
         let mut mc = df!(
             "reservoir" => ["default", "size", "size"].map(String::from).to_vec(),
             "parameter" => ["-", "size", "size"].map(String::from).to_vec(), "value" => [f64::NAN, 10.0, 100.0],

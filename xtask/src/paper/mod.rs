@@ -28,7 +28,9 @@
 //!   `not-reproduced`, `not-testable`): the `assert` of a sentence that names a verdict;
 //! - `{{figure TARGET PROFILE}}`: the figure's PNG, linked;
 //! - `{{second-reading TARGET/PROFILE}}`: the factors [`reading::choose`] picks from
-//!   that `sensitivity` table (issue 18's declared rule), as a sentence.
+//!   that `sensitivity` table (issue 18's declared rule), as a sentence;
+//! - `{{working-reading TARGET/PROFILE}}`: the factors [`working::choose`] picks from
+//!   that ablation (issue 38's declared rule), with the tests that let them in.
 //!
 //! A filter's value may list alternatives, `delay=1|5|10`.
 //!
@@ -45,6 +47,7 @@ mod tables;
 mod template;
 #[cfg(test)]
 mod tests;
+mod working;
 
 use std::path::{Path, PathBuf};
 

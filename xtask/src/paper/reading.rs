@@ -150,7 +150,7 @@ pub fn describe(r: &Results, target: &str, profile: &str) -> Result<String> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     /// A factor and its (mean, low, high) at each of [`DELAYS`].
@@ -222,7 +222,7 @@ mod tests {
     }
 
     /// The run config of `cell` as a TOML table, its seed removed.
-    fn unseeded(c: &esfq::config::RunConfig) -> toml::Table {
+    pub(in crate::paper) fn unseeded(c: &esfq::config::RunConfig) -> toml::Table {
         let mut t = toml::Table::try_from(c).unwrap();
         t.remove("seed");
         t

@@ -6,7 +6,7 @@
 use anyhow::{Context, Result, anyhow, bail};
 
 use super::Results;
-use super::claims::{check_verdict, claims_table, reading_table, reading_verdict, verdict};
+use super::claims::{Architecture, check_verdict, claims_table, reading_table, reading_verdict, verdict};
 use super::pivot::pivot;
 use super::profiles::Profiles;
 use super::tables::Tab;
@@ -143,8 +143,14 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         ["verdict", id, profiles @ ..] => verdict(r, id, &Profiles::parse(profiles)?),
         ["claims-under", reading, profile] => reading_table(r, reading, profile),
         ["verdict-under", reading, id, profile] => reading_verdict(r, reading, id, profile),
-        ["verdict-is", id, profile, word] => check_verdict(r, None, id, profile, word),
-        ["verdict-under-is", reading, id, profile, word] => check_verdict(r, Some(reading), id, profile, word),
+        ["verdict-is", id, profile, word] => check_verdict(r, None, id, profile, word, Architecture::Thesis),
+        ["verdict-ext-is", id, profile, word] => check_verdict(r, None, id, profile, word, Architecture::Extensions),
+        ["verdict-under-is", reading, id, profile, word] => {
+            check_verdict(r, Some(reading), id, profile, word, Architecture::Thesis)
+        }
+        ["verdict-under-ext-is", reading, id, profile, word] => {
+            check_verdict(r, Some(reading), id, profile, word, Architecture::Extensions)
+        }
         ["assert", path, column, op, bound, filters @ ..] => assert_rows(r, path, column, op, bound, filters),
         [agg @ ("max" | "min" | "mean"), path, column, decimals, filters @ ..] => {
             let (t, rows) = matching(r, path, filters)?;
@@ -171,6 +177,12 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
                 .ok_or_else(|| anyhow!("wants TARGET/PROFILE, got {path}"))?;
             super::reading::describe(r, target, profile)
         }
+        ["working-reading", path] => {
+            let (target, profile) = path
+                .split_once('/')
+                .ok_or_else(|| anyhow!("wants TARGET/PROFILE, got {path}"))?;
+            super::working::describe(r, target, profile)
+        }
         ["figure", target, profile] => Ok(format!(
             "![{target}, profile {profile}](../figures/{target}-{profile}.png)"
         )),
@@ -187,9 +199,10 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         }
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
-             verdict-under READING ID P | verdict-is ID P WORD | verdict-under-is READING ID P WORD | figure T P | \
+             verdict-under READING ID P | verdict-is ID P WORD | verdict-ext-is ID P WORD | verdict-under-is READING ID P WORD | \
+             verdict-under-ext-is READING ID P WORD | figure T P | \
              value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
-             pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V… | second-reading T/P)"
+             pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V… | second-reading T/P | working-reading T/P)"
         ),
     }
 }

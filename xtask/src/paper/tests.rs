@@ -148,10 +148,26 @@ fn placeholders_expand_or_fail_with_a_clear_message() {
         render("{{verdict-is fig5.7-esfq full not-reproduced}}", &r).unwrap(),
         ""
     );
+    // The two columns: the thesis' architecture and our extensions.
     assert_eq!(
-        render("{{verdict-under-is second-reading fig5.7-esfq full partly}}", &r).unwrap(),
+        render(
+            "{{verdict-under-is second-reading fig5.7-esfq full not-reproduced}}",
+            &r
+        )
+        .unwrap(),
         ""
     );
+    assert_eq!(
+        render("{{verdict-under-ext-is second-reading fig5.7-esfq full partly}}", &r).unwrap(),
+        ""
+    );
+    let e = err("{{verdict-under-is second-reading fig5.7-esfq full partly}}");
+    assert!(
+        e.contains("thesis' architecture") && e.contains("\"not reproduced\""),
+        "{e}"
+    );
+    let e = err("{{verdict-ext-is fig5.7-nfq full partly}}");
+    assert!(e.contains("not about ESFQ"), "{e}");
     let e = err("{{verdict-is fig5.7-esfq full confirmed}}");
     assert!(e.contains("\"confirmed\"") && e.contains("\"not reproduced\""), "{e}");
     let e = err("{{verdict-is fig5.7-esfq full maybe}}");

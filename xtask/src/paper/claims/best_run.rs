@@ -5,38 +5,29 @@ use anyhow::Result;
 
 use super::super::template::decimal;
 
-use super::super::{Profiles, Results, Tab};
+use super::super::{Profiles, Results};
 use super::{
-    Claim, ESFQ_VARIANTS, OUTSIDE, VARIANTS_TEXT, Verdict, all_some_none, ceiling_allows, delay_list, delayed,
-    has_held_out, oracle_allows, pct, range,
+    Architecture, Claim, Verdict, all_some_none, ceiling_allows, delay_list, delayed, has_held_out, oracle_allows, pct,
+    range,
 };
 
-/// "; outside the rule, …": the best seed of [`OUTSIDE`] in `column` of `max`, or
-/// nothing where the experiment does not run it.
-fn outside_note(max: &Tab, column: &str) -> Result<String> {
-    Ok(delayed(max.by_delay(OUTSIDE, column)?)
-        .into_iter()
-        .filter(|p| !p.1.is_nan())
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .map_or(String::new(), |(d, x)| {
-            format!(
-                "; outside the rule, `{OUTSIDE}` (its readout also sees the plant state): best seed {} % at d = {d}",
-                decimal(x, 1)
-            )
-        }))
-}
-
-/// ESFQ's best run above 90 % at every delay; judged on the best of its variants.
-pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
+/// ESFQ's best run above 90 % at every delay; judged on the best of the learners of
+/// `arch`.
+pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles, arch: Architecture) -> Result<Claim> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
-    let esfq = delayed(max.by_delay("esfq", "max_over_seeds")?);
-    let searched = delayed(max.by_delay("esfq-searched", "max_over_seeds")?);
     let mut variants: Vec<(i64, f64)> = Vec::new();
-    for v in ESFQ_VARIANTS {
-        variants.extend(delayed(max.by_delay(v, "max_over_seeds")?));
+    let mut ranges: Vec<String> = Vec::new();
+    for &v in arch.learners() {
+        let rows = delayed(max.by_delay(v, "max_over_seeds")?);
+        if !rows.is_empty() {
+            ranges.push(format!("`{v}` {}", range(&rows)));
+        }
+        variants.extend(rows);
     }
-    let delays: Vec<i64> = esfq.iter().map(|p| p.0).collect();
+    let mut delays: Vec<i64> = variants.iter().map(|p| p.0).collect();
+    delays.sort_unstable();
+    delays.dedup();
     let below90: Vec<i64> = delays
         .iter()
         .copied()
@@ -59,7 +50,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
     // the verdict read the held-out starts.
     let held: Option<f64> = if has_held_out(&max)? {
         let mut h: Option<f64> = None;
-        for v in ESFQ_VARIANTS {
+        for &v in arch.learners() {
             for (_, x) in delayed(max.by_delay(v, "max_held_out_best")?) {
                 if !x.is_nan() {
                     h = Some(h.map_or(x, |h| h.max(x)));
@@ -92,7 +83,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         ("mean_max_goal_reach_pct", "ci95_low", "ci95_high")
     };
     let mut top: Option<(f64, &str, i64, usize)> = None;
-    for v in ESFQ_VARIANTS {
+    for &v in arch.learners() {
         for row in means.rows(&[("learner", v)])? {
             let d = means.f("delay", row)?.unwrap_or(0.0) as i64;
             if d < 1 {
@@ -119,25 +110,21 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
         ),
         None => "no means over seeds in these results".into(),
     };
-    // The learner outside the rule, where the experiment runs it.
-    let outside = outside_note(
-        &max,
-        if held.is_some() {
-            "max_held_out_best"
-        } else {
-            "max_over_seeds"
-        },
-    )?;
     Ok(Claim {
+        by_architecture: true,
+        extended: None,
         id: "fig5.7-esfq",
         profile: p.of("fig5.7").to_string(),
         section: "Fig 5.7",
         claim: "ESFQ's best run reaches the goal from > 90 % of the test starts at every delay 1–30",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ {} (searched reservoirs {}; best of all four ESFQ variants {}) over d = {}; {}; {top_mean}; {}; ceiling below 90 % from d = {}{outside}",
-            range(&esfq),
-            range(&searched),
+            "best runs {} (best {}) over d = {}; {}; {top_mean}; {}; ceiling below 90 % from d = {}",
+            if ranges.is_empty() {
+                "—".to_string()
+            } else {
+                ranges.join(", ")
+            },
             pct(best_esfq),
             delay_list(&delays),
             held.map_or("no held-out figures in these results".to_string(), |h| format!(
@@ -150,15 +137,18 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
             )),
             below90.first().map_or("—".to_string(), |d| d.to_string())
         ),
-        verdict: if held.unwrap_or(best_esfq) > 90.0 {
+        verdict: if variants.is_empty() {
+            Verdict::NotTestable
+        } else if held.unwrap_or(best_esfq) > 90.0 {
             Verdict::Partly
         } else {
             Verdict::NotReproduced
         },
         why: format!(
-            "judged on the held-out starts (on the test set where the results have none): partly if some seed's best-episode policy of {VARIANTS_TEXT} exceeds 90 % there at some delay, else not reproduced; \
+            "judged on the held-out starts (on the test set where the results have none): partly if some seed's best-episode policy of one learner of {} exceeds 90 % there at some delay, else not reproduced (not testable if none of them ran); \
              at d ≥ {} no controller can exceed 90 % (starts lost during the delay); \
              a model-based oracle reaches ≥ 90 % at d = {}",
+            arch.text(),
             below90.first().map_or("—".to_string(), |d| d.to_string()),
             delay_list(&oracle90)
         ),
@@ -166,7 +156,7 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// Delay-line NFQ high up to d = 10, about 40 % beyond; judged where the oracle reaches 80 %.
-pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let max = r.table("fig5.7", p.of("fig5.7"), "max_goal_reach")?;
     let ceiling = r.table("fig5.7", p.of("fig5.7"), "upper_bound")?;
     let nfq = delayed(max.by_delay("nfq-delay-line", "max_over_seeds")?);
@@ -186,6 +176,8 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
         .collect();
     let nfq_high: Vec<(i64, f64)> = nfq.iter().copied().filter(|p| p.0 > 10).collect();
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.7-nfq",
         profile: p.of("fig5.7").to_string(),
         section: "Fig 5.7",
@@ -223,7 +215,7 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// The central claim from near-upright starts, on the best ESFQ variant per delay.
-pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles, arch: Architecture) -> Result<Claim> {
     // The central claim again, from near-upright starts where the oracle shows it possible.
     let narrow = r.table("narrow-starts", p.of("narrow-starts"), "max_goal_reach")?;
     // Judged on the held-out starts where the runs have them, as fig 5.7 is.
@@ -238,13 +230,12 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
             "the test set's best of 200; these runs have no held-out set",
         )
     };
-    let ne = delayed(narrow.by_delay("esfq", column)?);
     // With the thesis' washout of 10, `esfq` gets few patterns from short episodes;
-    // the verdict takes, per delay, the best of the ESFQ variants run here (the
-    // experiment need not run all four: it has no searched reservoirs).
+    // the verdict takes, per delay, the best of the learners of `arch` run here (the
+    // experiment need not run all of them: it has no searched reservoirs).
     let mut present: Vec<&str> = Vec::new();
     let mut nb: Vec<(i64, f64)> = Vec::new();
-    for v in ESFQ_VARIANTS {
+    for &v in arch.learners() {
         let rows = delayed(narrow.by_delay(v, column)?);
         if !rows.is_empty() {
             present.push(v);
@@ -267,24 +258,29 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles) -> Result<Claim> {
         oracle_max = oracle_max.max(v);
     }
     Ok(Claim {
+        by_architecture: true,
+        extended: None,
         id: "fig5.7-narrow",
         profile: p.of("narrow-starts").to_string(),
         section: "Fig 5.7, near-upright starts (ours)",
         claim: "the same claim where it is physically possible: θ₀ ~ U[−0.003, 0.003] rad",
         thesis: "> 90 % at every delay",
         ours: format!(
-            "ESFQ (`esfq`) {}, best of the ESFQ variants {} over d = {} ({read}); the beam oracle reaches {}–{}{}",
-            range(&ne),
+            "best of {} {} over d = {} ({read}); the beam oracle reaches {}–{}",
+            present.iter().map(|v| format!("`{v}`")).collect::<Vec<_>>().join(", "),
             range(&nb),
             delay_list(&nb.iter().map(|p| p.0).collect::<Vec<_>>()),
             pct(oracle_min),
             pct(oracle_max),
-            outside_note(&narrow, column)?,
         ),
-        verdict: all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len()),
+        verdict: if nb.is_empty() {
+            Verdict::NotTestable
+        } else {
+            all_some_none(nb.iter().filter(|p| p.1 > 90.0).count(), nb.len())
+        },
         why: format!(
-            "confirmed if the best run of one of the ESFQ variants run from these starts ({}; those of the four whose Q-function sees reservoir features alone) is > 90 % at every delay, partly if at some ({read})",
-            present.iter().map(|v| format!("`{v}`")).collect::<Vec<_>>().join(", ")
+            "confirmed if the best run of one learner of {} run from these starts is > 90 % at every delay, partly if at some ({read}); not testable if none of them ran",
+            arch.text()
         ),
     })
 }

@@ -6,10 +6,10 @@ use anyhow::Result;
 use super::super::template::decimal;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict};
+use super::{Architecture, Claim, Verdict};
 
 /// ESFQ ahead of NFQ over episodes 61–120 at d = 27.
-pub(super) fn fig5_9(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_9(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     // Where the ceiling at d = 27 leaves something to learn, compare the mean learning
     // curves after episode 60.
     let curves = r.table("fig5.9", p.of("fig5.9"), "learning_curves")?;
@@ -18,6 +18,8 @@ pub(super) fn fig5_9(r: &Results, p: &Profiles) -> Result<Claim> {
     let (le, ln) = (late("esfq")?, late("nfq-delay-line")?);
     let fmt = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{} %", decimal(x, 1)));
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.9",
         profile: p.of("fig5.9").to_string(),
         section: "Fig 5.9",
@@ -35,7 +37,7 @@ pub(super) fn fig5_9(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// ESFQ's spread over seeds the larger at d = 27.
-pub(super) fn fig5_9_spread(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_9_spread(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let curves = r.table("fig5.9", p.of("fig5.9"), "learning_curves")?;
     let ceiling27 = ceiling27(r, p)?;
     // The standard deviation over seeds, averaged over the episodes.
@@ -43,6 +45,8 @@ pub(super) fn fig5_9_spread(r: &Results, p: &Profiles) -> Result<Claim> {
     let (se, sn) = (spread("esfq")?, spread("nfq-delay-line")?);
     let pts = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{} points", decimal(x, 1)));
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.9-spread",
         profile: p.of("fig5.9").to_string(),
         section: "Fig 5.9",

@@ -4,10 +4,10 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, ESFQ_VARIANTS, Verdict, any_value, delay_list, floor_at, learns};
+use super::{Architecture, Claim, Verdict, any_value, delay_list, floor_at, learns};
 
-/// ESFQ's mean above NFQ's; the best of the ESFQ variants fig 5.7 is judged on.
-pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
+/// ESFQ's mean above NFQ's; the best of the learners of `arch`.
+pub(super) fn fig5_8(r: &Results, p: &Profiles, arch: Architecture) -> Result<Claim> {
     // Only delays where some learner's mean over seeds lies above what a policy that
     // learns nothing reaches count: elsewhere every learner sits at the floor and an
     // interval of a difference off 0 is noise.
@@ -21,12 +21,12 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
     let thin: Vec<i64> = margins.iter().filter(|m| m.1 < THIN_MARGIN).map(|m| m.0).collect();
     // Per ESFQ learner: at those delays, how often the interval of its difference to
     // NFQ lies above 0, below 0, or around it.
-    let tally = |learner: &str| -> Result<Tally> {
+    let tally_at = |learner: &str, at: &[i64]| -> Result<Tally> {
         let (mut better, mut worse, mut open) = (0, 0, 0);
         let mut better_at: Vec<i64> = Vec::new();
         for row in diffs.rows(&[("learner", learner), ("versus", "nfq-delay-line")])? {
             let d = diffs.f("delay", row)?.unwrap_or(-1.0) as i64;
-            if d < 1 || !informative.contains(&d) {
+            if d < 1 || !at.contains(&d) {
                 continue;
             }
             // The held-out difference where the cells have it: the best episodes'
@@ -53,10 +53,16 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         }
         Ok((better, worse, open, better_at))
     };
-    let n_seeds = means
-        .rows(&[("learner", "esfq")])?
-        .first()
-        .map_or(Ok(None), |&i| means.f("seeds", i))?;
+    let tally = |learner: &str| tally_at(learner, &informative);
+    // The same tally only where the oracle clears the floor by at least
+    // ORACLE_MARGIN points: where it does not, "some learner learns" can rest on a
+    // margin of a point over a floor that the delay queue's reading has lifted.
+    let roomy = roomy_delays(r, p, &informative, floors.as_ref())?;
+    let n_seeds = arch
+        .learners()
+        .iter()
+        .find_map(|v| means.rows(&[("learner", v)]).ok()?.first().copied())
+        .map_or(Ok(None), |i| means.f("seeds", i))?;
     let rule = |(better, worse, open, _): &Tally| {
         if better + worse + open > 0 && *better == better + worse + open {
             Verdict::Confirmed
@@ -67,11 +73,15 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         }
     };
     // The thesis' ESFQ was tuned by its search: the searched reservoirs count as much
-    // as the defaults, and so do the other variants; the verdict is the best of them.
-    let tallies: Vec<(&str, Tally)> = ESFQ_VARIANTS
+    // as the defaults, and so does washout 1; the verdict is the best of them.
+    let tallies: Vec<(&str, Tally)> = arch
+        .learners()
         .iter()
         .map(|&v| Ok((v, tally(v)?)))
-        .collect::<Result<_>>()?;
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .filter(|(_, t)| t.0 + t.1 + t.2 > 0)
+        .collect();
     let verdict58 = tallies
         .iter()
         .map(|(_, t)| rule(t))
@@ -81,6 +91,13 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             _ => 2,
         })
         .unwrap_or(Verdict::NotReproduced);
+    let roomy_tallies: Vec<String> = tallies
+        .iter()
+        .map(|(v, _)| {
+            let (b, w, o, _) = tally_at(v, &roomy)?;
+            Ok(format!("`{v}` {b} above, {w} below, {o} containing 0"))
+        })
+        .collect::<Result<_>>()?;
     let describe = |name: &str, (better, worse, open, at): &Tally| {
         let above = if at.is_empty() {
             "none".to_string()
@@ -90,6 +107,8 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
         format!("{name}: above 0 at {above}, below 0 at {worse}, containing 0 at {open}")
     };
     Ok(Claim {
+        by_architecture: true,
+        extended: None,
         id: "fig5.8",
         profile: p.of("fig5.8").to_string(),
         section: "Fig 5.8",
@@ -104,7 +123,11 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             },
             n_seeds.map_or("?".into(), |s| format!("{s:.0}")),
             informative.len(),
-            if floors.is_some() { "floor" } else { "0 % line (no floors in these results)" },
+            if floors.is_some() {
+                "floor"
+            } else {
+                "0 % line (no floors in these results)"
+            },
             delay_list(&informative),
             if thin.is_empty() {
                 String::new()
@@ -113,18 +136,54 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles) -> Result<Claim> {
             },
             tallies
                 .iter()
-                .filter(|(_, t)| t.0 + t.1 + t.2 > 0)
                 .map(|(v, t)| describe(&format!("`{v}`"), t))
                 .collect::<Vec<_>>()
                 .join("; "),
+        ) + &format!(
+            "; at the {} of them where the beam oracle clears the floor by ≥ {ORACLE_MARGIN:.0} points (d = {}): {}",
+            roomy.len(),
+            delay_list(&roomy),
+            if roomy_tallies.is_empty() {
+                "—".to_string()
+            } else {
+                roomy_tallies.join("; ")
+            }
         ),
-        verdict: if informative.is_empty() {
+        verdict: if informative.is_empty() || tallies.is_empty() {
             Verdict::NotTestable
         } else {
             verdict58
         },
-        why: "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference (of the held-out figures where the runs have them), for each of the four ESFQ variants whose Q-function sees reservoir features alone (`esfq`, `esfq-searched`, `esfq-washout-1`, `esfq-action-feedback`), the best of them: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay".into(),
+        why: format!(
+            "at the delays where some learner learns (its held-out interval of the mean above the best held-out floor; without held-out figures, its mean over seeds and episodes above the best floor, a figure no best-of-200 selection inflates): from the intervals of the difference (of the held-out figures where the runs have them), for each learner of {}, the best of them: confirmed if above 0 at all, partly if above 0 at more than below; not testable at no such delay or where none of them ran",
+            arch.text()
+        ),
     })
+}
+
+/// The margin [points] by which the beam oracle must clear the floor at a delay for
+/// the second tally of fig 5.8's row.
+const ORACLE_MARGIN: f64 = 10.0;
+
+/// The delays of `informative` at which the beam oracle (fig 5.8's `upper_bound`)
+/// reaches at least [`ORACLE_MARGIN`] points above the best floor (on the test set,
+/// where the oracle is measured).
+fn roomy_delays(r: &Results, p: &Profiles, informative: &[i64], floors: Option<&Tab>) -> Result<Vec<i64>> {
+    let bound = r.table("fig5.8", p.of("fig5.8"), "upper_bound")?;
+    let mut out = Vec::new();
+    for &d in informative {
+        let oracle = bound.at_delay("oracle_beam_pct", d)?;
+        let floor = match floors {
+            Some(f) => floor_at(f, d, false)?,
+            None => Some(0.0),
+        };
+        if let (Some(o), Some(f)) = (oracle, floor)
+            && o - f >= ORACLE_MARGIN
+        {
+            out.push(d);
+        }
+    }
+    Ok(out)
 }
 
 /// An ESFQ learner's intervals of its difference to NFQ at the informative delays:

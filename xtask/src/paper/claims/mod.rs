@@ -23,18 +23,57 @@ use super::Results;
 use super::profiles::Profiles;
 use super::tables::Tab;
 
-/// The ESFQ learners every ESFQ claim of fig 5.7–5.10 is judged on. The thesis ran
-/// ESFQ with the reservoir SMAC found per delay; ours runs the spec's defaults, the
-/// search's incumbents and two variants, and a claim is judged on the best of them:
-/// every ESFQ whose Q-function sees reservoir features alone.
-pub(super) const ESFQ_VARIANTS: [&str; 4] = ["esfq", "esfq-searched", "esfq-washout-1", "esfq-action-feedback"];
+/// Which ESFQ learners an ESFQ claim is judged on: every such claim has two verdict
+/// columns. The thesis' architecture feeds the reservoir the plant state alone and
+/// reads the Q-function from reservoir features (its Fig 4.2: the action enters the
+/// readout only); our extensions feed it the chosen force as well
+/// (`esfq-action-feedback`) or hand the readout the plant state beside the reservoir
+/// (the `esfq-extended` learners), which the thesis excludes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Architecture {
+    Thesis,
+    Extensions,
+}
 
-/// The best ESFQ learner outside the rules: its readout also sees the plant state, which
-/// the thesis' does not, so it is reported beside a verdict and not in it.
-pub(super) const OUTSIDE: &str = "esfq-extended-action-feedback";
+impl Architecture {
+    /// The learners a claim's verdict reads; the experiment need not run all of them.
+    pub(super) fn learners(self) -> &'static [&'static str] {
+        match self {
+            Architecture::Thesis => &["esfq", "esfq-searched", "esfq-washout-1"],
+            Architecture::Extensions => &["esfq-action-feedback", "esfq-extended", "esfq-extended-action-feedback"],
+        }
+    }
 
-/// The rules' learner set, as the claims table states it.
-pub(super) const VARIANTS_TEXT: &str = "one of the four ESFQ variants whose Q-function sees reservoir features alone (`esfq`, `esfq-searched`, `esfq-washout-1`, `esfq-action-feedback`)";
+    /// Fig 5.10's: its rule read `esfq` alone until a review widened it, after the
+    /// second reading's numbers were known; the set from before is the official one
+    /// (issue 38), and the extensions' column reads ours.
+    pub(super) fn fig5_10_learners(self) -> &'static [&'static str] {
+        match self {
+            Architecture::Thesis => &["esfq"],
+            Architecture::Extensions => self.learners(),
+        }
+    }
+
+    /// The set as a rule's text names it.
+    pub(super) fn text(self) -> &'static str {
+        match self {
+            Architecture::Thesis => {
+                "the thesis' architecture (`esfq`, `esfq-searched`, `esfq-washout-1`: the reservoir fed the plant state, the Q-function on reservoir features)"
+            }
+            Architecture::Extensions => {
+                "our extensions (`esfq-action-feedback`: the chosen force fed into the reservoir; `esfq-extended`, `esfq-extended-action-feedback`: the readout also sees the plant state)"
+            }
+        }
+    }
+
+    /// A column heading.
+    pub(super) fn heading(self) -> &'static str {
+        match self {
+            Architecture::Thesis => "verdict: thesis' architecture",
+            Architecture::Extensions => "verdict: our extensions",
+        }
+    }
+}
 
 /// How a claim fared.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,6 +104,11 @@ impl Verdict {
 
 /// One row of the claims table.
 pub struct Claim {
+    /// Whether the verdict depends on the ESFQ learners it reads ([`Architecture`]).
+    pub by_architecture: bool,
+    /// With `by_architecture`, the claim judged on [`Architecture::Extensions`]: its
+    /// verdict and "ours" (the rest of the row is the thesis' architecture's).
+    pub extended: Option<(Verdict, String)>,
     /// Short name for `{{verdict ID …}}`.
     pub id: &'static str,
     /// The profile its numbers come from.
@@ -77,8 +121,26 @@ pub struct Claim {
     pub why: String,
 }
 
-/// A claim's judge: reads the tables `p` names and returns the claim's row.
-type Judge = fn(&Results, &Profiles) -> Result<Claim>;
+/// A claim's judge: reads the tables `p` names and returns the claim's row, judged
+/// on the ESFQ learners of `arch` where it is about ESFQ.
+type Judge = fn(&Results, &Profiles, Architecture) -> Result<Claim>;
+
+/// A claim judged on the thesis' architecture, and where that matters on our
+/// extensions too.
+fn judge_both(judge: Judge, r: &Results, p: &Profiles) -> Result<Claim> {
+    let mut c = judge(r, p, Architecture::Thesis)?;
+    if c.by_architecture {
+        let e = judge(r, p, Architecture::Extensions)?;
+        c.extended = Some((e.verdict, e.ours));
+    }
+    Ok(c)
+}
+
+/// The second verdict column's cell: the extensions' verdict, or a dash where the
+/// claim is not about ESFQ.
+fn extended_cell(c: &Claim) -> &'static str {
+    c.extended.as_ref().map_or("—", |e| e.0.text())
+}
 
 /// Every claim of spec §8, in the order of the claims table.
 const CLAIMS: [Judge; 17] = [
@@ -120,22 +182,26 @@ const READING_CLAIMS: [(&str, Judge); 7] = [
 
 /// Every claim of spec §8 measured on the tables `p` names.
 pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
-    CLAIMS.iter().map(|judge| judge(r, p)).collect()
+    CLAIMS.iter().map(|judge| judge_both(*judge, r, p)).collect()
 }
 
 /// The claims table in Markdown.
 pub fn claims_table(r: &Results, p: &Profiles) -> Result<String> {
-    let mut s =
-        "| where | claim | thesis | ours | profile | verdict | rule |\n|---|---|---|---|---|---|---|\n".to_string();
+    let mut s = format!(
+        "| where | claim | thesis | ours | profile | {} | {} | rule |\n|---|---|---|---|---|---|---|---|\n",
+        Architecture::Thesis.heading(),
+        Architecture::Extensions.heading()
+    );
     for c in claims(r, p)? {
         s.push_str(&format!(
-            "| {} | {} | {} | {} | `{}` | {} | {} |\n",
+            "| {} | {} | {} | {} | `{}` | {} | {} | {} |\n",
             c.section,
             c.claim,
             c.thesis,
             c.ours,
             c.profile,
             c.verdict.text(),
+            extended_cell(&c),
             c.why
         ));
     }
@@ -149,17 +215,19 @@ pub fn reading_table(r: &Results, reading: &str, profile: &str) -> Result<String
     let p = Profiles::parse(&[profile])?;
     let under = r.under(reading, &READING_TARGETS);
     let mut s = format!(
-        "| where | claim | literal reading | `{reading}`: ours | `{reading}` | profile |\n|---|---|---|---|---|---|\n"
+        "| where | claim | literal reading: thesis' architecture | literal: our extensions | `{reading}`: ours | `{reading}`: thesis' architecture | `{reading}`: our extensions | profile |\n|---|---|---|---|---|---|---|---|\n"
     );
     for (_, judge) in READING_CLAIMS {
-        let (l, c) = (judge(r, &p)?, judge(&under, &p)?);
+        let (l, c) = (judge_both(judge, r, &p)?, judge_both(judge, &under, &p)?);
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | `{profile}` |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | `{profile}` |\n",
             c.section,
             c.claim,
             l.verdict.text(),
+            extended_cell(&l),
             c.ours,
-            c.verdict.text()
+            c.verdict.text(),
+            extended_cell(&c)
         ));
     }
     Ok(s)
@@ -171,19 +239,32 @@ pub fn reading_verdict(r: &Results, reading: &str, id: &str, profile: &str) -> R
         let ids: Vec<&str> = READING_CLAIMS.iter().map(|(i, _)| *i).collect();
         bail!("claim `{id}` is not one a reading touches (those: {})", ids.join(", "));
     };
-    let c = judge(&r.under(reading, &READING_TARGETS), &Profiles::parse(&[profile])?)?;
+    let c = judge_both(
+        *judge,
+        &r.under(reading, &READING_TARGETS),
+        &Profiles::parse(&[profile])?,
+    )?;
     Ok(format!(
-        "**Verdict under `{reading}`: {}.** {} (profile `{profile}`; rule: {}.)",
-        c.verdict.text(),
+        "**Verdict under `{reading}`: {}.** {} (profile `{profile}`; rule: {}.){}",
+        verdicts_text(&c),
         c.ours,
-        c.why
+        c.why,
+        extended_text(&c)
     ))
 }
 
-/// `{{verdict-is …}}` / `{{verdict-under-is …}}`: prose that names a verdict in words
-/// fails the generation once the claim's verdict is another. `word` is the verdict with
-/// hyphens for spaces (`not-reproduced`); `reading` judges it under that reading.
-pub fn check_verdict(r: &Results, reading: Option<&str>, id: &str, profile: &str, word: &str) -> Result<String> {
+/// `{{verdict-is …}}` / `{{verdict-under-is …}}` (and their `-ext-` forms, which read
+/// the extensions' column): prose that names a verdict in words fails the generation
+/// once the claim's verdict is another. `word` is the verdict with hyphens for spaces
+/// (`not-reproduced`); `reading` judges it under that reading.
+pub fn check_verdict(
+    r: &Results,
+    reading: Option<&str>,
+    id: &str,
+    profile: &str,
+    word: &str,
+    arch: Architecture,
+) -> Result<String> {
     let want = word.replace('-', " ");
     if !Verdict::ALL.iter().any(|v| v.text() == want) {
         let words: Vec<String> = Verdict::ALL.iter().map(|v| v.text().replace(' ', "-")).collect();
@@ -195,18 +276,24 @@ pub fn check_verdict(r: &Results, reading: Option<&str>, id: &str, profile: &str
             let Some((_, judge)) = READING_CLAIMS.iter().find(|(i, _)| *i == id) else {
                 bail!("claim `{id}` is not one a reading touches");
             };
-            judge(&r.under(reading, &READING_TARGETS), &p)?
+            judge_both(*judge, &r.under(reading, &READING_TARGETS), &p)?
         }
         None => claims(r, &p)?
             .into_iter()
             .find(|c| c.id == id)
             .ok_or_else(|| anyhow!("no claim `{id}`"))?,
     };
-    if c.verdict.text() != want {
+    let have = match (arch, &c.extended) {
+        (Architecture::Thesis, _) => c.verdict,
+        (Architecture::Extensions, Some((v, _))) => *v,
+        (Architecture::Extensions, None) => bail!("claim `{id}` is not about ESFQ: it has no extensions' verdict"),
+    };
+    if have.text() != want {
         bail!(
-            "the text says claim `{id}`{} is \"{want}\", its verdict is \"{}\"",
+            "the text says claim `{id}`{} is \"{want}\" ({}), its verdict is \"{}\"",
             reading.map_or(String::new(), |r| format!(" under `{r}`")),
-            c.verdict.text()
+            arch.heading(),
+            have.text()
         );
     }
     Ok(String::new())
@@ -221,12 +308,33 @@ pub fn verdict(r: &Results, id: &str, p: &Profiles) -> Result<String> {
         .find(|c| c.id == id)
         .ok_or_else(|| anyhow!("no claim `{id}` (claims: {})", ids.join(", ")))?;
     Ok(format!(
-        "**Verdict: {}.** {} (profile `{}`; rule: {}.)",
-        c.verdict.text(),
+        "**Verdict: {}.** {} (profile `{}`; rule: {}.){}",
+        verdicts_text(&c),
         c.ours,
         c.profile,
-        c.why
+        c.why,
+        extended_text(&c)
     ))
+}
+
+/// "V" for a claim not about ESFQ; "V for the thesis' architecture, W with our
+/// extensions" for one that is.
+fn verdicts_text(c: &Claim) -> String {
+    match &c.extended {
+        None => c.verdict.text().to_string(),
+        Some((e, _)) => format!(
+            "{} for the thesis' architecture, {} with our extensions",
+            c.verdict.text(),
+            e.text()
+        ),
+    }
+}
+
+/// " With our extensions: …" for a claim about ESFQ.
+fn extended_text(c: &Claim) -> String {
+    c.extended
+        .as_ref()
+        .map_or(String::new(), |(_, ours)| format!(" With our extensions: {ours}."))
 }
 
 fn pct(x: f64) -> String {
@@ -362,12 +470,30 @@ mod tests {
         let r = Results::new(&results);
         let p = Profiles::parse(&["full"]).unwrap();
         for (id, judge) in READING_CLAIMS {
-            assert_eq!(judge(&r, &p).unwrap().id, id);
+            assert_eq!(judge(&r, &p, Architecture::Thesis).unwrap().id, id);
             assert!(
                 CLAIMS.iter().any(|j| std::ptr::fn_addr_eq(*j, judge)),
                 "{id} is not in CLAIMS"
             );
         }
+    }
+
+    /// The two verdict columns read disjoint learner sets, fig 5.10's thesis column its
+    /// set from before the widening, and only the ESFQ claims carry a second verdict.
+    #[test]
+    fn esfq_claims_have_two_verdict_columns_on_disjoint_learner_sets() {
+        let (t, e) = (Architecture::Thesis.learners(), Architecture::Extensions.learners());
+        assert!(t.iter().all(|l| !e.contains(l)), "{t:?} {e:?}");
+        assert_eq!(Architecture::Thesis.fig5_10_learners(), ["esfq"]);
+        let results = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../results");
+        let all = claims(&Results::new(&results), &Profiles::parse(&["full"]).unwrap()).unwrap();
+        for c in &all {
+            let esfq = ["fig5.7-esfq", "fig5.8", "fig5.10-esfq", "fig5.7-narrow"].contains(&c.id);
+            assert_eq!(c.extended.is_some(), esfq, "{}", c.id);
+        }
+        // A claim's verdict in the extensions' column can differ from the thesis'.
+        let c = all.iter().find(|c| c.id == "fig5.7-esfq").unwrap();
+        assert_eq!(extended_cell(c), c.extended.as_ref().unwrap().0.text());
     }
 
     #[test]

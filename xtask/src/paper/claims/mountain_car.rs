@@ -4,10 +4,10 @@
 use anyhow::Result;
 
 use super::super::{Profiles, Results};
-use super::{Claim, Verdict, pct};
+use super::{Architecture, Claim, Verdict, pct};
 
 /// 100 % after 17 episodes: the best seed and the seeds reaching 80 %.
-pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_11(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let mc = r.table("fig5.11", p.of("fig5.11"), "per_seed")?;
     // The best episode's policy on the held-out starts where the runs have them: one
     // seed reached 86 % of the 100 test starts after a single episode.
@@ -32,6 +32,8 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
     // One lucky seed is not the learner: the rule reads the median seed.
     let median = crate::stats::median(&per_seed);
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.11",
         profile: p.of("fig5.11").to_string(),
         section: "§5.5.1, Fig 5.11",
@@ -61,7 +63,7 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// One test run reached the goal: how each seed's traced final run ended.
-pub(super) fn fig5_11_trace(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_11_trace(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     // Fig 5.11's single test run: the final policy's run from the first test start,
     // one per seed, and how it ended.
     let ends = r.table("fig5.11", p.of("fig5.11"), "trace_ends")?;
@@ -71,6 +73,8 @@ pub(super) fn fig5_11_trace(r: &Results, p: &Profiles) -> Result<Claim> {
         to_goal.push(ends.f("cycles", row)?.unwrap_or(f64::NAN));
     }
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.11-trace",
         profile: p.of("fig5.11").to_string(),
         section: "§5.5.1, Fig 5.11",

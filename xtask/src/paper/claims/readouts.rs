@@ -4,7 +4,7 @@
 use anyhow::{Result, bail};
 
 use super::super::{Profiles, Results, Tab};
-use super::{Claim, Verdict, comparative, has_held_out, pct};
+use super::{Architecture, Claim, Verdict, comparative, has_held_out, pct};
 
 /// The column a best-run rule reads in a `max_goal_reach` table, and how to name it:
 /// the best episodes' policies on the held-out starts where the runs have them (a best
@@ -21,7 +21,7 @@ fn best_column(t: &Tab) -> Result<(&'static str, &'static str)> {
 }
 
 /// A ridge readout fails on the pendulum (best ridge run below 20 %).
-pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn ridge_pendulum(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let rp = r.table("ridge-pendulum", p.of("ridge-pendulum"), "max_goal_reach")?;
     let (column, read) = best_column(&rp)?;
     let grid = r
@@ -40,6 +40,8 @@ pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
         mlp.iter().map(|p| p.1).fold(0.0, f64::max),
     );
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "ridge-pendulum",
         profile: p.of("ridge-pendulum").to_string(),
         section: "§5.5.2",
@@ -69,7 +71,7 @@ pub(super) fn ridge_pendulum(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// A very large reservoir with a ridge readout does not rescue ESFQ.
-pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn large_reservoir(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let lr = r.table("large-reservoir", p.of("large-reservoir"), "max_goal_reach")?;
     let (column, read) = best_column(&lr)?;
     let beta = match r.table_if_any("large-reservoir", p.of("large-reservoir"), "grid_choice")? {
@@ -100,6 +102,8 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles) -> Result<Claim> {
     let mlp = rp.by_delay("esfq", best_column(&rp)?.0)?;
     let mlp_best = mlp.iter().map(|p| p.1).fold(0.0, f64::max);
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "large-reservoir",
         profile: p.of("large-reservoir").to_string(),
         section: "§5.5.3",

@@ -6,12 +6,12 @@ use anyhow::Result;
 use super::super::template::decimal;
 
 use super::super::{Profiles, Results};
-use super::{Claim, Verdict};
+use super::{Architecture, Claim, Verdict};
 use crate::aggregate::{EPISODES_TO_80_WITHIN, SUCCESS_PCT};
 
 /// "CLSquare's NFQ learns the cart-pole within about 100 episodes", judged per seed
 /// on the first episode whose test reaches 80 % (within fig 5.10's horizon of 120).
-pub(super) fn nfq_reference(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn nfq_reference(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let per_seed = r.table("nfq-reference", p.of("nfq-reference"), "per_seed")?;
     let rows = per_seed.rows(&[])?;
     let (mut fast, mut best, mut held, mut second) = (0usize, Vec::new(), Vec::new(), Vec::new());
@@ -42,6 +42,8 @@ pub(super) fn nfq_reference(r: &Results, p: &Profiles) -> Result<Claim> {
         }
     };
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "nfq-reference",
         profile: p.of("nfq-reference").to_string(),
         section: "CLSquare's NFQ demo (ours, issue 18)",

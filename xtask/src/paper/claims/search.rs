@@ -6,14 +6,16 @@ use anyhow::Result;
 use super::super::template::decimal;
 
 use super::super::{Profiles, Results};
-use super::{Claim, Verdict, all_some_none, pct};
+use super::{Architecture, Claim, Verdict, all_some_none, pct};
 use crate::figures::search::{Evaluations, MIN_SUCCESSES};
 
 /// 1561 of 5600 configurations above 80 %: the share of ours.
-pub(super) fn fig5_5(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_5(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let (e, hit, _) = selection(r, p)?;
     let n = e.selected.len();
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.5",
         profile: p.of("hpo").to_string(),
         section: "Fig 5.5",
@@ -32,10 +34,12 @@ pub(super) fn fig5_5(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// The signs of fig 5.4's seven correlations over the successful configurations.
-pub(super) fn fig5_4(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_4(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let (e, hit, fallback) = selection(r, p)?;
     let (agree, of, listed) = fig54_signs(&e);
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.4",
         profile: p.of("hpo").to_string(),
         section: "§5.3.2, Fig 5.4",
@@ -65,7 +69,7 @@ pub(super) fn fig5_4(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// Logistic units in nearly all successful configurations.
-pub(super) fn fig5_6(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_6(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let (e, _, fallback) = selection(r, p)?;
     // Fig 5.6's count: logistic units among the successful configurations.
     let ev = r.table("hpo", p.of("hpo"), "evaluations")?;
@@ -84,6 +88,8 @@ pub(super) fn fig5_6(r: &Results, p: &Profiles) -> Result<Claim> {
     let (ls, ns) = logistic(&|i| e.selected[i]);
     let (la, na) = logistic(&|_| true);
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.6",
         profile: p.of("hpo").to_string(),
         section: "Fig 5.6",
@@ -113,7 +119,7 @@ pub(super) fn fig5_6(r: &Results, p: &Profiles) -> Result<Claim> {
 }
 
 /// Fig 5.5's typical ranges of the successful configurations.
-pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles) -> Result<Claim> {
+pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles, _arch: Architecture) -> Result<Claim> {
     let (e, _, fallback) = selection(r, p)?;
     // Fig 5.5's ranges: the share of the selected configurations inside each range the
     // thesis calls typical of successful ones, beside the share among all evaluated
@@ -137,6 +143,8 @@ pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles) -> Result<Claim> {
     .map(|(name, col, lo, hi)| (name, lo, hi, share(col, lo, hi, false), share(col, lo, hi, true)));
     let mostly = ranges.iter().filter(|r| r.3 > 50.0 && r.3 > r.4).count();
     Ok(Claim {
+        by_architecture: false,
+        extended: None,
         id: "fig5.5-ranges",
         profile: p.of("hpo").to_string(),
         section: "Fig 5.5",
