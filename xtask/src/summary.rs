@@ -120,6 +120,19 @@ const EPISODES_TO_80: Section = Section::of(
     "episodes_to_80",
     &["learner", "delay", "seeds", "seeds_reached", "mean_first_episode_80"],
 );
+/// With `first_reaching`: also the runs whose first 80 % policy holds 80 % of the
+/// held-out starts.
+const EPISODES_TO_80_HELD_OUT: Section = Section::of(
+    "episodes_to_80",
+    &[
+        "learner",
+        "delay",
+        "seeds",
+        "seeds_reached",
+        "seeds_reached_held_out",
+        "mean_first_episode_80",
+    ],
+);
 const EPISODES_TO_80_RANGE: Section = Section::of(
     "episodes_to_80",
     &[
@@ -269,15 +282,18 @@ fn sections(name: &str) -> Vec<&'static Section> {
     match name {
         // The per-delay targets: bounds, intervals and best runs.
         "fig5.7" | "fig5.8" | "ridge-pendulum" | "large-reservoir" | "input-scaling" | "precision"
-        | "narrow-starts" | "second-reading" => {
+        | "narrow-starts" | "second-reading" | "working-reading" => {
             let mut s = Vec::new();
-            if matches!(name, "fig5.7" | "fig5.8" | "narrow-starts" | "second-reading") {
+            if matches!(
+                name,
+                "fig5.7" | "fig5.8" | "narrow-starts" | "second-reading" | "working-reading"
+            ) {
                 s.extend([&UPPER_BOUND, &FLOORS]);
             }
             if name == "precision" {
                 s.push(&PAIRED_DIFFERENCES);
             }
-            if matches!(name, "fig5.8" | "narrow-starts" | "second-reading") {
+            if matches!(name, "fig5.8" | "narrow-starts" | "second-reading" | "working-reading") {
                 s.extend([&BOOTSTRAP_MEANS, &BOOTSTRAP_DIFFERENCES]);
             }
             s.push(&MAX_GOAL_REACH);
@@ -285,6 +301,9 @@ fn sections(name: &str) -> Vec<&'static Section> {
             // its learning_curves table, as fig 5.9's are).
             if name == "second-reading" {
                 s.push(&EPISODES_TO_80);
+            }
+            if name == "working-reading" {
+                s.push(&EPISODES_TO_80_HELD_OUT);
             }
             s
         }

@@ -272,6 +272,22 @@ pub const TARGETS: &[Target] = &[
         reads: &["fig5.7", "fig5.8"],
     },
     Target {
+        name: "working-reading",
+        description: "fig 5.7-5.10 under the working reading the ablation's rule picked (queue filled with the first choice, fresh MLP weights each Q iteration), beside the literal reading (not in the thesis)",
+        experiments: &["working-reading"],
+        // As second-reading's: fig 5.7-5.10's tables under its own ceiling and floors.
+        tables: &[
+            PerSeed,
+            MaxGoalReach,
+            LearningCurves,
+            EpisodesTo80,
+            UpperBound,
+            Floors,
+            Bootstrap,
+        ],
+        reads: &["fig5.7", "fig5.8"],
+    },
+    Target {
         name: "literal-audit-confirm",
         description: "the literal-path audit's three leads on 20 new seeds, declared before they ran (not in the thesis)",
         experiments: &["literal-audit-confirm"],

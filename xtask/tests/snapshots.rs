@@ -73,6 +73,7 @@ snapshot_tests! {
     literal_audit_confirm => "literal-audit-confirm",
     ablation => "ablation",
     second_reading => "second-reading",
+    working_reading => "working-reading",
     memory_capacity => "memory-capacity",
     probes => "probes",
     hpo => "hpo",

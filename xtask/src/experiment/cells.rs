@@ -140,7 +140,7 @@ impl Experiment {
         let mut cells = Vec::new();
         for (name, table, line) in l.learners.iter().filter(|(n, _, _)| p.learners.contains(n)) {
             for &delay in &p.delays {
-                for seed in 0..p.seeds {
+                for seed in 0..p.seeds_of(name, delay) {
                     let identity = Identity {
                         experiment: self.name.clone(),
                         learner: name.clone(),

@@ -68,6 +68,20 @@ pub(super) struct ProfileDecl {
     pub(super) set: Table,
     #[serde(default, rename = "override")]
     pub(super) overrides: BTreeMap<String, Table>,
+    /// More seeds for some learners at some delays (`[[profile.P.more_seeds]]`): where
+    /// outcomes are bimodal, 10 seeds are too few for the learners a verdict rests on.
+    #[serde(default)]
+    pub(super) more_seeds: Vec<Spanned<MoreSeedsDecl>>,
+}
+
+/// `[[profile.P.more_seeds]]`: these learners at these delays run seed indices up to
+/// `seeds` − 1, the profile's own seeds among them.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct MoreSeedsDecl {
+    pub(super) learners: Vec<String>,
+    pub(super) delays: Vec<i64>,
+    pub(super) seeds: u64,
 }
 
 /// One reservoir matrix to draw (figure 5.3).

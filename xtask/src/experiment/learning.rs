@@ -14,6 +14,7 @@ use super::PROFILES;
 use super::decl::{FileDecl, ProfileDecl, line_of};
 use super::factors::{self, FactorMember};
 use super::grid::{self, Grid};
+use super::more_seeds::{MoreSeeds, more_seeds};
 use super::searched;
 
 /// A learning experiment.
@@ -49,7 +50,20 @@ pub(super) struct Profile {
     pub(super) searched_from: Option<String>,
     pub(super) set: Table,
     pub(super) overrides: BTreeMap<String, Table>,
+    pub(super) more_seeds: Vec<MoreSeeds>,
     pub(super) line: usize,
+}
+
+impl Profile {
+    /// How many seeds `learner` runs at `delay`: the profile's, or more where a
+    /// `more_seeds` entry names both.
+    pub(super) fn seeds_of(&self, learner: &str, delay: usize) -> u64 {
+        self.more_seeds
+            .iter()
+            .filter(|m| m.learners.iter().any(|n| n == learner) && m.delays.contains(&delay))
+            .map(|m| m.seeds)
+            .fold(self.seeds, u64::max)
+    }
 }
 
 /// (name, declared keys, line) of each learner, in declaration order.
@@ -207,6 +221,7 @@ fn profiles(
                 );
             }
         }
+        let more_seeds = more_seeds(file, text, &pname, p.more_seeds, &chosen, &p.delays, p.seeds)?;
         profiles.insert(
             pname,
             Profile {
@@ -216,6 +231,7 @@ fn profiles(
                 searched_from: p.searched_from,
                 set: p.set,
                 overrides,
+                more_seeds,
                 line,
             },
         );

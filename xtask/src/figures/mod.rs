@@ -94,6 +94,7 @@ pub fn has_figure(name: &str) -> bool {
             | "literal-audit-confirm"
             | "ablation"
             | "second-reading"
+            | "working-reading"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -121,7 +122,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "nfq-reference" => build::nfq_reference(&job)?,
         "sensitivity" | "literal-audit" | "literal-audit-confirm" => readings::sensitivity(&job)?,
         "ablation" => readings::ablation(&job)?,
-        "second-reading" => readings::second_reading(&job)?,
+        "second-reading" | "working-reading" => readings::reading(&job)?,
         "memory-capacity" => build::memory_capacity(&job)?,
         "probes" => build::probes(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
@@ -341,7 +342,11 @@ mod tests {
                 continue;
             }
             // Two readings stacked: twice the panel height and a title.
-            let size = if t.name == "second-reading" { (1000, 1160) } else { SIZE };
+            let size = if matches!(t.name, "second-reading" | "working-reading") {
+                (1000, 1160)
+            } else {
+                SIZE
+            };
             assert_eq!(png_size(&files[0]), size, "{}", t.name);
             let svg = std::fs::read_to_string(&files[1]).unwrap();
             assert!(svg.contains("<svg") && svg.len() > 1000, "{}", t.name);

@@ -1,6 +1,6 @@
 //! The figures of the readings studies: the sensitivity study's forest plots, the
 //! literal-path audit's (the same builder), the ablation of the second reading, and the
-//! second reading set below the literal one. Split from `build.rs`, whose helpers and
+//! second and working readings, each set below the literal one. Split from `build.rs`, whose helpers and
 //! job they use.
 
 use std::collections::BTreeMap;
@@ -151,13 +151,17 @@ pub(super) fn ablation(job: &Job) -> Result<Drawn> {
     Ok((files, vec!["ablation"]))
 }
 
-/// The second reading (issue 18), in four figures: fig 5.8's means with their
-/// intervals (`second-reading-<profile>`) and fig 5.7's best runs
-/// (`second-reading-max-<profile>`), each under the literal reading (fig 5.8's and fig
-/// 5.7's own tables, same profile) above the second, each reading with its own ceiling,
-/// oracle and floor; and under the second reading fig 5.9's learning curves
+/// A reading of the thesis' experiment (`second-reading`, issue 18; `working-reading`,
+/// issue 38), in five figures: fig 5.8's means with their intervals
+/// (`<target>-<profile>`), fig 5.7's best runs (`<target>-max-<profile>`) and the
+/// held-out means (`<target>-held-out-<profile>`), each under the literal reading (fig
+/// 5.8's and fig 5.7's own tables, same profile) above this one, each reading with its
+/// own ceiling, oracle and floor; and under this reading fig 5.9's learning curves
 /// (`-curves-`) and fig 5.10's episodes to 80 % (`-to80-`).
-pub(super) fn second_reading(job: &Job) -> Result<Drawn> {
+pub(super) fn reading(job: &Job) -> Result<Drawn> {
+    // "second-reading" → "second reading": the row label of this target's reading.
+    let label = job.name.replace('-', " ");
+
     /// Two fig 5.8 or fig 5.7 panels stacked: 1000 wide, 560 per panel and a title.
     const STACKED: (u32, u32) = (1000, 1160);
     let literal8 = sibling(job, "fig5.8");
@@ -195,19 +199,16 @@ pub(super) fn second_reading(job: &Job) -> Result<Drawn> {
         Ok(f)
     };
     let means = Stacked {
-        title: format!("second-reading · fig 5.8 under both readings · profile {}", job.profile),
+        title: format!("{} · fig 5.8 under both readings · profile {}", job.name, job.profile),
         rows: vec![
             mean_row(&literal8, "literal reading")?,
-            mean_row(job.table_dir, "second reading")?,
+            mean_row(job.table_dir, &label)?,
         ],
     };
     let mut files = render_sized(&means, job.stem, STACKED)?;
     let best = Stacked {
-        title: format!("second-reading · fig 5.7 under both readings · profile {}", job.profile),
-        rows: vec![
-            max_row(&literal7, "literal reading")?,
-            max_row(job.table_dir, "second reading")?,
-        ],
+        title: format!("{} · fig 5.7 under both readings · profile {}", job.name, job.profile),
+        rows: vec![max_row(&literal7, "literal reading")?, max_row(job.table_dir, &label)?],
     };
     let max_stem = job.out_dir.join(format!("{}-max-{}", job.name, job.profile));
     files.extend(render_sized(&best, &max_stem, STACKED)?);
@@ -233,12 +234,12 @@ pub(super) fn second_reading(job: &Job) -> Result<Drawn> {
     if has_values(&means_df, "mean_held_out_best_pct") {
         let held = Stacked {
             title: format!(
-                "second-reading · held-out goal reach under both readings · profile {}",
-                job.profile
+                "{} · held-out goal reach under both readings · profile {}",
+                job.name, job.profile
             ),
             rows: vec![
                 held_row(&literal8, "literal reading")?,
-                held_row(job.table_dir, "second reading")?,
+                held_row(job.table_dir, &label)?,
             ],
         };
         let held_stem = job.out_dir.join(format!("{}-held-out-{}", job.name, job.profile));

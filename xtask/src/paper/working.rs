@@ -35,6 +35,11 @@ pub const CANDIDATES: [&str; 4] = super::reading::DECLARED;
 pub const ALPHA: f64 = 0.05;
 /// The ablation arm that leaves a candidate out is named this, then the factor.
 pub const WITHOUT: &str = "second-without-";
+/// The working reading as `experiments/working-reading.toml` declares it: the factors
+/// the rule let in on the ablation's 240 judge cells (every input the rule reads),
+/// committed before any cell of that experiment. A test checks the file against this
+/// list; the paper checks the list against the rule applied to the committed table.
+pub const DECLARED: [&str; 2] = ["queue-first-choice", "mlp-reinit"];
 
 /// One candidate at one delay: the judge's paired per-seed differences (second
 /// reading − the arm without the factor), and the floor's own shift under the factor
@@ -160,7 +165,8 @@ pub fn paired_from(r: &Results, target: &str, profile: &str) -> Result<Vec<Paire
     Ok(out)
 }
 
-/// The rule applied to `TARGET/PROFILE`'s ablation, as a sentence with its tests.
+/// The rule applied to `TARGET/PROFILE`'s ablation, as a sentence with its tests; an
+/// error if it does not pick the declared working reading.
 pub fn describe(r: &Results, target: &str, profile: &str) -> Result<String> {
     let reading = choose(&paired_from(r, target, profile)?)?;
     let names = if reading.factors.is_empty() {
@@ -187,6 +193,13 @@ pub fn describe(r: &Results, target: &str, profile: &str) -> Result<String> {
             )
         })
         .collect();
+    if reading.factors != DECLARED {
+        bail!(
+            "{target}/{profile}: the working reading's rule picks {:?}, but experiments/working-reading.toml \
+             declares {DECLARED:?} (working::DECLARED): the committed table and the declaration disagree",
+            reading.factors
+        );
+    }
     Ok(format!(
         "the factors that enter by the working reading's rule ({} tests of {JUDGE}'s {MEASURE}, family-wise {:.0} %): {names}{}",
         reading.tests.len(),
@@ -347,6 +360,92 @@ mod tests {
                 assert_ne!(cell.config.seed, lit[&at].config.seed);
             }
         }
+    }
+
+    /// Every working-reading cell is fig 5.7's cell of its learner, delay and seed index
+    /// (the extra seeds: of the seed index less fig 5.7's seeds) with exactly the
+    /// declared factors merged and fig 5.10's held-out threshold set, on seeds of its
+    /// own: neither fig 5.7's nor the second reading's, which the rule chose on.
+    #[test]
+    fn the_working_reading_experiment_is_fig5_7s_with_exactly_the_declared_factors() {
+        use super::super::reading::tests::unseeded;
+        use crate::experiment::{Experiment, merge};
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments");
+        let literal = Experiment::load(&dir.join("esfq-vs-nfq.toml")).unwrap();
+        let second = Experiment::load(&dir.join("second-reading.toml")).unwrap();
+        let working = Experiment::load(&dir.join("working-reading.toml")).unwrap();
+        let text = std::fs::read_to_string(dir.join("sensitivity.toml")).unwrap();
+        let file: toml::Table = toml::from_str(&text).unwrap();
+        let factors = file["factor"].as_table().unwrap();
+        let threshold: toml::Table = toml::from_str(&format!(
+            "test = {{ held_out = {{ first_reaching = {:.1} }} }}",
+            crate::aggregate::SUCCESS_PCT
+        ))
+        .unwrap();
+        for profile in crate::experiment::PROFILES {
+            let key = |c: &crate::experiment::Cell| (c.identity.learner.clone(), c.identity.delay, c.identity.seed);
+            let lit: std::collections::BTreeMap<_, _> = literal
+                .cells(profile)
+                .unwrap()
+                .into_iter()
+                .map(|c| (key(&c), c))
+                .collect();
+            let seeds_of_second: std::collections::BTreeSet<u64> =
+                second.cells(profile).unwrap().iter().map(|c| c.config.seed).collect();
+            let per_learner = lit.keys().map(|k| k.2).max().unwrap() + 1;
+            let cells = working.cells(profile).unwrap();
+            assert!(cells.len() >= lit.len(), "{profile}");
+            for cell in &cells {
+                let at = (
+                    cell.identity.learner.clone(),
+                    cell.identity.delay,
+                    cell.identity.seed % per_learner,
+                );
+                let mut expected = unseeded(&lit[&at].config);
+                for f in DECLARED {
+                    merge(&mut expected, factors[f].as_table().unwrap());
+                }
+                merge(&mut expected, &threshold);
+                let expected = esfq::config::RunConfig::from_toml(&toml::to_string(&expected).unwrap()).unwrap();
+                assert_eq!(
+                    unseeded(&expected),
+                    unseeded(&cell.config),
+                    "{profile}: {}",
+                    cell.identity.label()
+                );
+                assert!(
+                    !seeds_of_second.contains(&cell.config.seed),
+                    "{}",
+                    cell.identity.label()
+                );
+                if cell.identity.seed < per_learner {
+                    assert_ne!(cell.config.seed, lit[&at].config.seed);
+                }
+            }
+            // Every fig 5.7 cell has its working-reading twin.
+            for k in lit.keys() {
+                assert!(cells.iter().any(|c| key(c) == *k), "{profile}: {k:?}");
+            }
+            if profile == "full" {
+                // The headline learners run 20 seeds at d <= 3, the others 10.
+                let n = |l: &str, d: usize| {
+                    cells
+                        .iter()
+                        .filter(|c| c.identity.learner == l && c.identity.delay == d)
+                        .count()
+                };
+                for l in [
+                    "esfq-washout-1",
+                    "esfq-action-feedback",
+                    "esfq-extended-action-feedback",
+                    JUDGE,
+                ] {
+                    assert_eq!((n(l, 0), n(l, 3), n(l, 4)), (20, 20, 10), "{l}");
+                }
+                assert_eq!((n("esfq", 0), n("nfq-delay-line", 3)), (10, 10));
+            }
+        }
+        assert!(DECLARED.iter().all(|f| CANDIDATES.contains(f)));
     }
 
     #[test]
