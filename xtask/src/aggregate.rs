@@ -584,6 +584,7 @@ pub fn write_tables(
                 let mut t = crate::stats::sensitivity(seeds.as_ref().expect("built"), &members)?;
                 written.extend(write(dir, "sensitivity", &mut t)?);
             }
+            Table::Headline => written.extend(crate::headline::write(dir, profile)?),
             Table::Ablation => written.extend(crate::ablation::write(
                 dir,
                 profile,

@@ -15,6 +15,7 @@ mod capacity;
 mod checkout;
 mod experiment;
 mod figures;
+mod headline;
 mod hpo;
 mod listing;
 mod paper;

@@ -133,6 +133,31 @@ const EPISODES_TO_80_HELD_OUT: Section = Section::of(
         "mean_first_episode_80",
     ],
 );
+const HEADLINE: Section = Section::of(
+    "headline",
+    &[
+        "reading",
+        "source",
+        "learner",
+        "delay",
+        "seeds",
+        "held_out_mean_pct",
+        "ci95_low",
+        "ci95_high",
+        "best_seed_held_out_pct",
+    ],
+);
+const HEADLINE_BOUNDS: Section = Section::of(
+    "headline_bounds",
+    &[
+        "reading",
+        "source",
+        "delay",
+        "reachable_pct",
+        "oracle_beam_pct",
+        "floor_held_out_pct",
+    ],
+);
 const EPISODES_TO_80_RANGE: Section = Section::of(
     "episodes_to_80",
     &[
@@ -311,6 +336,7 @@ fn sections(name: &str) -> Vec<&'static Section> {
         "tab5.1" => vec![&SEARCH_SPACE],
         "sensitivity" | "literal-audit" | "literal-audit-confirm" => vec![&SENSITIVITY],
         "ablation" => vec![&ABLATION],
+        "headline" => vec![&HEADLINE, &HEADLINE_BOUNDS],
         "probes" => vec![&PROBES],
         "memory-capacity" => vec![&MEMORY_CAPACITY],
         "fig5.3" => vec![&MATRICES],

@@ -65,6 +65,10 @@ pub enum Table {
     /// reading; and the per-seed pairs the working reading's rule reads
     /// (`crate::ablation`; reads fig 5.7's and second-reading's tables).
     Ablation,
+    /// The first page's numbers: the headline learners' held-out means at d = 0–10
+    /// under the reading the write-up answers with and the literal one, and their
+    /// bounds (`crate::headline`; reads the two readings' tables).
+    Headline,
     /// Per declared reservoir: its short-term memory capacity over draws, and MC_k
     /// per delay k (`crate::capacity`; measured when written, not cached).
     MemoryCapacity,
@@ -300,6 +304,13 @@ pub const TARGETS: &[Target] = &[
         experiments: &["ablation"],
         tables: &[PerSeed, MaxGoalReach, Ablation],
         reads: &["fig5.7", "fig5.8", "second-reading"],
+    },
+    Target {
+        name: "headline",
+        description: "the first page's figure: held-out goal reach at d = 0-10 of the thesis' ESFQ, ESFQ with the force fed back and both NFQs, under the reading the write-up answers with and the literal one (not in the thesis)",
+        experiments: &[],
+        tables: &[Headline],
+        reads: &["fig5.7", "fig5.8", crate::headline::READING],
     },
     Target {
         name: "literal-audit",

@@ -74,6 +74,7 @@ snapshot_tests! {
     ablation => "ablation",
     second_reading => "second-reading",
     working_reading => "working-reading",
+    headline => "headline",
     memory_capacity => "memory-capacity",
     probes => "probes",
     hpo => "hpo",

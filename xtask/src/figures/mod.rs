@@ -12,6 +12,7 @@ mod canvas;
 mod capacity;
 mod charts;
 mod columns;
+mod headline;
 mod matrices;
 mod probes;
 mod readings;
@@ -95,6 +96,7 @@ pub fn has_figure(name: &str) -> bool {
             | "ablation"
             | "second-reading"
             | "working-reading"
+            | "headline"
             | "hpo"
             | "fig5.4"
             | "fig5.5"
@@ -123,6 +125,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "sensitivity" | "literal-audit" | "literal-audit-confirm" => readings::sensitivity(&job)?,
         "ablation" => readings::ablation(&job)?,
         "second-reading" | "working-reading" => readings::reading(&job)?,
+        "headline" => headline::headline(&job)?,
         "memory-capacity" => build::memory_capacity(&job)?,
         "probes" => build::probes(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
@@ -291,6 +294,23 @@ mod tests {
         )
         .unwrap();
         write(dir, "ablation", &mut ablation).unwrap();
+        let readings = || ["answer", "answer", "literal", "literal"].map(String::from).to_vec();
+        let mut headline = df!(
+            "reading" => readings(), "source" => ["s", "s", "fig5.8", "fig5.8"].map(String::from).to_vec(),
+            "learner" => ["esfq", "nfq-augmented", "esfq", "nfq-augmented"].map(String::from).to_vec(),
+            "delay" => [1i64; 4], "seeds" => [10i64; 4], "held_out_mean_pct" => [10.0, 95.0, 5.0, 20.0],
+            "ci95_low" => [8.0, 90.0, 4.0, 10.0], "ci95_high" => [12.0, 98.0, 6.0, 40.0],
+            "best_seed_held_out_pct" => [15.0, 99.0, 8.0, 60.0],
+        )
+        .unwrap();
+        write(dir, "headline", &mut headline).unwrap();
+        let mut limits = df!(
+            "reading" => ["answer", "literal"].map(String::from).to_vec(), "source" => ["s", "fig5.8"].map(String::from).to_vec(),
+            "delay" => [1i64, 1], "reachable_pct" => [100.0, 100.0], "oracle_beam_pct" => [100.0, 99.0],
+            "floor_held_out_pct" => [4.0, 3.0],
+        )
+        .unwrap();
+        write(dir, "headline_bounds", &mut limits).unwrap();
         let mut mc = df!(
             "reservoir" => ["default", "size", "size"].map(String::from).to_vec(),
             "parameter" => ["-", "size", "size"].map(String::from).to_vec(), "value" => [f64::NAN, 10.0, 100.0],
@@ -342,7 +362,7 @@ mod tests {
                 continue;
             }
             // Two readings stacked: twice the panel height and a title.
-            let size = if matches!(t.name, "second-reading" | "working-reading") {
+            let size = if matches!(t.name, "second-reading" | "working-reading" | "headline") {
                 (1000, 1160)
             } else {
                 SIZE

@@ -24,6 +24,9 @@ pub struct Tab {
     what: String,
 }
 
+/// The alias of the first page's reading in a placeholder's TARGET.
+pub const ANSWER: &str = "answer";
+
 impl Results {
     pub fn new(dir: &Path) -> Results {
         Results {
@@ -41,15 +44,21 @@ impl Results {
         }
     }
 
-    /// The target whose folder holds `target`'s tables here.
+    /// The target whose folder holds `target`'s tables here. `answer` stands for the
+    /// reading the first page answers with (`crate::headline::READING`), so that its
+    /// sentences follow the declared working reading when that reading's tables land.
     fn source<'a>(&'a self, target: &'a str) -> &'a str {
-        self.instead
-            .iter()
-            .find(|(t, _)| t == target)
-            .map_or(target, |(_, r)| r.as_str())
+        let alias = |t: &'a str| if t == ANSWER { crate::headline::READING } else { t };
+        let target = alias(target);
+        alias(
+            self.instead
+                .iter()
+                .find(|(t, _)| t == target)
+                .map_or(target, |(_, r)| r.as_str()),
+        )
     }
 
-    /// `results/<target>/<profile>/<name>.parquet`.
+    /// `results/<target>/<profile>/<name>.parquet` (`answer`: see [`Results::source`]).
     pub fn table(&self, target: &str, profile: &str, name: &str) -> Result<Tab> {
         let target = self.source(target);
         let dir = self.dir.join(target).join(profile);

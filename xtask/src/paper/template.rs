@@ -6,7 +6,7 @@
 use anyhow::{Context, Result, anyhow, bail};
 
 use super::Results;
-use super::claims::{Architecture, check_verdict, claims_table, reading_table, reading_verdict, verdict};
+use super::claims::{Architecture, check_verdict, claims_table, reading_table, reading_verdict, verdict, verdict_word};
 use super::pivot::pivot;
 use super::profiles::Profiles;
 use super::tables::Tab;
@@ -151,6 +151,22 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         ["verdict-under-ext-is", reading, id, profile, word] => {
             check_verdict(r, Some(reading), id, profile, word, Architecture::Extensions)
         }
+        // The first page's reading: `answer` is the one it answers with
+        // (`crate::headline::READING`), `literal` the thesis read literally.
+        ["verdict-word", reading, id, profile, arch] => {
+            let arch = match *arch {
+                "thesis" => Architecture::Thesis,
+                "ext" => Architecture::Extensions,
+                a => bail!("verdict-word: `{a}` is no architecture (allowed: thesis, ext)"),
+            };
+            let reading = match *reading {
+                "literal" => None,
+                "answer" => Some(crate::headline::READING),
+                other => Some(other),
+            };
+            verdict_word(r, reading, id, profile, arch)
+        }
+        ["headline-reading"] => Ok(crate::headline::READING.replace('-', " ")),
         ["assert", path, column, op, bound, filters @ ..] => assert_rows(r, path, column, op, bound, filters),
         [agg @ ("max" | "min" | "mean"), path, column, decimals, filters @ ..] => {
             let (t, rows) = matching(r, path, filters)?;
@@ -200,7 +216,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
         _ => bail!(
             "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
              verdict-under READING ID P | verdict-is ID P WORD | verdict-ext-is ID P WORD | verdict-under-is READING ID P WORD | \
-             verdict-under-ext-is READING ID P WORD | figure T P | \
+             verdict-under-ext-is READING ID P WORD | verdict-word READING|answer|literal ID P thesis|ext | headline-reading | figure T P | \
              value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \
              pivot T/P/TABLE ROW_KEY COLUMN_KEY VALUE DECIMALS K=V… | second-reading T/P | working-reading T/P)"
         ),

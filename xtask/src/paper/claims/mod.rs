@@ -270,6 +270,20 @@ pub fn check_verdict(
         let words: Vec<String> = Verdict::ALL.iter().map(|v| v.text().replace(' ', "-")).collect();
         bail!("verdict `{word}` is none of {}", words.join(", "));
     }
+    let have = judged(r, reading, id, profile, arch)?;
+    if have.text() != want {
+        bail!(
+            "the text says claim `{id}`{} is \"{want}\" ({}), its verdict is \"{}\"",
+            reading.map_or(String::new(), |r| format!(" under `{r}`")),
+            arch.heading(),
+            have.text()
+        );
+    }
+    Ok(String::new())
+}
+
+/// A claim's verdict for `arch`, judged on the literal tables or under `reading`.
+fn judged(r: &Results, reading: Option<&str>, id: &str, profile: &str, arch: Architecture) -> Result<Verdict> {
     let p = Profiles::parse(&[profile])?;
     let c = match reading {
         Some(reading) => {
@@ -283,20 +297,17 @@ pub fn check_verdict(
             .find(|c| c.id == id)
             .ok_or_else(|| anyhow!("no claim `{id}`"))?,
     };
-    let have = match (arch, &c.extended) {
-        (Architecture::Thesis, _) => c.verdict,
-        (Architecture::Extensions, Some((v, _))) => *v,
+    match (arch, &c.extended) {
+        (Architecture::Thesis, _) => Ok(c.verdict),
+        (Architecture::Extensions, Some((v, _))) => Ok(*v),
         (Architecture::Extensions, None) => bail!("claim `{id}` is not about ESFQ: it has no extensions' verdict"),
-    };
-    if have.text() != want {
-        bail!(
-            "the text says claim `{id}`{} is \"{want}\" ({}), its verdict is \"{}\"",
-            reading.map_or(String::new(), |r| format!(" under `{r}`")),
-            arch.heading(),
-            have.text()
-        );
     }
-    Ok(String::new())
+}
+
+/// `{{verdict-word …}}`: a claim's verdict as one word group ("not reproduced"), for a
+/// table cell; `reading` None judges it on the literal tables.
+pub fn verdict_word(r: &Results, reading: Option<&str>, id: &str, profile: &str, arch: Architecture) -> Result<String> {
+    Ok(judged(r, reading, id, profile, arch)?.text().to_string())
 }
 
 /// One claim's verdict, for the section that discusses it.
