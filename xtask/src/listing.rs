@@ -72,7 +72,10 @@ pub(crate) fn list(exp_dir: &Path, results: &Path) -> Result<()> {
             t.name, counts[0], counts[1], counts[2], t.description
         );
     }
-    println!("{:<16} {:>7} {:>7} {:>7}  every target above", "all", "", "", "");
+    println!(
+        "{:<16} {:>7} {:>7} {:>7}  every target above; not the declared experiments below (run each by its name)",
+        "all", "", "", ""
+    );
     // Declared learning experiments no thesis target reads run under their own name.
     let used: BTreeSet<&str> = targets::TARGETS
         .iter()

@@ -65,7 +65,9 @@ struct Cli {
 enum Command {
     /// Compute what a target needs (only what is not cached) and aggregate it.
     Reproduce {
-        /// A figure or table (`cargo xtask list`), or `all`.
+        /// A target of `cargo xtask list`: a thesis figure or table, a study, or a declared
+        /// experiment by its file name; or `all`, every target but the declared
+        /// experiments that are no target (run those by name).
         target: String,
         /// quick (CI), default (the README's main job) or full (the thesis' protocol).
         #[arg(long, default_value = "default", value_parser = PROFILES)]

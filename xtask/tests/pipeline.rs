@@ -294,7 +294,8 @@ fn bad_experiment_file_fails_with_file_line_and_field() {
     assert!(!out.status.success());
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(
-        e.contains("broken.toml:5") && e.contains("memory.spectral_radius") && e.contains("≥ 0"),
+        // The line of the key itself (7), not of its `[[learner]]` header.
+        e.contains("broken.toml:7:") && e.contains("memory.spectral_radius") && e.contains("≥ 0"),
         "{e}"
     );
 }

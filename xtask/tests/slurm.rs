@@ -10,6 +10,13 @@ use std::process::Command;
 
 #[test]
 fn a_real_slurm_runs_the_quick_fig5_7_array_and_merges_it_bitwise() {
+    if std::env::var("ESFQ_SLURM_TEST").as_deref() != Ok("1") {
+        let _ = writeln!(
+            std::io::stderr(),
+            "SKIPPED: the real-Slurm test is opt-in: ESFQ_SLURM_TEST=1 cargo test --workspace --test slurm (as root; it installs slurm-wlm and munge)"
+        );
+        return;
+    }
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.ci/slurm-test");
     let out = Command::new(&script)
         .env("XTASK_BIN", env!("CARGO_BIN_EXE_xtask"))

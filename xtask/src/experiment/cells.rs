@@ -167,17 +167,73 @@ impl Experiment {
                         ..identity.clone()
                     }
                     .run_seed();
-                    let cell = Cell::build_with_seed(identity, run_seed, declared).map_err(|e| {
-                        anyhow!(
-                            "{file}:{line}: learner `{name}` in profile `{profile}` (line {}): {e}",
-                            p.line
-                        )
-                    })?;
+                    let merged = declared.clone();
+                    let cell = Cell::build_with_seed(identity, run_seed, declared)
+                        .map_err(|e| self.blame(&e.to_string(), &merged, name, *line, profile, p.line))?;
                     cells.push(cell);
                 }
             }
         }
         Ok(cells)
+    }
+
+    /// A cell's config error as the user's file has it: the line and table that set
+    /// the failing key last ([`super::locate`]), else the learner and profile it arose
+    /// in.
+    fn blame(
+        &self,
+        e: &str,
+        merged: &Table,
+        name: &str,
+        line: usize,
+        profile: &str,
+        profile_line: usize,
+    ) -> anyhow::Error {
+        use super::locate::{Layer, index, origin, path_of, plain};
+        let file = self.path.display();
+        let located = std::fs::read_to_string(&self.path).ok().and_then(|text| {
+            let mut with_cell = merged.clone();
+            with_cell.insert("delay".into(), Value::Integer(0));
+            with_cell.insert("seed".into(), Value::Integer(0));
+            let mut path = path_of(e, &toml::to_string(&with_cell).ok()?)?;
+            let at = |p: &[&str]| p.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+            let mut layers = vec![
+                Layer {
+                    what: "[base]".into(),
+                    root: at(&["base"]),
+                },
+                Layer {
+                    what: format!("learner `{name}`"),
+                    root: vec![format!("learner@{line}")],
+                },
+                Layer {
+                    what: format!("profile `{profile}`, set"),
+                    root: at(&["profile", profile, "set"]),
+                },
+                Layer {
+                    what: format!("profile `{profile}`, override of `{name}`"),
+                    root: at(&["profile", profile, "override", name]),
+                },
+            ];
+            // A cell's delay is one of its profile's.
+            if path == ["delay"] {
+                path = vec!["delays".into()];
+                layers = vec![Layer {
+                    what: format!("profile `{profile}`"),
+                    root: at(&["profile", profile]),
+                }];
+            }
+            let (layer, at_line) = origin(&path, &layers, &index(&text))?;
+            Some(anyhow!(
+                "{file}:{at_line}: {}, `{}`: {}",
+                layer.what,
+                path.join("."),
+                plain(e)
+            ))
+        });
+        located.unwrap_or_else(|| {
+            anyhow!("{file}:{line}: learner `{name}` in profile `{profile}` (line {profile_line}): {e}")
+        })
     }
 
     /// The learners declared over a grid (none for other bodies).

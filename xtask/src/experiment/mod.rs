@@ -19,6 +19,7 @@ mod decl;
 mod factors;
 mod grid;
 mod learning;
+mod locate;
 mod more_seeds;
 mod probes;
 mod searched;

@@ -293,7 +293,8 @@ fn unknown_run_config_key_in_a_learner_is_named_with_file_and_line() {
     );
     let e = Experiment::load(&write("bad-field", &bad)).unwrap_err().to_string();
     assert!(
-        e.contains("bad-field.toml:7") && e.contains("learner `esfq`") && e.contains("sise"),
+        // The key's own line (9), in the learner's table.
+        e.contains("bad-field.toml:9") && e.contains("learner `esfq`") && e.contains("sise"),
         "{e}"
     );
 }

@@ -52,7 +52,7 @@ pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
     f.floor = floor(job.table_dir)?;
     f.thesis = Some((90.0, THESIS_90));
     f.zoom = Some(10.0);
-    let mut files = render(&f, job.stem)?;
+    let mut files = render_main_and_all(&f, job.stem, &all_stem(job, ""))?;
     // What the verdict reads: the best seed's best-episode policy on the held-out starts.
     if has_values(&df, "max_held_out_best") {
         let mut h = by_delay(
@@ -69,9 +69,33 @@ pub(super) fn fig5_7(job: &Job) -> Result<Drawn> {
         h.floor = floor_held_out(job.table_dir)?;
         h.thesis = Some((90.0, THESIS_90));
         h.zoom = Some(10.0);
-        files.extend(render(&h, &held_out_stem(job))?);
+        files.extend(render_main_and_all(
+            &h,
+            &held_out_stem(job),
+            &all_stem(job, "-held-out"),
+        )?);
     }
     Ok((files, vec!["max_goal_reach", "upper_bound", "floors"]))
+}
+
+/// Main panels span d ≤ the zoom (10), where something happens, with the zoom's
+/// fitted y axis beside; the whole range (d = 0–30, the thesis' layout) is drawn too,
+/// at `all`, for the appendix. Without a zoom, or when the delays end inside it, one
+/// figure.
+pub(super) fn render_main_and_all(f: &super::charts::ByDelay, stem: &Path, all: &Path) -> Result<Vec<PathBuf>> {
+    match f.zoom {
+        Some(z) if f.x_max > z => {
+            let mut files = render(&f.up_to(z), stem)?;
+            files.extend(render(f, all)?);
+            Ok(files)
+        }
+        _ => render(f, stem),
+    }
+}
+
+/// `<target><part>-all-<profile>`: a figure over every delay, for the appendix.
+pub(super) fn all_stem(job: &Job, part: &str) -> PathBuf {
+    job.out_dir.join(format!("{}{part}-all-{}", job.name, job.profile))
 }
 
 /// `<target>-held-out-<profile>`: the figure of the held-out figures beside the main one.
@@ -155,7 +179,14 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
             f.zoom = Some(10.0);
         }
     }
-    let mut files = render(&f, job.stem)?;
+    // Near-upright starts are where the claim is possible up to d = 27: their main
+    // panel keeps every delay.
+    let split = job.name != "narrow-starts";
+    let mut files = if split {
+        render_main_and_all(&f, job.stem, &all_stem(job, ""))?
+    } else {
+        render(&f, job.stem)?
+    };
     // The held-out means with their intervals, which the verdicts read.
     if judged && has_values(&df, "mean_held_out_best_pct") {
         let mut h = by_delay(
@@ -171,7 +202,11 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
         (h.bound, h.oracle) = bounds(job.table_dir)?;
         h.floor = floor_held_out(job.table_dir)?;
         h.zoom = Some(10.0);
-        files.extend(render(&h, &held_out_stem(job))?);
+        files.extend(if split {
+            render_main_and_all(&h, &held_out_stem(job), &all_stem(job, "-held-out"))?
+        } else {
+            render(&h, &held_out_stem(job))?
+        });
     }
     Ok((files, used))
 }

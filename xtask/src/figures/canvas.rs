@@ -161,7 +161,14 @@ where
         .x_desc(x_desc)
         .y_desc(y_desc)
         .x_labels(x_labels)
-        .x_label_formatter(&|x| format!("{x:.0}"))
+        // Delays and episodes are whole numbers: no tick between two of them.
+        .x_label_formatter(&|x| {
+            if (x - x.round()).abs() < 1e-6 {
+                format!("{x:.0}")
+            } else {
+                String::new()
+            }
+        })
         .y_label_formatter(&|y| {
             if y_max < 20.0 {
                 format!("{y:.1}")
@@ -179,8 +186,9 @@ where
 /// A point (x, y) with an optional bar from low to high.
 pub(super) type BarPoint = (f64, f64, Option<(f64, f64)>);
 
-/// One learner's (or delay's) points: a line, dots, and a bar from low to high where given,
-/// clipped to [0, 100] %.
+/// One learner's (or delay's) points: a line, markers, and a bar from low to high where
+/// given, clipped to [0, 100] %. The line's stroke and marker follow the label
+/// ([`super::looks`]): colour alone does not tell nine learners apart.
 pub(super) fn line_with_error_bars<'a, DB: DrawingBackend + 'a, X: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>,
     points: &[BarPoint],
@@ -190,6 +198,7 @@ pub(super) fn line_with_error_bars<'a, DB: DrawingBackend + 'a, X: Ranged<ValueT
 where
     DB::ErrorType: 'static,
 {
+    use super::looks::{Mark, look};
     for &(x, _, e) in points {
         if let Some((lo, hi)) = e {
             chart.draw_series(std::iter::once(PathElement::new(
@@ -198,11 +207,25 @@ where
             )))?;
         }
     }
-    chart
-        .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), c.stroke_width(2)))?
-        .label(label)
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
-    chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, c.filled())))?;
+    let l = look(label);
+    let line = points.iter().map(|p| (p.0, p.1));
+    let drawn = if l.dashed {
+        chart.draw_series(DashedLineSeries::new(line, 8, 5, c.stroke_width(2)))?
+    } else {
+        chart.draw_series(LineSeries::new(line, c.stroke_width(2)))?
+    };
+    drawn.label(label).legend(move |(x, y)| Mark {
+        at: (x + 12, y),
+        look: l,
+        colour: c,
+        line: true,
+    });
+    chart.draw_series(points.iter().map(|p| Mark {
+        at: (p.0, p.1),
+        look: l,
+        colour: c,
+        line: false,
+    }))?;
     Ok(())
 }
 

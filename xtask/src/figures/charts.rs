@@ -4,6 +4,7 @@ use super::*;
 use plotters::element::DashedPathElement;
 
 /// One line series per learner over delay (fig 5.7, 5.8, 5.5.2, 5.5.3).
+#[derive(Clone)]
 pub(super) struct ByDelay {
     pub(super) title: String,
     pub(super) y_desc: String,
@@ -45,7 +46,7 @@ impl Figure for ByDelay {
         // the legend goes below the zoom, outside every plotting area.
         let (main, side, key) = match self.zoom {
             Some(_) => {
-                let area = root.titled(&self.title, ("sans-serif", 20))?;
+                let area = root.titled(&self.title, caption_font(root, &self.title))?;
                 let (left, right) = area.split_horizontally(area.dim_in_pixel().0 * 64 / 100);
                 let (zoom, key) = right.split_vertically(right.dim_in_pixel().1 * 52 / 100);
                 (left, Some(zoom), Some(key))
@@ -145,6 +146,24 @@ impl Figure for ByDelay {
 }
 
 impl ByDelay {
+    /// The same figure at delays up to `d` only: the main panels show d ≤ 10, where
+    /// something happens; the whole range goes to an appendix figure.
+    pub(super) fn up_to(&self, d: f64) -> ByDelay {
+        let keep = |v: &[(f64, f64)]| v.iter().copied().filter(|p| p.0 <= d + 1e-9).collect();
+        ByDelay {
+            series: self
+                .series
+                .iter()
+                .map(|(k, v)| (k.clone(), v.iter().copied().filter(|p| p.0 <= d + 1e-9).collect()))
+                .collect(),
+            x_max: self.x_max.min(d),
+            bound: keep(&self.bound),
+            oracle: keep(&self.oracle),
+            floor: keep(&self.floor),
+            ..self.clone()
+        }
+    }
+
     /// The legend in an area of its own, in the order the in-chart legend has: the
     /// reference lines, then the learners.
     fn draw_key<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, colours: &[RGBColor]) -> Result<()>
@@ -154,7 +173,7 @@ impl ByDelay {
         enum Glyph {
             Band(RGBAColor),
             Dashed(ShapeStyle, u32, u32),
-            Line(RGBColor),
+            Line(RGBColor, super::looks::Look),
         }
         let mut entries: Vec<(Glyph, &str)> = Vec::new();
         if !self.floor.is_empty() {
@@ -170,7 +189,7 @@ impl ByDelay {
             entries.push((Glyph::Dashed(RGBColor(90, 90, 90).stroke_width(2), 2, 4), ORACLE_LABEL));
         }
         for (learner, &c) in self.series.keys().zip(colours) {
-            entries.push((Glyph::Line(c), learner.as_str()));
+            entries.push((Glyph::Line(c, super::looks::look(learner)), learner.as_str()));
         }
         let (w, h) = area.dim_in_pixel();
         let (x0, y0) = (16i32, 24i32);
@@ -192,7 +211,12 @@ impl ByDelay {
                 Glyph::Dashed(style, size, gap) => {
                     area.draw(&DashedPathElement::new(vec![a, b], *size, *gap, *style))?
                 }
-                Glyph::Line(c) => area.draw(&PathElement::new(vec![a, b], c.stroke_width(3)))?,
+                Glyph::Line(c, look) => area.draw(&super::looks::Mark {
+                    at: (x0 + 12, y),
+                    look: *look,
+                    colour: *c,
+                    line: true,
+                })?,
             }
             let style = font.clone().color(&BLACK).pos(plotters::style::text_anchor::Pos::new(
                 plotters::style::text_anchor::HPos::Left,
@@ -221,7 +245,12 @@ impl ByDelay {
         let y_max = ((top * 1.15 / 5.0).ceil() * 5.0).min(105.0);
         let mut z = percent_chart(
             area,
-            &format!("zoom: d ≤ {zx:.0}, goal reach ≤ {y_max:.0} %"),
+            // The y range is named only where it zooms in.
+            &if y_max < 100.0 {
+                format!("zoom: d ≤ {zx:.0}, goal reach ≤ {y_max:.0} %")
+            } else {
+                format!("zoom: d ≤ {zx:.0}")
+            },
             (zx, y_max),
             "action delay d [cycles]",
             "",
@@ -407,7 +436,7 @@ impl Figure for SearchProgress {
     where
         DB::ErrorType: 'static,
     {
-        let root = root.titled(&self.title, ("sans-serif", 20))?;
+        let root = root.titled(&self.title, caption_font(root, &self.title))?;
         let areas = root.split_evenly((1, 2));
         let style = |i: usize, name: &str| colour(i).stroke_width(if name.starts_with("smac") { 3 } else { 1 });
         // Ours is SMAC-style (random forest, expected improvement), not SMAC itself.
@@ -461,7 +490,7 @@ impl Figure for CurvePanels {
     where
         DB::ErrorType: 'static,
     {
-        let root = root.titled(&self.title, ("sans-serif", 20))?;
+        let root = root.titled(&self.title, caption_font(root, &self.title))?;
         let n = self.panels.len().max(1);
         // Up to three side by side; more in two rows.
         let grid = if n <= 3 { (1, n) } else { (2, n.div_ceil(2)) };

@@ -143,6 +143,9 @@ pub(super) enum Bars<'a> {
     Interval(&'a str, &'a str),
 }
 
+/// The fewest seeds an interval over seeds is drawn from.
+pub(super) const MIN_SEEDS_FOR_INTERVAL: i64 = 5;
+
 pub(super) fn by_delay(df: &DataFrame, value: &str, bars: Bars, title: String, y_desc: &str) -> Result<ByDelay> {
     let (learner, delay, v) = (strings(df, "learner")?, ints(df, "delay")?, floats(df, value)?);
     let e: Vec<Option<(f64, f64)>> = match bars {
@@ -157,6 +160,21 @@ pub(super) fn by_delay(df: &DataFrame, value: &str, bars: Bars, title: String, y
             .zip(floats(df, hi)?)
             .map(|(lo, hi)| lo.zip(hi))
             .collect(),
+    };
+    // An interval over fewer than MIN_SEEDS_FOR_INTERVAL seeds says nothing: none is
+    // drawn, and the title says so.
+    let seeds = if df.column("seeds").is_ok() {
+        ints(df, "seeds")?
+    } else {
+        vec![None; learner.len()]
+    };
+    let interval = matches!(bars, Bars::Interval(..));
+    let thin = |i: usize| interval && seeds[i].is_some_and(|s| s < MIN_SEEDS_FOR_INTERVAL);
+    let e: Vec<Option<(f64, f64)>> = e.into_iter().enumerate().map(|(i, e)| e.filter(|_| !thin(i))).collect();
+    let title = if !(0..learner.len()).any(thin) {
+        title
+    } else {
+        format!("{title} · no interval below {MIN_SEEDS_FOR_INTERVAL} seeds")
     };
     let mut series: BTreeMap<String, Vec<BarPoint>> = BTreeMap::new();
     let mut x_max: f64 = 1.0;
@@ -333,5 +351,30 @@ mod search_progress_tests {
         let lines = incumbents(&s, &[2, 1, 1, 2], &[97.0, 95.5, 95.0, 100.0]);
         assert_eq!(lines[0], ("smac".to_string(), vec![(1.0, 5.0), (2.0, 3.0)]));
         assert_eq!(lines[1], ("random".to_string(), vec![(1.0, 4.5), (2.0, 0.0)]));
+    }
+}
+
+#[cfg(test)]
+mod interval_tests {
+    use super::*;
+
+    #[test]
+    fn an_interval_over_fewer_than_five_seeds_is_not_drawn_and_the_title_says_so() {
+        let df = df!(
+            "learner" => ["a", "a", "b"], "delay" => [1i64, 2, 1], "seeds" => [2i64, 2, 10],
+            "m" => [50.0, 40.0, 60.0], "lo" => [10.0, 5.0, 55.0], "hi" => [90.0, 80.0, 65.0],
+        )
+        .unwrap();
+        let f = by_delay(&df, "m", Bars::Interval("lo", "hi"), "t".into(), "y").unwrap();
+        assert_eq!(f.series["a"].iter().map(|p| p.2).collect::<Vec<_>>(), [None, None]);
+        assert_eq!(f.series["b"][0].2, Some((55.0, 65.0)));
+        assert_eq!(f.title, "t · no interval below 5 seeds");
+        let wide = df.slice(2, 1);
+        assert_eq!(
+            by_delay(&wide, "m", Bars::Interval("lo", "hi"), "t".into(), "y")
+                .unwrap()
+                .title,
+            "t"
+        );
     }
 }

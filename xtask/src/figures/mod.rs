@@ -13,6 +13,7 @@ mod capacity;
 mod charts;
 mod columns;
 mod headline;
+mod looks;
 mod matrices;
 mod probes;
 mod readings;

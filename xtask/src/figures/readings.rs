@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
-use super::build::{Drawn, Job, THESIS_90, fig5_9, fig5_10};
+use super::build::{Drawn, Job, THESIS_90, all_stem, fig5_9, fig5_10};
 use super::charts::{ByDelay, Effects, Stacked};
 use super::*;
 
@@ -161,9 +161,6 @@ pub(super) fn ablation(job: &Job) -> Result<Drawn> {
 pub(super) fn reading(job: &Job) -> Result<Drawn> {
     // "second-reading" → "second reading": the row label of this target's reading.
     let label = job.name.replace('-', " ");
-
-    /// Two fig 5.8 or fig 5.7 panels stacked: 1000 wide, 560 per panel and a title.
-    const STACKED: (u32, u32) = (1000, 1160);
     let literal8 = sibling(job, "fig5.8");
     let literal7 = sibling(job, "fig5.7");
     let mean_row = |dir: &Path, reading: &str| -> Result<ByDelay> {
@@ -205,13 +202,13 @@ pub(super) fn reading(job: &Job) -> Result<Drawn> {
             mean_row(job.table_dir, &label)?,
         ],
     };
-    let mut files = render_sized(&means, job.stem, STACKED)?;
+    let mut files = stacked_main_and_all(&means, job.stem, &all_stem(job, ""))?;
     let best = Stacked {
         title: format!("{} · fig 5.7 under both readings · profile {}", job.name, job.profile),
         rows: vec![max_row(&literal7, "literal reading")?, max_row(job.table_dir, &label)?],
     };
     let max_stem = job.out_dir.join(format!("{}-max-{}", job.name, job.profile));
-    files.extend(render_sized(&best, &max_stem, STACKED)?);
+    files.extend(stacked_main_and_all(&best, &max_stem, &all_stem(job, "-max"))?);
     // The held-out means with their intervals, which the verdicts read.
     let held_row = |dir: &Path, reading: &str| -> Result<ByDelay> {
         let df = read_table(dir, "bootstrap_means")?;
@@ -243,7 +240,7 @@ pub(super) fn reading(job: &Job) -> Result<Drawn> {
             ],
         };
         let held_stem = job.out_dir.join(format!("{}-held-out-{}", job.name, job.profile));
-        files.extend(render_sized(&held, &held_stem, STACKED)?);
+        files.extend(stacked_main_and_all(&held, &held_stem, &all_stem(job, "-held-out"))?);
     }
     let curves_stem = job.out_dir.join(format!("{}-curves-{}", job.name, job.profile));
     files.extend(
@@ -279,6 +276,26 @@ pub(super) fn reading(job: &Job) -> Result<Drawn> {
             "@fig5.7/floors",
         ],
     ))
+}
+
+/// As `build::render_main_and_all`, for readings stacked above each other: the main
+/// figure at d ≤ 10, the whole range for the appendix.
+fn stacked_main_and_all(f: &Stacked<ByDelay>, stem: &Path, all: &Path) -> Result<Vec<PathBuf>> {
+    /// Two panels stacked: 1000 wide, 560 per panel and a title.
+    const STACKED: (u32, u32) = (1000, 1160);
+    let zoom = f.rows.iter().filter_map(|r| r.zoom.map(|z| (z, r.x_max))).next();
+    match zoom {
+        Some((z, x_max)) if x_max > z => {
+            let main = Stacked {
+                title: f.title.clone(),
+                rows: f.rows.iter().map(|r| r.up_to(z)).collect(),
+            };
+            let mut files = render_sized(&main, stem, STACKED)?;
+            files.extend(render_sized(f, all, STACKED)?);
+            Ok(files)
+        }
+        _ => render_sized(f, stem, STACKED),
+    }
 }
 
 /// The table folder of another target at the same profile (`results/<target>/<profile>`).

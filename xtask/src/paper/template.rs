@@ -6,7 +6,9 @@
 use anyhow::{Context, Result, anyhow, bail};
 
 use super::Results;
-use super::claims::{Architecture, check_verdict, claims_table, reading_table, reading_verdict, verdict, verdict_word};
+use super::claims::{
+    Architecture, check_verdict, claims_table, reading_table, reading_verdict, rules_table, verdict, verdict_word,
+};
 use super::pivot::pivot;
 use super::profiles::Profiles;
 use super::tables::Tab;
@@ -140,6 +142,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
     let words: Vec<&str> = inner.split_whitespace().collect();
     match words.as_slice() {
         ["claims", profiles @ ..] => claims_table(r, &Profiles::parse(profiles)?),
+        ["claims-rules", profiles @ ..] => rules_table(r, &Profiles::parse(profiles)?),
         ["verdict", id, profiles @ ..] => verdict(r, id, &Profiles::parse(profiles)?),
         ["claims-under", reading, profile] => reading_table(r, reading, profile),
         ["verdict-under", reading, id, profile] => reading_verdict(r, reading, id, profile),
@@ -214,7 +217,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
             Ok(decimal(t.finite(column, *row)?, d))
         }
         _ => bail!(
-            "unknown placeholder (allowed: claims P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
+            "unknown placeholder (allowed: claims P [T=P…] | claims-rules P [T=P…] | verdict ID P [T=P…] | claims-under READING P | \
              verdict-under READING ID P | verdict-is ID P WORD | verdict-ext-is ID P WORD | verdict-under-is READING ID P WORD | \
              verdict-under-ext-is READING ID P WORD | verdict-word READING|answer|literal ID P thesis|ext | headline-reading | figure T P | \
              value T/P/TABLE COLUMN DECIMALS K=V… | max/min T/P/TABLE COLUMN DECIMALS K=V… | assert T/P/TABLE COLUMN OP BOUND K=V… | \

@@ -94,6 +94,17 @@ fn every_ours_cell_of_the_claims_table_follows_the_results() {
                 "`{}` ({profile}): its value does not come from the results",
                 a.claim
             );
+            assert_ne!(
+                a.cell(),
+                b.cell(),
+                "`{}` ({profile}): its short cell does not come from the results",
+                a.claim
+            );
+            // The claims table's cell stays short, on real and on sentinel tables.
+            for c in [a, b] {
+                let n = super::first_page::words(c.cell());
+                assert!(n <= super::claims::SHORT_WORDS, "`{}` ({profile}): {n} words", c.id);
+            }
         }
         std::fs::remove_dir_all(&tmp).ok();
     }

@@ -110,6 +110,11 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles, arch: Architecture) -> Resu
         ),
         None => "no means over seeds in these results".into(),
     };
+    // The same, for the claims table's short cell.
+    let top_short = match top {
+        Some((m, v, d, _)) => format!("best mean {} % (`{v}`, d = {d})", decimal(m, 1)),
+        None => "no means over seeds".into(),
+    };
     Ok(Claim {
         by_architecture: true,
         extended: None,
@@ -137,6 +142,11 @@ pub(super) fn fig5_7_esfq(r: &Results, p: &Profiles, arch: Architecture) -> Resu
             )),
             below90.first().map_or("—".to_string(), |d| d.to_string())
         ),
+        short: Some(format!(
+            "best run {}; best-episode policies at most {} of the held-out starts; {top_short}",
+            pct(best_esfq),
+            held.map_or("—".to_string(), pct),
+        )),
         verdict: if variants.is_empty() {
             Verdict::NotTestable
         } else if held.unwrap_or(best_esfq) > 90.0 {
@@ -203,6 +213,7 @@ pub(super) fn fig5_7_nfq(r: &Results, p: &Profiles, _arch: Architecture) -> Resu
                 range(&nfq_high)
             }
         ),
+        short: None,
         verdict: if nfq_testable.is_empty() {
             Verdict::NotTestable
         } else if nfq_testable.iter().all(|p| p.1 >= 80.0) {
@@ -273,6 +284,13 @@ pub(super) fn fig5_7_narrow(r: &Results, p: &Profiles, arch: Architecture) -> Re
             pct(oracle_min),
             pct(oracle_max),
         ),
+        short: Some(format!(
+            "best run per delay {} over d = {}; the beam oracle {}–{}",
+            range(&nb),
+            delay_list(&nb.iter().map(|p| p.0).collect::<Vec<_>>()),
+            pct(oracle_min),
+            pct(oracle_max),
+        )),
         verdict: if nb.is_empty() {
             Verdict::NotTestable
         } else {

@@ -31,6 +31,7 @@ pub(super) fn fig5_9(r: &Results, p: &Profiles, _arch: Architecture) -> Result<C
             fmt(le),
             fmt(ln)
         ),
+        short: None,
         verdict: esfq_above_at27(ceiling27, le, ln),
         why: "not testable if < 10 % of the starts survive the delay (or a learner has no d = 27 curve); else confirmed if ESFQ's mean over episodes 61–120 is above NFQ's".into(),
     })
@@ -57,6 +58,7 @@ pub(super) fn fig5_9_spread(r: &Results, p: &Profiles, _arch: Architecture) -> R
             pts(se),
             pts(sn)
         ),
+        short: None,
         verdict: esfq_above_at27(ceiling27, se, sn),
         why: "not testable if < 10 % of the starts survive the delay (or a learner has no d = 27 curve); else confirmed if ESFQ's mean standard deviation is the larger".into(),
     })

@@ -57,6 +57,10 @@ pub(super) fn fig5_10_esfq(r: &Results, p: &Profiles, arch: Architecture) -> Res
                 format!("; {}", which.join("; "))
             },
         ),
+        short: Some(format!(
+            "{eh:.0} of {ea:.0} runs reach 80 % within 120 episodes{}, at the delays where the beam oracle does",
+            if held { ", held out too" } else { "" }
+        )),
         verdict: if ea == 0.0 {
             Verdict::NotTestable
         } else if eh == 0.0 {
@@ -132,6 +136,7 @@ pub(super) fn fig5_10_nfq(r: &Results, p: &Profiles, _arch: Architecture) -> Res
         ),
         // `oracle_allows` decides which delays count (the ceiling where the oracle was not
         // run); the maxima above only describe them.
+        short: None,
         verdict: if na == 0.0 {
             Verdict::NotTestable
         } else if nh == 0.0 {

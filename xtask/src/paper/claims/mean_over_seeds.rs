@@ -149,6 +149,15 @@ pub(super) fn fig5_8(r: &Results, p: &Profiles, arch: Architecture) -> Result<Cl
                 roomy_tallies.join("; ")
             }
         ),
+        short: Some(
+            match tallies.iter().max_by_key(|(_, t)| (t.0, std::cmp::Reverse(t.1))) {
+                Some((v, (b, w, o, _))) => format!(
+                    "ESFQ − delay-line NFQ at {} delays: `{v}` above 0 at {b}, below 0 at {w}, interval containing 0 at {o}",
+                    informative.len()
+                ),
+                None => "no delay where some learner learns".into(),
+            },
+        ),
         verdict: if informative.is_empty() || tallies.is_empty() {
             Verdict::NotTestable
         } else {

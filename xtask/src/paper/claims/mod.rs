@@ -117,6 +117,9 @@ pub struct Claim {
     pub claim: &'static str,
     pub thesis: &'static str,
     pub ours: String,
+    /// The claims table's "ours" cell where `ours` runs past [`SHORT_WORDS`] words; the
+    /// full `ours` stands beside the rule in the rules table.
+    pub short: Option<String>,
     pub verdict: Verdict,
     pub why: String,
 }
@@ -134,6 +137,16 @@ fn judge_both(judge: Judge, r: &Results, p: &Profiles) -> Result<Claim> {
         c.extended = Some((e.verdict, e.ours));
     }
     Ok(c)
+}
+
+/// The most words an "ours" cell of the claims table may hold (issue 40).
+pub const SHORT_WORDS: usize = 25;
+
+impl Claim {
+    /// The claims table's "ours" cell.
+    pub fn cell(&self) -> &str {
+        self.short.as_deref().unwrap_or(&self.ours)
+    }
 }
 
 /// The second verdict column's cell: the extensions' verdict, or a dash where the
@@ -185,24 +198,47 @@ pub fn claims(r: &Results, p: &Profiles) -> Result<Vec<Claim>> {
     CLAIMS.iter().map(|judge| judge_both(*judge, r, p)).collect()
 }
 
-/// The claims table in Markdown.
+/// The claims table in Markdown: short "ours" cells; the rules are in [`rules_table`].
 pub fn claims_table(r: &Results, p: &Profiles) -> Result<String> {
     let mut s = format!(
-        "| where | claim | thesis | ours | profile | {} | {} | rule |\n|---|---|---|---|---|---|---|---|\n",
+        "| where | claim | thesis | ours | profile | {} | {} |\n|---|---|---|---|---|---|---|\n",
         Architecture::Thesis.heading(),
         Architecture::Extensions.heading()
     );
     for c in claims(r, p)? {
+        let words = super::first_page::words(c.cell());
+        if words > SHORT_WORDS {
+            bail!(
+                "claim `{}`: its \"ours\" cell has {words} words (at most {SHORT_WORDS}): give it a `short`",
+                c.id
+            );
+        }
         s.push_str(&format!(
-            "| {} | {} | {} | {} | `{}` | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | `{}` | {} | {} |\n",
             c.section,
             c.claim,
             c.thesis,
-            c.ours,
+            c.cell(),
             c.profile,
             c.verdict.text(),
             extended_cell(&c),
-            c.why
+        ));
+    }
+    Ok(s)
+}
+
+/// Every claim's rule, with "ours" in full (and our extensions' where it differs),
+/// keyed by the claim's id as `{{verdict ID …}}` names it.
+pub fn rules_table(r: &Results, p: &Profiles) -> Result<String> {
+    let mut s = String::from("| claim | where | ours, in full | rule |\n|---|---|---|---|\n");
+    for c in claims(r, p)? {
+        let ext = c
+            .extended
+            .as_ref()
+            .map_or(String::new(), |(_, ours)| format!(" With our extensions: {ours}."));
+        s.push_str(&format!(
+            "| `{}` | {} | {}.{ext} | {} |\n",
+            c.id, c.section, c.ours, c.why
         ));
     }
     Ok(s)

@@ -51,6 +51,13 @@ pub(super) fn fig5_11(r: &Results, p: &Profiles, _arch: Architecture) -> Result<
                 .reduce(f64::min)
                 .map_or(String::new(), |e| format!(", the earliest in episode {e:.0}"))
         ),
+        short: Some(format!(
+            "median seed {} ({read}), best seed {}; {} of {} seeds reach 80 %",
+            pct(median),
+            pct(best_mc),
+            first80.len(),
+            mc.frame().height(),
+        )),
         verdict: if median >= 100.0 {
             Verdict::Confirmed
         } else if median >= 80.0 {
@@ -92,6 +99,7 @@ pub(super) fn fig5_11_trace(r: &Results, p: &Profiles, _arch: Architecture) -> R
                 _ => String::new(),
             }
         ),
+        short: None,
         verdict: if to_goal.is_empty() {
             Verdict::NotReproduced
         } else if 2 * to_goal.len() > runs {

@@ -58,6 +58,12 @@ pub(super) fn ridge_pendulum(r: &Results, p: &Profiles, _arch: Architecture) -> 
                 ""
             }
         ),
+        short: Some(format!(
+            "ridge {} vs MLP {} ({read}){}",
+            pct(rb),
+            pct(mb),
+            if mb < 20.0 { "; both fail" } else { "" }
+        )),
         verdict: comparative(
             mb >= 20.0,
             if rb < 20.0 {
@@ -115,6 +121,12 @@ pub(super) fn large_reservoir(r: &Results, p: &Profiles, _arch: Architecture) ->
             pct(at_smallest),
             pct(mlp_best)
         ),
+        short: Some(format!(
+            "linear readout, N = {largest:.0}: {} (N = {smallest:.0}: {}); MLP readout: {} ({read})",
+            pct(at_largest),
+            pct(at_smallest),
+            pct(mlp_best)
+        )),
         verdict: comparative(
             mlp_best >= 20.0,
             if at_largest < 20.0 {

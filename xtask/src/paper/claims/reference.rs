@@ -55,6 +55,10 @@ pub(super) fn nfq_reference(r: &Results, p: &Profiles, _arch: Architecture) -> R
             spread(&held),
             spread(&second),
         ),
+        short: Some(format!(
+            "{fast} of {seeds} seeds reach {SUCCESS_PCT:.0} % by episode {EPISODES_TO_80_WITHIN}; best-episode policies on the held-out starts {}",
+            spread(&held)
+        )),
         verdict: if seeds == 0 {
             Verdict::NotTestable
         } else if 2 * fast >= seeds {

@@ -22,6 +22,7 @@ pub(super) fn fig5_5(r: &Results, p: &Profiles, _arch: Architecture) -> Result<C
         claim: "1561 of 5600 searched configurations reached > 80 %",
         thesis: "1561 of 5600 (28 %)",
         ours: format!("{hit} of {n} ({})", pct(100.0 * hit as f64 / n.max(1) as f64)),
+        short: None,
         verdict: if n == 0 {
             Verdict::NotTestable
         } else if (hit as f64) < 0.05 * n as f64 {
@@ -53,6 +54,14 @@ pub(super) fn fig5_4(r: &Results, p: &Profiles, _arch: Architecture) -> Result<C
                 format!("over the {hit} successful configurations")
             }
         ),
+        short: Some(format!(
+            "{agree} of {of} signs as stated, {}",
+            if fallback {
+                "over the best quarter of each delay (no successful configuration)"
+            } else {
+                "over the successful configurations"
+            }
+        )),
         verdict: if fallback {
             Verdict::NotTestable
         } else if agree == of {
@@ -105,6 +114,7 @@ pub(super) fn fig5_6(r: &Results, p: &Profiles, _arch: Architecture) -> Result<C
             pct(100.0 * ls as f64 / ns.max(1) as f64),
             pct(100.0 * la as f64 / na.max(1) as f64)
         ),
+        short: None,
         verdict: if fallback {
             Verdict::NotTestable
         } else if ls as f64 >= 0.9 * ns as f64 {
@@ -163,6 +173,12 @@ pub(super) fn fig5_5_ranges(r: &Results, p: &Profiles, _arch: Architecture) -> R
                 .collect::<Vec<_>>()
                 .join(", ")
         ),
+        short: Some(format!(
+            "{} of the {} ranges hold more of the {} than of all configurations",
+            ranges.iter().filter(|(_, _, _, sel, all)| sel > all).count(),
+            ranges.len(),
+            if fallback { "best quarters" } else { "successful set" }
+        )),
         verdict: if fallback {
             Verdict::NotTestable
         } else {
