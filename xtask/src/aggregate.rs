@@ -12,7 +12,6 @@ use polars::prelude::*;
 use polars_io::prelude::*;
 use polars_lazy::prelude::*;
 
-use esfq::esn::{Reservoir, spectral_radius};
 use esfq::learner::RunRecord;
 
 use crate::cache::write_atomic;
@@ -20,9 +19,13 @@ use crate::experiment::{Cell, Experiment, MatrixDecl, ParameterDecl};
 use crate::targets::Table;
 
 mod bounds;
+mod grid;
+mod reservoir;
 mod traces;
 
 pub use bounds::{floors, upper_bound};
+pub use grid::grid_choice;
+pub use reservoir::{matrices, search_space};
 pub use traces::{trace_ends, traces};
 
 /// The episode number by which fig 5.10 asks for 80 % (thesis: 120 episodes).
@@ -306,58 +309,6 @@ pub fn episodes_to_80(per_seed: &DataFrame) -> Result<DataFrame> {
     Ok(sorted(lf, &keys).collect()?)
 }
 
-/// Reservoir matrices drawn by the library, long form, and their measured spectra.
-pub fn matrices(decls: &[MatrixDecl]) -> Result<(DataFrame, DataFrame)> {
-    let (mut panel, mut row, mut column, mut weight) = (vec![], vec![], vec![], vec![]);
-    let (mut names, mut sizes, mut radii, mut zeros, mut norms) = (vec![], vec![], vec![], vec![], vec![]);
-    for d in decls {
-        // The input dimension does not affect W; 4 is the cart-pole's.
-        let r = Reservoir::generate(&d.reservoir, 4, d.seed)?;
-        let w = r.w();
-        for i in 0..w.nrows() {
-            for j in 0..w.ncols() {
-                panel.push(d.name.clone());
-                row.push(i as i64);
-                column.push(j as i64);
-                weight.push(w[(i, j)]);
-            }
-        }
-        names.push(d.name.clone());
-        sizes.push(w.nrows() as i64);
-        radii.push(spectral_radius(w)?);
-        zeros.push(w.iter().filter(|v| **v == 0.0).count() as f64 / w.len() as f64);
-        norms.push(w.norm());
-    }
-    let long = df!("panel" => panel, "row" => row, "col" => column, "weight" => weight)?;
-    let summary = df!(
-        "panel" => names,
-        "size" => sizes,
-        "spectral_radius" => radii,
-        "zero_fraction" => zeros,
-        "frobenius_norm" => norms,
-    )?;
-    Ok((long, summary))
-}
-
-/// The declared search space, one row per parameter (Table 5.1).
-pub fn search_space(params: &[ParameterDecl]) -> Result<DataFrame> {
-    let kind = |p: &ParameterDecl| {
-        serde_json::to_value(p.kind)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default()
-    };
-    Ok(df!(
-        "parameter" => params.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
-        "values" => params.iter().map(ParameterDecl::values_text).collect::<Vec<_>>(),
-        "kind" => params.iter().map(kind).collect::<Vec<_>>(),
-        "optimized" => params.iter().map(ParameterDecl::is_optimized).collect::<Vec<_>>(),
-        "only_with_readout" => params.iter().map(|p| p.when.clone().unwrap_or_default()).collect::<Vec<_>>(),
-        "config_key" => params.iter().map(|p| p.key.clone()).collect::<Vec<_>>(),
-        "description" => params.iter().map(|p| p.description.clone()).collect::<Vec<_>>(),
-    )?)
-}
-
 /// Tables longer than this get no CSV mirror: the full profile's per-episode table
 /// (≈ 360 000 rows) would be ≈ 35 MB of text per target, 20× its Parquet file.
 pub const CSV_MAX_ROWS: usize = 50_000;
@@ -390,105 +341,6 @@ pub fn write(dir: &Path, name: &str, df: &mut DataFrame) -> Result<Vec<PathBuf>>
 
 /// A cell with its cached record.
 type Run = (Cell, RunRecord);
-
-/// Every declared grid (`crate::experiment::Grid`) judged on its runs: per member, the
-/// mean over its runs (every delay and seed of the profile) of the run's best test on
-/// the test set, and which member is chosen (the highest; the first declared among
-/// equals). Returns every cell the other tables see: the cells of learners without a
-/// grid, and the chosen member's relabelled as the grid's learner, so that every table
-/// reports the chosen point under the declared name (its held-out columns were not used
-/// to choose); every member's figures are in the returned `grid_choice` table only.
-/// Members without runs in the profile are left out; a grid none of whose members ran
-/// gives no row.
-pub fn grid_choice(cells: &[Run], experiments: &[&Experiment]) -> Result<(Vec<Run>, Option<DataFrame>)> {
-    let (mut exp, mut learner, mut parameter, mut value, mut member, mut runs, mut crit, mut chosen) =
-        (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
-    let (mut held, mut last) = (vec![], vec![]);
-    let is_member = |c: &Cell| {
-        experiments.iter().any(|e| {
-            e.name == c.identity.experiment
-                && e.grids()
-                    .iter()
-                    .any(|g| g.members.iter().any(|m| m.0 == c.identity.learner))
-        })
-    };
-    let mut kept: Vec<Run> = cells.iter().filter(|(c, _)| !is_member(c)).cloned().collect();
-    for e in experiments {
-        for g in e.grids() {
-            // (member, value, its runs, mean best test)
-            let mut scored: Vec<(&str, f64, Vec<&Run>, f64)> = Vec::new();
-            for (m, x) in &g.members {
-                let mut mine: Vec<&Run> = cells
-                    .iter()
-                    .filter(|(c, _)| c.identity.experiment == e.name && c.identity.learner == *m)
-                    .collect();
-                if mine.is_empty() {
-                    continue;
-                }
-                mine.sort_by_key(|(c, _)| (c.identity.delay, c.identity.seed));
-                let best = |r: &RunRecord| r.episodes.iter().map(|ep| ep.test.goal_reach_pct).fold(0.0, f64::max);
-                let mean = mine.iter().map(|(_, r)| best(r)).sum::<f64>() / mine.len() as f64;
-                scored.push((m, *x, mine, mean));
-            }
-            let Some(top) = scored
-                .iter()
-                .enumerate()
-                .fold(None::<(usize, f64)>, |acc, (i, s)| match acc {
-                    Some((_, m)) if m >= s.3 => acc,
-                    _ => Some((i, s.3)),
-                })
-                .map(|(i, _)| i)
-            else {
-                continue;
-            };
-            for (i, (m, x, mine, mean)) in scored.iter().enumerate() {
-                exp.push(e.name.clone());
-                learner.push(g.learner.clone());
-                parameter.push(g.parameter.clone());
-                value.push(*x);
-                member.push(m.to_string());
-                runs.push(mine.len() as i64);
-                crit.push(*mean);
-                chosen.push(i == top);
-                let n = mine.len() as f64;
-                let on_held_out: Option<Vec<f64>> = mine
-                    .iter()
-                    .map(|(_, r)| r.held_out.as_ref().map(|h| h.best.goal_reach_pct))
-                    .collect();
-                held.push(on_held_out.map(|v| v.iter().sum::<f64>() / n));
-                last.push(
-                    mine.iter()
-                        .map(|(_, r)| r.episodes.last().map_or(0.0, |e| e.test.goal_reach_pct))
-                        .sum::<f64>()
-                        / n,
-                );
-                if i == top {
-                    for (c, r) in mine {
-                        let mut c = c.clone();
-                        c.identity.learner = g.learner.clone();
-                        kept.push((c, r.clone()));
-                    }
-                }
-            }
-        }
-    }
-    if exp.is_empty() {
-        return Ok((kept, None));
-    }
-    let df = df!(
-        "experiment" => exp,
-        "learner" => learner,
-        "parameter" => parameter,
-        "value" => value,
-        "member" => member,
-        "runs" => runs,
-        "mean_max_goal_reach_pct" => crit,
-        "mean_final_goal_reach_pct" => last,
-        "mean_held_out_best_pct" => held,
-        "chosen" => chosen,
-    )?;
-    Ok((kept, Some(df)))
-}
 
 /// Build and write every table `tables` asks for.
 pub fn write_tables(

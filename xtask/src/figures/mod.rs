@@ -12,11 +12,13 @@ mod canvas;
 mod capacity;
 mod charts;
 mod columns;
+mod forest;
 mod headline;
 mod looks;
 mod matrices;
 mod probes;
 mod readings;
+mod reservoir;
 mod runs;
 pub(crate) mod search;
 
@@ -127,14 +129,14 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "ablation" => readings::ablation(&job)?,
         "second-reading" | "working-reading" => readings::reading(&job)?,
         "headline" => headline::headline(&job)?,
-        "memory-capacity" => build::memory_capacity(&job)?,
-        "probes" => build::probes(&job)?,
+        "memory-capacity" => reservoir::memory_capacity(&job)?,
+        "probes" => reservoir::probes(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
         "fig5.11" => build::fig5_11(&job)?,
         "fig5.9" => build::fig5_9(&job)?,
         "fig5.10" => build::fig5_10(&job)?,
-        "fig5.3" => build::fig5_3(&job)?,
-        "tab5.1" => build::tab5_1(&job)?,
+        "fig5.3" => reservoir::fig5_3(&job)?,
+        "tab5.1" => reservoir::tab5_1(&job)?,
         _ if crate::targets::is_generic(target) => build::generic(&job)?,
         other => return Err(anyhow!("no drawing function for {other} yet")),
     };

@@ -9,7 +9,8 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use super::build::{Drawn, Job, THESIS_90, all_stem, fig5_9, fig5_10};
-use super::charts::{ByDelay, Effects, Stacked};
+use super::charts::{ByDelay, Stacked};
+use super::forest::Effects;
 use super::*;
 
 /// One panel per learner, in first-seen order: each arm's bars over delay.
