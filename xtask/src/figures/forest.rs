@@ -1,6 +1,8 @@
 //! The forest plot of the readings studies (sensitivity, the literal-path audit):
-//! each factor's effect with its interval, one panel per learner. Split from
-//! `charts.rs`.
+//! each factor's effect with its interval, one panel per learner, or with several
+//! delays one panel per learner and delay, each with an x scale of its own: an effect
+//! of 60 points without a delay would otherwise squeeze the 1–5-point effects behind a
+//! delay onto a few pixels. Split from `charts.rs`.
 
 use super::*;
 
@@ -26,6 +28,9 @@ impl Figure for Effects {
     where
         DB::ErrorType: 'static,
     {
+        if self.range.is_none() && self.delays().len() > 1 {
+            return self.draw_per_delay(root);
+        }
         let root = root.titled(&self.title, ("sans-serif", 16))?;
         let (plots, key) = root.split_vertically(root.dim_in_pixel().1 * 92 / 100);
         let n = self.panels.len().max(1);
@@ -114,5 +119,157 @@ impl Figure for Effects {
             key.draw(&Text::new(format!("d = {d:.0}"), (px + 32, py - 7), ("sans-serif", 14)))?;
         }
         Ok(())
+    }
+}
+
+impl Effects {
+    /// Every delay of every panel, ascending.
+    fn delays(&self) -> Vec<f64> {
+        let mut d: Vec<f64> = self
+            .panels
+            .iter()
+            .flat_map(|p| p.1.values().flatten().map(|q| q.0))
+            .collect();
+        d.sort_by(f64::total_cmp);
+        d.dedup();
+        d
+    }
+
+    /// The pixel size that gives each (learner, delay) panel room for its factor rows.
+    pub(super) fn size(&self) -> (u32, u32) {
+        let (rows, cols) = (self.panels.len().max(1) as u32, self.delays().len().max(1) as u32);
+        if self.range.is_some() || cols == 1 {
+            return SIZE;
+        }
+        (self.label_width + 230 * cols, 70 + 300 * rows)
+    }
+
+    /// A grid: a row per learner, a column per delay, each panel's x axis symmetric
+    /// about 0 and just beyond its own intervals; factor names in the first column.
+    fn draw_per_delay<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let root = root.titled(&self.title, caption_font(root, &self.title))?;
+        let delays = self.delays();
+        let factors: Vec<String> = {
+            let mut f: Vec<String> = self.panels.iter().flat_map(|p| p.1.keys().cloned()).collect();
+            f.sort();
+            f.dedup();
+            f
+        };
+        let rows = factors.len().max(1) as f64;
+        let (w, _) = root.dim_in_pixel();
+        let (labels, grid) = root.split_horizontally(self.label_width.min(w / 3));
+        let areas = grid.split_evenly((self.panels.len().max(1), delays.len()));
+        let cells = labels.split_evenly((self.panels.len().max(1), 1));
+        for (r, (learner, series)) in self.panels.iter().enumerate() {
+            // The learner's name and its factor names, left of its row of panels.
+            let label_area = &cells[r];
+            let (_, lh) = label_area.dim_in_pixel();
+            label_area.draw(&Text::new(learner.clone(), (4, 4), ("sans-serif", 15)))?;
+            let (top, bottom) = (PANEL_TOP as f64, 32.0);
+            for (i, f) in factors.iter().enumerate() {
+                let y = top + (lh as f64 - top - bottom) * (rows - 1.0 - i as f64 + 0.5) / rows;
+                label_area.draw(&Text::new(f.clone(), (6, y as i32 - 6), ("sans-serif", 12)))?;
+            }
+            for (j, d) in delays.iter().enumerate() {
+                let area = &areas[r * delays.len() + j];
+                // (factor's row, mean effect, interval) of this learner at this delay.
+                let points: Vec<(usize, f64, Interval)> = factors
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, f)| series.get(f)?.iter().find(|p| p.0 == *d).map(|&(_, m, e)| (i, m, e)))
+                    .collect();
+                let reach = points
+                    .iter()
+                    .map(|&(_, m, e)| e.map_or(m.abs(), |(lo, hi)| lo.abs().max(hi.abs())))
+                    .filter(|v| v.is_finite())
+                    .fold(1.0f64, f64::max);
+                let x = nice_reach(reach * 1.1);
+                let mut builder = ChartBuilder::on(area);
+                // The delay names the top row's panels; lower rows get the same room.
+                if r == 0 {
+                    builder.caption(format!("d = {d:.0}"), ("sans-serif", 14)).margin_top(4);
+                } else {
+                    builder.margin_top(PANEL_TOP);
+                }
+                let mut chart = builder
+                    .margin_left(12)
+                    .margin_right(16)
+                    .x_label_area_size(32)
+                    .y_label_area_size(0)
+                    .build_cartesian_2d(-x..x, -0.5f64..rows - 0.5)?;
+                let last = r + 1 == self.panels.len();
+                chart
+                    .configure_mesh()
+                    .x_desc(if last { self.x_desc } else { "" })
+                    .x_labels(5)
+                    .y_labels(factors.len().max(1))
+                    .x_label_formatter(&|v| {
+                        if v.fract().abs() < 1e-9 {
+                            format!("{v:.0}")
+                        } else {
+                            format!("{v:.1}")
+                        }
+                    })
+                    .light_line_style(WHITE.mix(0.0))
+                    .label_style(("sans-serif", 11))
+                    .axis_desc_style(("sans-serif", 11))
+                    .draw()?;
+                chart.draw_series(std::iter::once(PathElement::new(
+                    vec![(0.0, -0.5), (0.0, rows - 0.5)],
+                    BLACK.stroke_width(1),
+                )))?;
+                let c = colour(j);
+                for (i, m, e) in points {
+                    // Factor 0 at the bottom, as the names left of the row.
+                    let y = i as f64;
+                    if let Some((lo, hi)) = e {
+                        chart.draw_series(std::iter::once(PathElement::new(
+                            vec![(lo.max(-x), y), (hi.min(x), y)],
+                            c.stroke_width(2),
+                        )))?;
+                    }
+                    if m.is_finite() {
+                        chart.draw_series(std::iter::once(Circle::new((m.clamp(-x, x), y), 3, c.filled())))?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A 95 % interval, where the table has one.
+type Interval = Option<(f64, f64)>;
+
+/// Pixels above a panel's plotting area: the top row's caption and margin, the
+/// others' margin; the factor names left of a row are placed with it.
+const PANEL_TOP: u32 = 24;
+
+/// The smallest of 1, 2, 5 × 10^k at or above `v`: an axis end a reader can read.
+fn nice_reach(v: f64) -> f64 {
+    let v = v.max(0.5);
+    let e = 10f64.powf(v.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * e)
+        .find(|x| *x >= v)
+        .unwrap_or(10.0 * e)
+        .min(100.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nice_reach;
+
+    #[test]
+    fn axis_ends_are_one_two_or_five_times_a_power_of_ten() {
+        assert_eq!(nice_reach(0.3), 0.5);
+        assert_eq!(nice_reach(1.7), 2.0);
+        assert_eq!(nice_reach(4.0), 5.0);
+        assert_eq!(nice_reach(63.0), 100.0);
+        assert_eq!(nice_reach(12.0), 20.0);
     }
 }

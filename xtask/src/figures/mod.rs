@@ -367,6 +367,9 @@ mod tests {
             // Two readings stacked: twice the panel height and a title.
             let size = if matches!(t.name, "second-reading" | "working-reading" | "headline") {
                 (1000, 1160)
+            } else if matches!(t.name, "sensitivity" | "literal-audit" | "literal-audit-confirm") {
+                // A panel per learner and delay: 2 learners × 2 delays in these tables.
+                (120 + 230 * 2, 70 + 300 * 2)
             } else {
                 SIZE
             };
@@ -393,7 +396,7 @@ mod tests {
             if t.name == "sensitivity" {
                 let held_out = fdir.join("sensitivity-held-out-test.png");
                 assert!(files.contains(&held_out), "{files:?}");
-                assert_eq!(png_size(&held_out), SIZE);
+                assert_eq!(png_size(&held_out), size);
             }
         }
     }

@@ -86,7 +86,7 @@ fn effects(job: &Job, df: &DataFrame, measure: &str, what: &str, stem: &Path) ->
         x_desc: "effect [points of goal reach]",
         label_width: 120,
     };
-    render(&f, stem)
+    render_sized(&f, stem, f.size())
 }
 
 /// The ablation of the second reading (issue 38): per learner, each arm's held-out
