@@ -273,4 +273,54 @@ pub(super) mod tests {
         ]));
         assert!(choose(&e).unwrap().fallback);
     }
+
+    /// Fig 5.10's held-out replays (issue 38): every cell is its source reading's cell of
+    /// the same learner, delay and seed index, on the same run seed, with 120 episodes and
+    /// the first 80 % policy judged on the held-out starts, and nothing else changed.
+    #[test]
+    fn the_fig5_10_replays_are_their_readings_cells_cut_to_120_episodes_with_first_reaching() {
+        use crate::experiment::{Experiment, merge};
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../experiments");
+        // Fig 5.10's first 120 episodes (a profile that runs fewer keeps its own).
+        let extra = |episodes: usize| -> toml::Table {
+            toml::from_str(&format!(
+                "episodes = {}\ntest = {{ held_out = {{ first_reaching = {:.1} }} }}",
+                episodes.min(crate::aggregate::EPISODES_TO_80_WITHIN as usize),
+                crate::aggregate::SUCCESS_PCT
+            ))
+            .unwrap()
+        };
+        for (replay, source) in [
+            ("fig5.10-held-out", "esfq-vs-nfq"),
+            ("fig5.10-held-out-second", "second-reading"),
+        ] {
+            let r = Experiment::load(&dir.join(format!("{replay}.toml"))).unwrap();
+            let s = Experiment::load(&dir.join(format!("{source}.toml"))).unwrap();
+            for profile in crate::experiment::PROFILES {
+                let key = |c: &crate::experiment::Cell| (c.identity.learner.clone(), c.identity.delay, c.identity.seed);
+                let src: std::collections::BTreeMap<_, _> =
+                    s.cells(profile).unwrap().into_iter().map(|c| (key(&c), c)).collect();
+                let cells = r.cells(profile).unwrap();
+                assert!(!cells.is_empty(), "{replay} {profile}");
+                for c in &cells {
+                    let from = &src[&key(c)];
+                    assert_eq!(
+                        c.config.seed,
+                        from.config.seed,
+                        "{replay} {profile}: {}",
+                        c.identity.label()
+                    );
+                    let mut expected = unseeded(&from.config);
+                    merge(&mut expected, &extra(from.config.episodes));
+                    let expected = esfq::config::RunConfig::from_toml(&toml::to_string(&expected).unwrap()).unwrap();
+                    assert_eq!(
+                        unseeded(&expected),
+                        unseeded(&c.config),
+                        "{replay} {profile}: {}",
+                        c.identity.label()
+                    );
+                }
+            }
+        }
+    }
 }
