@@ -80,6 +80,18 @@ pub enum Table {
 
 use Table::*;
 
+/// A reading of fig 5.7-5.10's experiment (second-reading, working-reading): their
+/// tables under its own ceiling and floors; the episodes stay in the cells.
+const READING_TABLES: &[Table] = &[
+    PerSeed,
+    MaxGoalReach,
+    LearningCurves,
+    EpisodesTo80,
+    UpperBound,
+    Floors,
+    Bootstrap,
+];
+
 /// Every target, in the thesis' order.
 pub const TARGETS: &[Target] = &[
     Target {
@@ -262,33 +274,15 @@ pub const TARGETS: &[Target] = &[
         name: "second-reading",
         description: "fig 5.7-5.10 under the readings the sensitivity study's rule picked, beside the literal reading (not in the thesis)",
         experiments: &["second-reading"],
-        // Fig 5.7-5.10's tables under this reading (its own ceiling and floors, since
-        // the delay queue's reading moves them); the episodes stay in the cells.
-        tables: &[
-            PerSeed,
-            MaxGoalReach,
-            LearningCurves,
-            EpisodesTo80,
-            UpperBound,
-            Floors,
-            Bootstrap,
-        ],
+        // The delay queue's reading moves the ceiling and floors: its own.
+        tables: READING_TABLES,
         reads: &["fig5.7", "fig5.8"],
     },
     Target {
         name: "working-reading",
         description: "fig 5.7-5.10 under the working reading the ablation's rule picked (queue filled with the first choice, fresh MLP weights each Q iteration), beside the literal reading (not in the thesis)",
         experiments: &["working-reading"],
-        // As second-reading's: fig 5.7-5.10's tables under its own ceiling and floors.
-        tables: &[
-            PerSeed,
-            MaxGoalReach,
-            LearningCurves,
-            EpisodesTo80,
-            UpperBound,
-            Floors,
-            Bootstrap,
-        ],
+        tables: READING_TABLES,
         reads: &["fig5.7", "fig5.8"],
     },
     Target {

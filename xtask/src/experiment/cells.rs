@@ -37,17 +37,18 @@ pub struct Cell {
 impl Cell {
     /// The cell of `identity` with the declared run config `declared` (its delay and
     /// derived seed are set here), resolved and keyed.
-    pub fn build(identity: Identity, declared: Table) -> Result<Cell> {
+    pub fn build(identity: Identity, mut declared: Table) -> Result<Cell> {
         let seed = identity.run_seed();
-        Self::build_with_seed(identity, seed, declared)
+        Self::build_with_seed(identity, seed, &mut declared)
     }
 
     /// As [`Cell::build`], with the run seed given (another identity's, for a learner
-    /// that runs on another learner's seeds).
-    pub fn build_with_seed(identity: Identity, seed: u64, mut declared: Table) -> Result<Cell> {
+    /// that runs on another learner's seeds). `declared` is left as the library parsed
+    /// it, delay and seed set, for a message that names where a bad value came from.
+    pub fn build_with_seed(identity: Identity, seed: u64, declared: &mut Table) -> Result<Cell> {
         declared.insert("delay".into(), Value::Integer(identity.delay as i64));
         declared.insert("seed".into(), Value::Integer(seed as i64));
-        let config = RunConfig::from_toml(&toml::to_string(&declared)?)?;
+        let config = RunConfig::from_toml(&toml::to_string(&*declared)?)?;
         let key = cache_key(&identity, &config);
         Ok(Cell { identity, key, config })
     }
@@ -167,9 +168,8 @@ impl Experiment {
                         ..identity.clone()
                     }
                     .run_seed();
-                    let merged = declared.clone();
-                    let cell = Cell::build_with_seed(identity, run_seed, declared)
-                        .map_err(|e| self.blame(&e.to_string(), &merged, name, *line, profile, p.line))?;
+                    let cell = Cell::build_with_seed(identity, run_seed, &mut declared)
+                        .map_err(|e| self.blame(&e.to_string(), &declared, name, *line, profile, p.line))?;
                     cells.push(cell);
                 }
             }
@@ -177,7 +177,8 @@ impl Experiment {
         Ok(cells)
     }
 
-    /// A cell's config error as the user's file has it: the line and table that set
+    /// A cell's config error as the user's file has it (`merged`: the config as the
+    /// library parsed it): the line and table that set
     /// the failing key last ([`super::locate`]), else the learner and profile it arose
     /// in.
     fn blame(
@@ -192,10 +193,7 @@ impl Experiment {
         use super::locate::{Layer, index, origin, path_of, plain};
         let file = self.path.display();
         let located = std::fs::read_to_string(&self.path).ok().and_then(|text| {
-            let mut with_cell = merged.clone();
-            with_cell.insert("delay".into(), Value::Integer(0));
-            with_cell.insert("seed".into(), Value::Integer(0));
-            let mut path = path_of(e, &toml::to_string(&with_cell).ok()?)?;
+            let mut path = path_of(e, &toml::to_string(merged).ok()?)?;
             let at = |p: &[&str]| p.iter().map(|s| s.to_string()).collect::<Vec<_>>();
             let mut layers = vec![
                 Layer {

@@ -149,19 +149,16 @@ impl ByDelay {
     /// The same figure at delays up to `d` only: the main panels show d ≤ 10, where
     /// something happens; the whole range goes to an appendix figure.
     pub(super) fn up_to(&self, d: f64) -> ByDelay {
-        let keep = |v: &[(f64, f64)]| v.iter().copied().filter(|p| p.0 <= d + 1e-9).collect();
-        ByDelay {
-            series: self
-                .series
-                .iter()
-                .map(|(k, v)| (k.clone(), v.iter().copied().filter(|p| p.0 <= d + 1e-9).collect()))
-                .collect(),
-            x_max: self.x_max.min(d),
-            bound: keep(&self.bound),
-            oracle: keep(&self.oracle),
-            floor: keep(&self.floor),
-            ..self.clone()
+        let inside = |p: &(f64, f64)| p.0 <= d + 1e-9;
+        let mut f = self.clone();
+        for points in f.series.values_mut() {
+            points.retain(|p| p.0 <= d + 1e-9);
         }
+        f.bound.retain(inside);
+        f.oracle.retain(inside);
+        f.floor.retain(inside);
+        f.x_max = f.x_max.min(d);
+        f
     }
 
     /// The legend in an area of its own, in the order the in-chart legend has: the

@@ -46,22 +46,8 @@ impl Figure for Effects {
             .fold(5.0f64, f64::max);
         let x = ((reach * 1.1 / 5.0).ceil() * 5.0).min(100.0);
         let (x_lo, x_hi) = self.range.unwrap_or((-x, x));
-        let factors: Vec<String> = {
-            let mut f: Vec<String> = self.panels.iter().flat_map(|p| p.1.keys().cloned()).collect();
-            f.sort();
-            f.dedup();
-            f
-        };
-        let delays: Vec<f64> = {
-            let mut d: Vec<f64> = self
-                .panels
-                .iter()
-                .flat_map(|p| p.1.values().flatten().map(|q| q.0))
-                .collect();
-            d.sort_by(f64::total_cmp);
-            d.dedup();
-            d
-        };
+        let factors = self.factors();
+        let delays = self.delays();
         let rows = factors.len().max(1) as f64;
         for (area, (learner, series)) in areas.iter().zip(&self.panels) {
             let names = factors.clone();
@@ -123,6 +109,14 @@ impl Figure for Effects {
 }
 
 impl Effects {
+    /// Every factor of every panel, sorted: the rows of each panel.
+    fn factors(&self) -> Vec<String> {
+        let mut f: Vec<String> = self.panels.iter().flat_map(|p| p.1.keys().cloned()).collect();
+        f.sort();
+        f.dedup();
+        f
+    }
+
     /// Every delay of every panel, ascending.
     fn delays(&self) -> Vec<f64> {
         let mut d: Vec<f64> = self
@@ -152,12 +146,7 @@ impl Effects {
     {
         let root = root.titled(&self.title, caption_font(root, &self.title))?;
         let delays = self.delays();
-        let factors: Vec<String> = {
-            let mut f: Vec<String> = self.panels.iter().flat_map(|p| p.1.keys().cloned()).collect();
-            f.sort();
-            f.dedup();
-            f
-        };
+        let factors = self.factors();
         let rows = factors.len().max(1) as f64;
         let (w, _) = root.dim_in_pixel();
         let (labels, grid) = root.split_horizontally(self.label_width.min(w / 3));

@@ -164,7 +164,7 @@ fn expand(inner: &str, r: &Results) -> Result<String> {
             };
             let reading = match *reading {
                 "literal" => None,
-                "answer" => Some(crate::headline::READING),
+                super::tables::ANSWER => Some(crate::headline::READING),
                 other => Some(other),
             };
             verdict_word(r, reading, id, profile, arch)
