@@ -218,6 +218,11 @@ pub struct RunConfig {
     /// Default: none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trace_start: Option<usize>,
+    /// Not in the thesis (issue 39): measure the reservoir before the first episode and
+    /// train on nothing when it carries none of its input ([`crate::screen`]).
+    /// Default: none (left out of the serialised config).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub screen: Option<crate::screen::ScreenConfig>,
 }
 
 fn default_episodes() -> usize {
@@ -248,6 +253,7 @@ impl RunConfig {
             readout: ReadoutConfig::default(),
             test: TestConfig::default(),
             trace_start: None,
+            screen: None,
         }
     }
 
@@ -291,6 +297,16 @@ impl RunConfig {
         self.costs.validate()?;
         self.memory.validate()?;
         self.readout.validate()?;
+        if let Some(s) = &self.screen {
+            s.validate()?;
+            if !matches!(self.memory, MemoryConfig::Reservoir(_)) {
+                return Err(Error::invalid(
+                    "screen",
+                    "set for a memory that is not a reservoir",
+                    "a reservoir memory (the screen measures an echo state network)",
+                ));
+            }
+        }
         if self.delay > 10_000 {
             return Err(Error::invalid("delay", self.delay, "0 … 10000 cycles"));
         }

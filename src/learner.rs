@@ -98,6 +98,10 @@ pub struct RunRecord {
     /// at 1, so a record of a first draw reads as before.
     #[serde(default = "one", skip_serializing_if = "is_one")]
     pub reservoir_draws: u32,
+    /// With `screen` in the config: what the screen measured of the reservoir, and
+    /// whether the run stopped there (then `episodes` is empty).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub screen: Option<crate::screen::ScreenRecord>,
 }
 
 fn one() -> u32 {
@@ -368,6 +372,21 @@ impl Learner {
     /// Run the whole protocol: `episodes` × (interaction, Q iteration, test).
     pub fn run(config: &RunConfig, observer: &mut dyn Observer) -> Result<RunRecord> {
         let mut learner = Learner::new(config)?;
+        let screen = match &config.screen {
+            Some(s) => Some(crate::screen::screen(config, s)?),
+            None => None,
+        };
+        if let Some(rejected) = screen.as_ref().filter(|s| s.rejected.is_some()) {
+            return Ok(RunRecord {
+                learner: config.learner_name(),
+                test_set: learner.test_set.clone(),
+                episodes: Vec::new(),
+                trace: None,
+                held_out: None,
+                reservoir_draws: learner.reservoir_draws(),
+                screen: Some(rejected.clone()),
+            });
+        }
         let mut episodes = Vec::with_capacity(config.episodes);
         // (episode, goal reach on the test set, readout weights) of the best so far,
         // kept only when a held-out evaluation will need the policy.
@@ -430,6 +449,7 @@ impl Learner {
             trace,
             held_out,
             reservoir_draws: learner.reservoir_draws(),
+            screen,
         })
     }
 

@@ -14,6 +14,7 @@
 //! - [`capacity`], [`probe`] and [`decode`]: the reservoir as a memory, measured before
 //!   learning (Jaeger's memory capacity; what of the delayed plant's hidden state a
 //!   linear decoder reads from a memory's features);
+//! - [`screen`]: a reservoir that carries none of its input, rejected before training;
 //! - [`config`]: the one validated configuration of a learning run.
 //!
 //! The library does no file I/O; the `esfq` binary and `xtask` do.
@@ -35,6 +36,7 @@ pub mod plant;
 pub mod probe;
 pub mod readout;
 pub mod rng;
+pub mod screen;
 
 pub use error::{Error, Result};
 

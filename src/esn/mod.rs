@@ -115,6 +115,16 @@ pub struct ReservoirParams {
     /// history. Default false (left out of the serialised config then).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub state_to_readout: bool,
+    /// Not in the thesis (issue 39): a factor on the fed-back action's column of W_in
+    /// beside `input_scaling`, so that a search can weigh the action against the
+    /// state; only with `action_feedback`. Default 1 (left out of the serialised
+    /// config then, and the draw is the same: the column is scaled after it).
+    #[serde(skip_serializing_if = "is_unit")]
+    pub feedback_scaling: f64,
+}
+
+fn is_unit(x: &f64) -> bool {
+    *x == 1.0
 }
 
 impl Default for ReservoirParams {
@@ -131,6 +141,7 @@ impl Default for ReservoirParams {
             washout: 10,
             action_feedback: false,
             state_to_readout: false,
+            feedback_scaling: 1.0,
         }
     }
 }
@@ -162,6 +173,20 @@ impl ReservoirParams {
                 &field("input_scaling"),
                 self.input_scaling,
                 "a finite number > 0",
+            ));
+        }
+        if !(self.feedback_scaling.is_finite() && self.feedback_scaling > 0.0) {
+            return Err(Error::invalid(
+                &field("feedback_scaling"),
+                self.feedback_scaling,
+                "a finite number > 0",
+            ));
+        }
+        if self.feedback_scaling != 1.0 && !self.action_feedback {
+            return Err(Error::invalid(
+                &field("feedback_scaling"),
+                self.feedback_scaling,
+                "1 without action_feedback = true (it scales the fed-back action)",
             ));
         }
         for (name, v) in [
@@ -255,6 +280,10 @@ impl Reservoir {
         let mut rng_in = stream(seed, Stream::ReservoirInput);
         let mut w_in = DMatrix::from_fn(n, inputs, |_, _| params.input_scaling * rng_in.random_range(-1.0..=1.0));
         zero_fraction(w_in.as_mut_slice(), params.input_sparsity, &mut rng_in);
+        if params.action_feedback && params.feedback_scaling != 1.0 {
+            // The fed-back action is the last input (u = s ⊕ a).
+            w_in.column_mut(inputs - 1).scale_mut(params.feedback_scaling);
+        }
         Ok(Reservoir::new(w_in, w, params.leaking_rate, params.activation))
     }
 
@@ -958,5 +987,41 @@ mod tests {
             scale_to_spectral_radius(w, 0.5),
             Err(Error::DegenerateReservoir { target: 0.5 })
         );
+    }
+
+    #[test]
+    fn feedback_scaling_scales_the_fed_back_actions_weights_alone() {
+        let fed = ReservoirParams {
+            action_feedback: true,
+            ..ReservoirParams::default()
+        };
+        let scaled = ReservoirParams {
+            feedback_scaling: 3.0,
+            ..fed.clone()
+        };
+        let (a, b) = (
+            Reservoir::generate(&fed, 5, 7).unwrap(),
+            Reservoir::generate(&scaled, 5, 7).unwrap(),
+        );
+        assert_eq!(a.w(), b.w());
+        for j in 0..4 {
+            assert_eq!(a.w_in().column(j), b.w_in().column(j));
+        }
+        assert_eq!(a.w_in().column(4) * 3.0, b.w_in().column(4));
+        assert!(a.w_in().column(4).iter().any(|w| *w != 0.0));
+        // Without action feedback it has nothing to scale.
+        let e = ReservoirParams {
+            feedback_scaling: 3.0,
+            ..ReservoirParams::default()
+        }
+        .validate()
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("memory.feedback_scaling") && e.contains("action_feedback"),
+            "{e}"
+        );
+        // At its default the field is left out of the serialised config.
+        assert!(!toml::to_string(&fed).unwrap().contains("feedback_scaling"));
     }
 }

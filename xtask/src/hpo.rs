@@ -58,6 +58,17 @@ pub struct Run {
     /// Why the configuration could not run (it then scores the worst loss, 100),
     /// e.g. a reservoir whose masked W is nilpotent and so cannot be rescaled.
     pub failed: Option<String>,
+    /// What the run's screen measured (`screen` in the objective), and why it trained
+    /// on nothing, if it did not: scored as the worst loss; on a first seed the
+    /// configuration is excluded from the budget (`crate::search`).
+    pub screen: Option<esfq::screen::ScreenRecord>,
+}
+
+impl Run {
+    /// Why the screen stopped this run before training, if it did.
+    pub fn rejected(&self) -> Option<&str> {
+        self.screen.as_ref().and_then(|s| s.rejected.as_deref())
+    }
 }
 
 /// The seed of one search: a hash of what it is, like a cell's.
@@ -98,7 +109,11 @@ fn cell(exp: &Experiment, profile: &str, space: &Space, u: &[f64], delay: usize,
 
 /// Mean and max over episodes of the test goal reach [%].
 fn goal_stats(record: &RunRecord) -> (f64, f64) {
-    let n = record.episodes.len().max(1) as f64;
+    if record.episodes.is_empty() {
+        // Screened out before training (an empty sum would be −0).
+        return (0.0, 0.0);
+    }
+    let n = record.episodes.len() as f64;
     let mean = record.episodes.iter().map(|e| e.test.goal_reach_pct).sum::<f64>() / n;
     (mean, record.max_goal_reach())
 }
@@ -206,6 +221,7 @@ fn drive(
                 continue 'search;
             }
             let mut told = Vec::new();
+            let mut excluded = Vec::new();
             for ((a, c), looked) in asked.into_iter().zip(looked) {
                 let record = match looked {
                     None => {
@@ -215,6 +231,7 @@ fn drive(
                             mean: 0.0,
                             max: 0.0,
                             failed: Some(why),
+                            screen: None,
                         };
                         searches[i].runs.insert((a.trial, a.seed), run);
                         told.push((a, 100.0));
@@ -230,11 +247,15 @@ fn drive(
                     mean,
                     max,
                     failed: None,
+                    screen: record.screen,
                 };
+                if run.rejected().is_some() && a.seed == 0 {
+                    excluded.push(a.trial);
+                }
                 searches[i].runs.insert((a.trial, a.seed), run);
                 told.push((a, 100.0 - mean));
             }
-            searches[i].search.tell(&told);
+            searches[i].search.tell_screened(&told, &excluded);
         }
     }
     Ok(searches)
@@ -296,7 +317,9 @@ pub fn evaluations(searches: &[Finished]) -> Result<DataFrame> {
     let mut loss = Vec::new();
     let mut keys = Vec::new();
     let mut failed = Vec::new();
-    let mut values: Vec<Vec<Value>> = vec![Vec::new(); space.dims()];
+    let mut screened = Screened::default();
+    // None where a coordinate does not apply (its `requires` do not hold).
+    let mut values: Vec<Vec<Option<Value>>> = vec![Vec::new(); space.dims()];
     for f in searches {
         for t in f.search.trials() {
             strategy.push(f.strategy.name().to_string());
@@ -320,8 +343,9 @@ pub fn evaluations(searches: &[Finished]) -> Result<DataFrame> {
                     .join(";"),
             );
             failed.push(runs.iter().find_map(|r| r.failed.clone()).unwrap_or_default());
-            for (v, x) in values.iter_mut().zip(space.decode(&t.u)) {
-                v.push(x);
+            screened.push(&runs);
+            for ((v, x), on) in values.iter_mut().zip(space.decode(&t.u)).zip(space.active(&t.u)) {
+                v.push(on.then_some(x));
             }
         }
     }
@@ -340,23 +364,85 @@ pub fn evaluations(searches: &[Finished]) -> Result<DataFrame> {
     ];
     for (c, vals) in space.coords.iter().zip(values) {
         let name = column_name(&c.key);
-        if vals.iter().all(|v| v.as_str().is_some()) {
+        if vals
+            .iter()
+            .flatten()
+            .all(|v| v.as_str().is_some() || v.as_bool().is_some())
+        {
             let s: Vec<String> = vals
                 .iter()
-                .map(|v| v.as_str().unwrap_or_default().to_string())
+                .map(|v| match v {
+                    Some(v) => v.as_str().map_or_else(|| v.to_string(), str::to_string),
+                    None => String::new(),
+                })
                 .collect();
             columns.push(Column::new(name.into(), s));
         } else {
             let f: Vec<f64> = vals
                 .iter()
-                .map(|v| v.as_float().or(v.as_integer().map(|i| i as f64)).unwrap_or(f64::NAN))
+                .map(|v| {
+                    v.as_ref()
+                        .and_then(|v| v.as_float().or(v.as_integer().map(|i| i as f64)))
+                        .unwrap_or(f64::NAN)
+                })
                 .collect();
             columns.push(Column::new(name.into(), f));
         }
     }
     columns.push(Column::new("failed".into(), failed));
+    if screened.any {
+        columns.extend(screened.columns());
+    }
     columns.push(Column::new("cell_keys".into(), keys));
     Ok(DataFrame::new_infer_height(columns)?)
+}
+
+/// The screen's measurements per configuration, as columns of the evaluations table
+/// (only in searches whose objective screens: the others' tables stay as they were).
+#[derive(Default)]
+struct Screened {
+    any: bool,
+    rejected: Vec<String>,
+    memory_capacity: Vec<f64>,
+    state_r2_min: Vec<f64>,
+    in_flight_r2_mean: Vec<f64>,
+}
+
+impl Screened {
+    /// One configuration's runs: the means over its screened seeds, the first reason.
+    fn push(&mut self, runs: &[&Run]) {
+        let screens: Vec<&esfq::screen::ScreenRecord> = runs.iter().filter_map(|r| r.screen.as_ref()).collect();
+        self.any |= !screens.is_empty();
+        let mean = |f: &dyn Fn(&esfq::screen::ScreenRecord) -> f64| {
+            if screens.is_empty() {
+                f64::NAN
+            } else {
+                screens.iter().map(|s| f(s)).sum::<f64>() / screens.len() as f64
+            }
+        };
+        let avg = |v: &[f64]| {
+            if v.is_empty() {
+                f64::NAN
+            } else {
+                v.iter().sum::<f64>() / v.len() as f64
+            }
+        };
+        self.memory_capacity.push(mean(&|s| s.memory_capacity));
+        self.state_r2_min
+            .push(mean(&|s| s.state_r2.iter().copied().fold(f64::INFINITY, f64::min)));
+        self.in_flight_r2_mean.push(mean(&|s| avg(&s.in_flight_r2)));
+        self.rejected
+            .push(runs.iter().find_map(|r| r.rejected()).unwrap_or_default().to_string());
+    }
+
+    fn columns(self) -> Vec<Column> {
+        vec![
+            Column::new("screened_out".into(), self.rejected),
+            Column::new("memory_capacity".into(), self.memory_capacity),
+            Column::new("state_r2_min".into(), self.state_r2_min),
+            Column::new("in_flight_r2_mean".into(), self.in_flight_r2_mean),
+        ]
+    }
 }
 
 /// `memory.spectral_radius` → `spectral_radius`.

@@ -76,7 +76,7 @@ pub fn summarise(target: &Target, profile: &str, dir: &Path) -> Result<String> {
             }
         }
         "fig5.4" | "fig5.5" | "fig5.6" => search_figures(&mut out, target.name, dir)?,
-        "hpo" => hpo(&mut out, dir)?,
+        "hpo" | "hpo-working" | "hpo-working-extended" => hpo(&mut out, dir)?,
         name => {
             for s in sections(name) {
                 section(&mut out, dir, s)?;
@@ -430,6 +430,12 @@ fn hpo(out: &mut String, dir: &Path) -> Result<()> {
     let from = names.iter().position(|n| n == "loss").map_or(names.len(), |i| i + 1);
     let to = names.iter().position(|n| n == "failed").unwrap_or(names.len());
     cols.extend(names[from..to].iter().cloned());
+    // A screened search's measurements of each reservoir (`esfq::screen`).
+    for c in ["screened_out", "memory_capacity", "state_r2_min", "in_flight_r2_mean"] {
+        if names.iter().any(|n| n == c) {
+            cols.push(c.to_string());
+        }
+    }
     let refs: Vec<&str> = cols.iter().map(String::as_str).collect();
     rows(out, &e, "evaluations", &refs)?;
     Ok(())

@@ -123,6 +123,20 @@ pub const TARGETS: &[Target] = &[
         reads: &[],
     },
     Target {
+        name: "hpo-working",
+        description: "the search of Table 5.1's space under the working reading, d = 1-5, degenerate reservoirs screened out, with fig 5.4-5.6 (not in the thesis)",
+        experiments: &["hpo-working"],
+        tables: &[Evaluations],
+        reads: &[],
+    },
+    Target {
+        name: "hpo-working-extended",
+        description: "the working-reading search over our extended space (action feedback, plant state to the readout, washout, N ≤ 500), with fig 5.4-5.6 (not in the thesis)",
+        experiments: &["hpo-working-extended"],
+        tables: &[Evaluations],
+        reads: &[],
+    },
+    Target {
         name: "fig5.4",
         description: "correlations of the searched hyper-parameters and the delay",
         experiments: &["hpo"],

@@ -78,4 +78,6 @@ snapshot_tests! {
     memory_capacity => "memory-capacity",
     probes => "probes",
     hpo => "hpo",
+    hpo_working => "hpo-working",
+    hpo_working_extended => "hpo-working-extended",
 }

@@ -9,7 +9,7 @@ use toml::{Spanned, Table};
 
 use super::capacity::{CapacityDecl, ReservoirDecl};
 use super::probes::{MemoryDecl, ProbeDecl};
-use super::space::{ParameterDecl, SearchProfile};
+use super::space::ParameterDecl;
 use esfq::esn::ReservoirParams;
 
 #[derive(Deserialize)]
@@ -48,9 +48,20 @@ pub(super) struct FileDecl {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct SearchDecl {
-    pub(super) base: Table,
+    /// Another search experiment whose space, objective and profiles this one starts
+    /// from (`derived.rs`).
+    pub(super) from: Option<String>,
+    /// The experiment whose `[factor.*]` tables declare `factors`.
+    pub(super) factors_from: Option<String>,
+    /// Factors merged into the objective's run config, in order.
     #[serde(default)]
-    pub(super) profile: BTreeMap<String, Spanned<SearchProfile>>,
+    pub(super) factors: Vec<String>,
+    #[serde(default)]
+    pub(super) base: Table,
+    /// Read as tables: a derived search merges them over its parent's before they
+    /// are read as [`SearchProfile`]s.
+    #[serde(default)]
+    pub(super) profile: BTreeMap<String, Spanned<Table>>,
 }
 
 #[derive(Deserialize)]

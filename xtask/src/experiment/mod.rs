@@ -16,6 +16,7 @@
 mod capacity;
 mod cells;
 mod decl;
+mod derived;
 mod factors;
 mod grid;
 mod learning;
@@ -124,7 +125,7 @@ impl Experiment {
             );
         }
         let body = if let Some(search) = decl.search {
-            space::search(path, &text, search, decl.parameter)?
+            space::search(path, derived::resolve(path, &text, search, decl.parameter)?)?
         } else if !decl.reservoir.is_empty() || decl.capacity.is_some() {
             let capacity = decl.capacity.ok_or_else(|| {
                 anyhow!(

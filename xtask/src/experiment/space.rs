@@ -7,9 +7,9 @@ use std::path::Path;
 
 use anyhow::{Result, anyhow, bail};
 use serde::{Deserialize, Serialize};
-use toml::{Spanned, Table, Value};
+use toml::{Table, Value};
 
-use super::decl::{SearchDecl, line_of};
+use super::derived::{Located, Resolved};
 use super::{Body, PROFILES, merge};
 use esfq::config::RunConfig;
 
@@ -83,6 +83,9 @@ pub struct ParameterDecl {
     pub when: Option<String>,
     /// The value a parameter that is not optimised is held at.
     pub value: Option<Value>,
+    /// Settings of parameters declared before it under which it applies, e.g.
+    /// `{ "memory.action_feedback" = true }`; elsewhere a point leaves it out.
+    pub requires: Option<Table>,
     /// What it does.
     pub description: String,
 }
@@ -137,22 +140,22 @@ impl ParameterDecl {
     }
 }
 
-/// Validate a search experiment: every parameter's shape and key, the objective's
-/// base config and every profile.
-pub(super) fn search(
-    path: &Path,
-    text: &str,
-    search: SearchDecl,
-    parameters: Vec<Spanned<ParameterDecl>>,
-) -> Result<Body> {
+/// Validate a search experiment (its inheritance resolved): every parameter's shape
+/// and key, the objective's base config and every profile. Errors name the file and
+/// line each entry was declared at.
+pub(super) fn search(path: &Path, resolved: Resolved) -> Result<Body> {
     let file = path.display();
+    let Resolved {
+        base,
+        base_at,
+        parameters,
+        profiles: declared,
+    } = resolved;
     if parameters.is_empty() {
         bail!("{file}: a [search] declares at least one [[parameter]]");
     }
-    let mut out = Vec::new();
-    for p in parameters {
-        let line = line_of(text, p.span().start);
-        let p = p.into_inner();
+    let mut out: Vec<ParameterDecl> = Vec::new();
+    for Located { value: p, at } in parameters {
         let shape_ok = match p.kind {
             ParameterKind::Real => p.range.is_some_and(|[lo, hi]| lo < hi),
             ParameterKind::LogReal => p.range.is_some_and(|[lo, hi]| 0.0 < lo && lo < hi),
@@ -160,7 +163,7 @@ pub(super) fn search(
         };
         if !shape_ok {
             bail!(
-                "{file}:{line}: parameter `{}`: kind `{:?}` needs {}",
+                "{at}: parameter `{}`: kind `{:?}` needs {}",
                 p.name,
                 p.kind,
                 match p.kind {
@@ -170,45 +173,59 @@ pub(super) fn search(
                 }
             );
         }
+        for (k, v) in p.requires.iter().flatten() {
+            let Some(q) = out.iter().find(|q| &q.key == k) else {
+                bail!(
+                    "{at}: parameter `{}`: `requires` names `{k}`, which no parameter declared before it sets",
+                    p.name
+                );
+            };
+            if !q.choices.as_ref().is_some_and(|c| c.contains(v)) {
+                bail!(
+                    "{at}: parameter `{}`: `requires` {k} = {v}, which is not among `{}`'s choices",
+                    p.name,
+                    q.name
+                );
+            }
+        }
         if let Some(v) = p.representative() {
-            let mut table = search.base.clone();
+            let mut table = base.clone();
             if let Some(kind) = &p.when {
                 let mut readout = Table::new();
                 readout.insert("kind".into(), Value::String(kind.clone()));
                 table.insert("readout".into(), Value::Table(readout));
             }
-            let mut set = Table::new();
+            let mut set = p.requires.clone().unwrap_or_default();
             set.insert(p.key.clone(), v);
             merge(&mut table, &set);
             RunConfig::from_toml(&toml::to_string(&table)?)
-                .map_err(|e| anyhow!("{file}:{line}: parameter `{}` (key `{}`): {e}", p.name, p.key))?;
+                .map_err(|e| anyhow!("{at}: parameter `{}` (key `{}`): {e}", p.name, p.key))?;
         }
         out.push(p);
     }
-    RunConfig::from_toml(&toml::to_string(&search.base)?).map_err(|e| anyhow!("{file}: [search.base]: {e}"))?;
+    RunConfig::from_toml(&toml::to_string(&base)?).map_err(|e| anyhow!("{base_at}: {e}"))?;
     let mut profiles = BTreeMap::new();
-    for (name, p) in search.profile {
-        let line = line_of(text, p.span().start);
-        let p = p.into_inner();
+    for (name, Located { value, at }) in declared {
         if !PROFILES.contains(&name.as_str()) {
             bail!(
-                "{file}:{line}: [search.profile.{name}]: unknown profile (allowed: {})",
+                "{at}: [search.profile.{name}]: unknown profile (allowed: {})",
                 PROFILES.join(", ")
             );
         }
-        let at = format!("{file}:{line}: [search.profile.{name}]");
+        let at = format!("{at}: [search.profile.{name}]");
+        let p = SearchProfile::deserialize(Value::Table(value)).map_err(|e| anyhow!("{at}: {e}"))?;
         if p.delays.is_empty() || p.strategies.is_empty() || p.searches == 0 {
             bail!("{at}: `delays` and `strategies` need at least one entry, `searches` ≥ 1");
         }
         p.settings.validate(&at)?;
-        let mut table = search.base.clone();
+        let mut table = base.clone();
         merge(&mut table, &p.set);
         RunConfig::from_toml(&toml::to_string(&table)?).map_err(|e| anyhow!("{at}: `set`: {e}"))?;
         profiles.insert(name, p);
     }
     Ok(Body::Search {
         parameters: out,
-        base: search.base,
+        base,
         profiles,
     })
 }

@@ -490,3 +490,6 @@ fn a_negative_delay_is_named_as_no_delay_with_the_allowed_values() {
 
 /// The memory experiments (capacity, probes): their own file, beside these.
 mod memory;
+
+/// Searches declared from another (`[search] from`), and the working-reading searches.
+mod derived;

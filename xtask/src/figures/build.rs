@@ -210,10 +210,15 @@ pub(super) fn mean_by_delay(job: &Job) -> Result<Drawn> {
 
 /// Fig 5.4–5.6: what the search's evaluations say about its parameters.
 pub(super) fn search_evaluations(job: &Job) -> Result<Drawn> {
+    search_figure(job, job.name)
+}
+
+/// Figure `fig` (fig5.4, fig5.5 or fig5.6) of the search target `job.name`.
+fn search_figure(job: &Job, fig: &str) -> Result<Drawn> {
     let profile = job.profile;
     let df = read_table(job.table_dir, "evaluations")?;
     let e = search::Evaluations::read(&df)?;
-    let what = match job.name {
+    let what = match fig {
         "fig5.4" => "Pearson correlations",
         "fig5.5" => "where the searched values fell",
         _ => "goal reach against each parameter",
@@ -223,11 +228,16 @@ pub(super) fn search_evaluations(job: &Job) -> Result<Drawn> {
         seeds.iter().copied().min().unwrap_or(0),
         seeds.iter().copied().max().unwrap_or(0),
     );
+    let name = if job.name == fig {
+        fig.to_string()
+    } else {
+        format!("{} · {fig}", job.name)
+    };
     let t = format!(
-        "{} · {what} · profile {profile}, each configuration on {lo}–{hi} seeds\n{}",
-        job.name, e.rule
+        "{name} · {what} · profile {profile}, each configuration on {lo}–{hi} seeds\n{}",
+        e.rule
     );
-    let files = match job.name {
+    let files = match fig {
         "fig5.4" => render(&search::Correlations::new(t, &e), job.stem)?,
         "fig5.5" => render(&search::Histograms::new(t, &e), job.stem)?,
         _ => render(&search::Trends::new(t, &e), job.stem)?,
@@ -276,6 +286,21 @@ pub(super) fn hpo(job: &Job) -> Result<Drawn> {
         y_max: ((top * 1.1 / 10.0).ceil() * 10.0).min(105.0),
     };
     Ok((render(&f, job.stem)?, vec!["evaluations", "best_per_delay"]))
+}
+
+/// A search of ours (`hpo-working`, `hpo-working-extended`): its progress, and fig
+/// 5.4-5.6 drawn from its evaluations as `<target>-fig5.N-<profile>`.
+pub(super) fn hpo_with_figures(job: &Job) -> Result<Drawn> {
+    let (mut files, mut used) = hpo(job)?;
+    for fig in ["fig5.4", "fig5.5", "fig5.6"] {
+        let stem = job.out_dir.join(format!("{}-{fig}-{}", job.name, job.profile));
+        let sub = Job { stem: &stem, ..*job };
+        let (f, u) = search_figure(&sub, fig)?;
+        files.extend(f);
+        used.extend(u);
+    }
+    used.dedup();
+    Ok((files, used))
 }
 
 /// Learning curves, one panel per delay (precision, nfq-sanity, exploration).

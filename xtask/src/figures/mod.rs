@@ -101,6 +101,8 @@ pub fn has_figure(name: &str) -> bool {
             | "working-reading"
             | "headline"
             | "hpo"
+            | "hpo-working"
+            | "hpo-working-extended"
             | "fig5.4"
             | "fig5.5"
             | "fig5.6"
@@ -123,6 +125,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "fig5.8" | "ridge-pendulum" | "input-scaling" | "narrow-starts" => build::mean_by_delay(&job)?,
         "fig5.4" | "fig5.5" | "fig5.6" => build::search_evaluations(&job)?,
         "hpo" => build::hpo(&job)?,
+        "hpo-working" | "hpo-working-extended" => build::hpo_with_figures(&job)?,
         "precision" | "nfq-sanity" | "exploration" => build::curve_panels(&job)?,
         "nfq-reference" => build::nfq_reference(&job)?,
         "sensitivity" | "literal-audit" | "literal-audit-confirm" => readings::sensitivity(&job)?,

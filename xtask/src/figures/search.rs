@@ -31,6 +31,16 @@ pub(crate) struct Evaluations {
 
 impl Evaluations {
     pub(crate) fn read(df: &DataFrame) -> Result<Evaluations> {
+        // A configuration screened out before training (`status` excluded) says
+        // nothing about what the parameters do to learning.
+        let trained;
+        let df = if df.schema().contains("status") {
+            use polars_lazy::prelude::{IntoLazy, col, lit};
+            trained = df.clone().lazy().filter(col("status").neq(lit("excluded"))).collect()?;
+            &trained
+        } else {
+            df
+        };
         let mut columns = BTreeMap::new();
         for name in [
             "delay",

@@ -48,7 +48,7 @@ mod tables;
 mod template;
 #[cfg(test)]
 mod tests;
-mod working;
+pub(crate) mod working;
 
 use std::path::{Path, PathBuf};
 

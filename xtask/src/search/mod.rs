@@ -23,6 +23,13 @@
 //! have run (common random numbers: seed index s is the same run seed for every
 //! configuration). Worse, and it is dropped; not worse, and it runs the next seed;
 //! not worse on as many seeds as the incumbent has, and it becomes the incumbent.
+//!
+//! Exclusion (issue 39): a configuration the driver screens out before training on its
+//! first seed is told as the worst loss, so that the surrogate learns to avoid its
+//! region, but is marked [`Status::Excluded`] and does not count against
+//! `evaluations`: the budget buys trained configurations. At most `max_excluded` are
+//! excluded in one search, so that a space made almost wholly of excluded corners
+//! still ends.
 
 pub mod forest;
 pub mod space;
@@ -73,6 +80,9 @@ pub struct Settings {
     pub local_starts: usize,
     /// Trees of the surrogate.
     pub trees: usize,
+    /// Most configurations excluded before training (they do not count against
+    /// `evaluations`); a search that excludes more ends there.
+    pub max_excluded: usize,
 }
 
 impl Default for Settings {
@@ -86,6 +96,7 @@ impl Default for Settings {
             candidates: 500,
             local_starts: 5,
             trees: 20,
+            max_excluded: 200,
         }
     }
 }
@@ -129,6 +140,8 @@ pub enum Status {
     Rejected,
     /// Was the incumbent, then beaten.
     Retired,
+    /// Screened out before any training; not counted against the budget.
+    Excluded,
 }
 
 /// One proposed configuration and what is known of it.
@@ -216,16 +229,30 @@ impl Search {
     pub fn ask(&mut self) -> Vec<Ask> {
         assert!(self.asked.is_empty(), "tell the last round's losses first");
         let mut asks = Vec::new();
-        if self.round == 0 {
-            for i in 0..self.settings.initial {
-                let u = self.initial_point(i);
+        let excluded = self.trials.iter().filter(|t| t.status == Status::Excluded).count();
+        let left = (self.settings.evaluations + excluded).saturating_sub(self.trials.len());
+        let budget_left = if excluded >= self.settings.max_excluded {
+            0
+        } else {
+            left
+        };
+        if self.incumbent.is_none() {
+            // The initial design; again, further along its sequence, while every
+            // configuration so far was excluded.
+            let want = if self.round == 0 {
+                self.settings.initial
+            } else {
+                self.settings.batch
+            };
+            for _ in 0..want.min(budget_left) {
+                let u = self.initial_point(self.trials.len());
                 asks.push(Ask {
                     trial: self.push(u, "initial"),
                     seed: 0,
                 });
             }
         } else {
-            let inc = self.incumbent.expect("an incumbent after the first round");
+            let inc = self.incumbent.expect("checked above");
             let inc_seeds = self.trials[inc].losses.len();
             for t in &self.trials {
                 if t.status == Status::Racing {
@@ -241,9 +268,8 @@ impl Search {
                     seed: inc_seeds,
                 });
             }
-            let left = self.settings.evaluations - self.trials.len();
             let mut liars = Vec::new();
-            for _ in 0..self.settings.batch.min(left) {
+            for _ in 0..self.settings.batch.min(budget_left) {
                 let (u, origin) = self.propose(&liars);
                 liars.push(u.clone());
                 asks.push(Ask {
@@ -259,8 +285,10 @@ impl Search {
         asks
     }
 
-    /// The losses of the round [`Search::ask`] named, in any order.
-    pub fn tell(&mut self, losses: &[(Ask, f64)]) {
+    /// The losses of the round [`Search::ask`] named, in any order, with the trials
+    /// among them that were screened out before training on their first seed (their
+    /// loss is the worst): they are [`Status::Excluded`] and never the incumbent.
+    pub fn tell_screened(&mut self, losses: &[(Ask, f64)], excluded: &[usize]) {
         let mut asked = std::mem::take(&mut self.asked);
         asked.sort_by_key(|a| (a.trial, a.seed));
         let mut told: Vec<(Ask, f64)> = losses.to_vec();
@@ -275,18 +303,26 @@ impl Search {
             assert_eq!(t.losses.len(), a.seed, "seeds are told in order");
             t.losses.push(*loss);
         }
+        for &id in excluded {
+            assert_eq!(self.trials[id].losses.len(), 1, "only a first seed is screened out");
+            self.trials[id].status = Status::Excluded;
+        }
         match self.incumbent {
             None => {
-                // After the initial design: the best on seed 0 leads (ties: first).
-                let best = (0..self.trials.len())
+                // After the initial design: the best on seed 0 leads (ties: first);
+                // excluded configurations never do.
+                let Some(best) = (0..self.trials.len())
+                    .filter(|&i| self.trials[i].status != Status::Excluded)
                     .min_by(|&a, &b| {
                         self.trials[a]
                             .mean(1)
                             .total_cmp(&self.trials[b].mean(1))
                             .then(a.cmp(&b))
                     })
-                    .expect("an initial design");
-                for t in &mut self.trials {
+                else {
+                    return;
+                };
+                for t in self.trials.iter_mut().filter(|t| t.status != Status::Excluded) {
                     t.status = Status::Rejected;
                 }
                 self.trials[best].status = Status::Incumbent;

@@ -33,6 +33,9 @@ pub enum Dim {
 pub struct Coordinate {
     pub key: String,
     pub dim: Dim,
+    /// Settings of earlier coordinates under which this one applies (`requires`);
+    /// empty: always.
+    pub requires: Vec<(String, Value)>,
 }
 
 /// The space: the searched coordinates, and the fixed settings every point gets.
@@ -78,6 +81,7 @@ impl Space {
             coords.push(Coordinate {
                 key: p.key.clone(),
                 dim,
+                requires: p.requires.clone().unwrap_or_default().into_iter().collect(),
             });
         }
         if coords.is_empty() {
@@ -152,14 +156,33 @@ impl Space {
             .collect()
     }
 
-    /// The point as run-config settings (dotted keys), fixed settings included.
+    /// Whether each coordinate applies at `u`: its `requires` hold there.
+    pub fn active(&self, u: &[f64]) -> Vec<bool> {
+        let values = self.decode(u);
+        self.coords
+            .iter()
+            .map(|c| {
+                c.requires.iter().all(|(k, want)| {
+                    self.coords
+                        .iter()
+                        .position(|o| &o.key == k)
+                        .is_some_and(|i| &values[i] == want)
+                })
+            })
+            .collect()
+    }
+
+    /// The point as run-config settings (dotted keys), fixed settings included; a
+    /// coordinate whose `requires` do not hold is left out.
     pub fn settings(&self, u: &[f64]) -> Table {
         let mut t = Table::new();
         for (k, v) in &self.fixed {
             t.insert(k.clone(), v.clone());
         }
-        for (c, v) in self.coords.iter().zip(self.decode(u)) {
-            t.insert(c.key.clone(), v);
+        for ((c, v), on) in self.coords.iter().zip(self.decode(u)).zip(self.active(u)) {
+            if on {
+                t.insert(c.key.clone(), v);
+            }
         }
         t
     }

@@ -50,7 +50,7 @@ fn run(strategy: Strategy, seed: u64, settings: &Settings) -> (Search, Vec<Vec<A
             .iter()
             .map(|a| (*a, objective(&space, &s.trials()[a.trial].u, a.seed)))
             .collect();
-        s.tell(&told);
+        s.tell_screened(&told, &[]);
         rounds.push(asks);
     }
     (s, rounds)
@@ -123,7 +123,7 @@ fn a_replayed_search_resumes_with_the_proposals_it_would_have_made() {
                 (*a, l)
             })
             .collect();
-        first.tell(&told);
+        first.tell_screened(&told, &[]);
     }
     drop(first);
     let mut resumed = Search::new(space.clone(), Strategy::Smac, settings(), 11);
@@ -148,7 +148,7 @@ fn a_replayed_search_resumes_with_the_proposals_it_would_have_made() {
                 (*a, l)
             })
             .collect();
-        resumed.tell(&told);
+        resumed.tell_screened(&told, &[]);
     }
     assert!(hits >= 8, "the replay found {hits} cached evaluations");
     let u = |s: &Search| s.trials().iter().map(|t| t.u.clone()).collect::<Vec<_>>();
@@ -179,4 +179,83 @@ fn settings_are_checked_with_the_field_named() {
         e.contains("initial") && e.contains("hpo.toml") && e.contains("≤ evaluations"),
         "{e}"
     );
+}
+
+/// Run a search whose driver screens out every point with `excluded(u)` on its first
+/// seed, as `crate::hpo` does with a screened objective.
+fn run_screened(seed: u64, settings: &Settings, excluded: impl Fn(&[f64]) -> bool) -> Search {
+    let space = space();
+    let mut s = Search::new(space.clone(), Strategy::Smac, settings.clone(), seed);
+    loop {
+        let asks = s.ask();
+        if asks.is_empty() {
+            break;
+        }
+        let mut out = Vec::new();
+        let told: Vec<(Ask, f64)> = asks
+            .iter()
+            .map(|a| {
+                let u = &s.trials()[a.trial].u;
+                if a.seed == 0 && excluded(u) {
+                    out.push(a.trial);
+                    (*a, 100.0)
+                } else {
+                    (*a, objective(&space, u, a.seed))
+                }
+            })
+            .collect();
+        s.tell_screened(&told, &out);
+    }
+    s
+}
+
+#[test]
+fn excluded_configurations_do_not_count_against_the_budget_and_never_lead() {
+    // The first coordinate's lower half is a degenerate corner.
+    let corner = |u: &[f64]| u[0] < 0.5;
+    let s = run_screened(7, &settings(), corner);
+    let excluded: Vec<&Trial> = s.trials().iter().filter(|t| t.status == Status::Excluded).collect();
+    assert!(!excluded.is_empty());
+    assert!(excluded.iter().all(|t| corner(&t.u) && t.losses == [100.0]));
+    let trained = s.trials().len() - excluded.len();
+    assert_eq!(trained, 30, "the budget buys trained configurations");
+    assert!(!corner(&s.incumbent().unwrap().u));
+    // The surrogate learns the corner: fewer model proposals land there than the
+    // initial design's share.
+    let model: Vec<&Trial> = s.trials().iter().filter(|t| t.origin == "model").collect();
+    let in_corner = model.iter().filter(|t| corner(&t.u)).count();
+    assert!(
+        in_corner * 4 < model.len(),
+        "{in_corner} of {} model proposals in the corner",
+        model.len()
+    );
+}
+
+#[test]
+fn a_search_whose_first_design_is_all_excluded_goes_on_and_one_that_excludes_everything_ends() {
+    // Only the upper tenth of the first coordinate trains: the initial design may
+    // miss it, and the search continues its design until some point trains.
+    let s = run_screened(2, &settings(), |u| u[0] < 0.9);
+    assert!(s.incumbent().is_some_and(|t| t.u[0] >= 0.9));
+    let capped = Settings {
+        max_excluded: 12,
+        ..settings()
+    };
+    let none = run_screened(2, &capped, |_| true);
+    assert!(none.incumbent().is_none());
+    assert_eq!(none.trials().len(), 12);
+    assert!(none.trials().iter().all(|t| t.status == Status::Excluded));
+}
+
+#[test]
+fn without_exclusions_the_screened_tell_is_the_plain_one() {
+    let (plain, _) = run(Strategy::Smac, 3, &settings());
+    let screened = run_screened(3, &settings(), |_| false);
+    let u = |s: &Search| {
+        s.trials()
+            .iter()
+            .map(|t| (t.u.clone(), t.losses.clone()))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(u(&plain), u(&screened));
 }
