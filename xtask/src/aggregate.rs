@@ -461,6 +461,19 @@ pub fn write_tables(
                 let (mut long, mut summary) = crate::probes::tables(&jobs, cache)?;
                 written.extend(write(dir, "probes", &mut long)?);
                 written.extend(write(dir, "probe_summary", &mut summary)?);
+                for e in experiments {
+                    if let Some((rule, memories)) = e.probe_choice() {
+                        let delays = e.probe_delays(profile);
+                        let members = crate::probe_choice::members(&long, memories, rule)?;
+                        let (mut table, adoptable) = crate::probe_choice::write(&members, &delays, rule, profile)?;
+                        written.extend(write(dir, "probe_choice", &mut table)?);
+                        // The table first: it says why, when the rule chooses nothing.
+                        let adoptable = adoptable.map_err(anyhow::Error::msg)?;
+                        let best = dir.join("best_per_delay.toml");
+                        crate::cache::write_atomic(&best, adoptable.as_bytes())?;
+                        written.push(best);
+                    }
+                }
             }
             Table::Matrices => {
                 let decls: Vec<MatrixDecl> = experiments.iter().flat_map(|e| e.matrices().iter().cloned()).collect();

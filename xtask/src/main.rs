@@ -20,6 +20,7 @@ mod hpo;
 mod listing;
 mod paper;
 mod plans;
+mod probe_choice;
 mod probes;
 mod run;
 mod search;

@@ -271,6 +271,7 @@ const PROBES: Section = Section::of(
     "probe_summary",
     &["memory", "behaviour", "delay", "target", "seeds", "mean_r2", "std_r2"],
 );
+const PROBE_CHOICE: Section = Section::of("probe_choice", &["member", "size", "least_r2", "qualifies", "chosen"]);
 const MEMORY_CAPACITY: Section = Section::of(
     "memory_capacity",
     &[
@@ -338,6 +339,7 @@ fn sections(name: &str) -> Vec<&'static Section> {
         "ablation" => vec![&ABLATION],
         "headline" => vec![&HEADLINE, &HEADLINE_BOUNDS],
         "probes" => vec![&PROBES],
+        "probe-choice" => vec![&PROBE_CHOICE],
         "memory-capacity" => vec![&MEMORY_CAPACITY],
         "fig5.3" => vec![&MATRICES],
         _ => vec![&PER_SEED],

@@ -271,6 +271,13 @@ pub const TARGETS: &[Target] = &[
         reads: &["fig5.7"],
     },
     Target {
+        name: "probe-choice",
+        description: "a reservoir chosen by probe before any learning run: the smallest of a grid that holds every force in flight, d = 1-5 (not in the thesis)",
+        experiments: &["probe-choice"],
+        tables: &[Probes],
+        reads: &[],
+    },
+    Target {
         name: "nfq-reference",
         description: "CLSquare's NFQ cart-pole demo as its public configuration allows (hint-to-goal, goal not terminal; not in the thesis)",
         experiments: &["nfq-reference"],

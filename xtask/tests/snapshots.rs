@@ -80,4 +80,5 @@ snapshot_tests! {
     hpo => "hpo",
     hpo_working => "hpo-working",
     hpo_working_extended => "hpo-working-extended",
+    probe_choice => "probe-choice",
 }

@@ -41,7 +41,7 @@ pub use decl::MatrixDecl;
 pub use factors::FactorMember;
 pub use grid::Grid;
 pub use learning::Learning;
-pub use probes::{BehaviourJob, ProbeJob, Probes};
+pub use probes::{BehaviourJob, ChoiceDecl, MemoryDecl, ProbeJob, Probes};
 pub use searched::Searched;
 pub use space::{ParameterDecl, ParameterKind, SearchProfile};
 
@@ -210,6 +210,28 @@ impl Experiment {
         match &self.body {
             Body::Probes(p) => p.jobs(&self.name, self.path.parent().unwrap_or(Path::new(".")), profile),
             _ => Ok(Vec::new()),
+        }
+    }
+
+    /// A probe experiment's choice rule and its memories (grid members expanded), if
+    /// it declares `[probe.choice]`.
+    pub fn probe_choice(&self) -> Option<(&ChoiceDecl, &[MemoryDecl])> {
+        match &self.body {
+            Body::Probes(p) => p.decl.choice.as_ref().map(|c| (c, p.memories.as_slice())),
+            _ => None,
+        }
+    }
+
+    /// The delays a probe experiment's profile probes.
+    pub fn probe_delays(&self, profile: &str) -> Vec<i64> {
+        match &self.body {
+            Body::Probes(p) => p
+                .decl
+                .profile
+                .get(profile)
+                .map(|q| q.delays.iter().map(|&d| d as i64).collect())
+                .unwrap_or_default(),
+            _ => Vec::new(),
         }
     }
 

@@ -39,6 +39,26 @@ pub struct ProbeDecl {
     /// `[probe.learned]`: every memory is also probed on the trajectories of a
     /// learned policy.
     pub learned: Option<LearnedDecl>,
+    /// `[probe.choice]`: a rule that picks one member of a grid memory from the
+    /// probes (`crate::probe_choice`), before any learning run on it.
+    pub choice: Option<ChoiceDecl>,
+}
+
+/// `[probe.choice]`: among the members of the grid memory `memory`, those whose
+/// decoders recover every entry of `target` with R² ≥ `min_r2` at every probed delay
+/// (the mean over seeds, entry by entry) qualify; the one with the smallest `by`
+/// value is chosen, ties going to the highest least R², then to declaration order.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ChoiceDecl {
+    /// The `[[memory]]` with a `grid` to choose from.
+    pub memory: String,
+    /// `in_flight` (every force in flight) or `state` (every state variable).
+    pub target: String,
+    /// The least R² every entry must reach at every delay.
+    pub min_r2: f64,
+    /// The grid key the smallest value of which is preferred, e.g. `size`.
+    pub by: String,
 }
 
 /// `[probe.learned]`: a second behaviour, the best episode's greedy policy of a
@@ -78,6 +98,59 @@ pub struct MemoryDecl {
     pub memory: Table,
     /// A search whose adopted incumbent nearest each delay is probed (`"hpo"`).
     pub searched: Option<String>,
+    /// Reservoir parameters, each over a list of values: the memory is probed at every
+    /// point of their product, as members named `<name>@<i>` (from 1, in the order of
+    /// the product with the keys sorted).
+    pub grid: Option<Table>,
+    /// For a member of a grid: the grid's name and this point's values.
+    #[serde(skip)]
+    pub point: Option<(String, Vec<(String, Value)>)>,
+}
+
+/// Expand every memory declared with a `grid` into its members, in place.
+fn expand_grids(at: &impl std::fmt::Display, memories: Vec<MemoryDecl>) -> Result<Vec<MemoryDecl>> {
+    let mut out = Vec::new();
+    for m in memories {
+        let Some(grid) = &m.grid else {
+            out.push(m);
+            continue;
+        };
+        if m.searched.is_some() {
+            bail!("{at}: memory `{}`: `grid` and `searched` cannot be combined", m.name);
+        }
+        let mut points: Vec<Vec<(String, Value)>> = vec![Vec::new()];
+        for (k, v) in grid {
+            let values = match v {
+                Value::Array(a) if !a.is_empty() => a,
+                _ => bail!("{at}: memory `{}`: grid.{k} must be a non-empty list of values", m.name),
+            };
+            points = points
+                .into_iter()
+                .flat_map(|p| {
+                    values.iter().map(move |v| {
+                        let mut q = p.clone();
+                        q.push((k.clone(), v.clone()));
+                        q
+                    })
+                })
+                .collect();
+        }
+        let width = points.len().to_string().len();
+        for (i, point) in points.into_iter().enumerate() {
+            let mut memory = m.memory.clone();
+            for (k, v) in &point {
+                memory.insert(k.clone(), v.clone());
+            }
+            out.push(MemoryDecl {
+                name: format!("{}@{:0width$}", m.name, i + 1),
+                memory,
+                searched: None,
+                grid: None,
+                point: Some((m.name.clone(), point)),
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// One probe to run.
@@ -134,6 +207,43 @@ impl Probes {
         }
         if memories.is_empty() {
             bail!("{at}: a [probe] experiment needs at least one [[memory]]");
+        }
+        let memories = expand_grids(&at, memories)?;
+        if let Some(c) = &decl.choice {
+            let members: Vec<&MemoryDecl> = memories
+                .iter()
+                .filter(|m| m.point.as_ref().is_some_and(|p| p.0 == c.memory))
+                .collect();
+            let Some(first) = members.first() else {
+                bail!(
+                    "{at}: probe.choice.memory = \"{}\": no [[memory]] of that name with a `grid`",
+                    c.memory
+                );
+            };
+            if !["in_flight", "state"].contains(&c.target.as_str()) {
+                bail!(
+                    "{at}: probe.choice.target = \"{}\": allowed values are in_flight, state",
+                    c.target
+                );
+            }
+            if !(c.min_r2 > 0.0 && c.min_r2 <= 1.0) {
+                bail!("{at}: probe.choice.min_r2 = {}: allowed values are (0, 1]", c.min_r2);
+            }
+            let keys: Vec<&str> = first
+                .point
+                .as_ref()
+                .expect("a member")
+                .1
+                .iter()
+                .map(|(k, _)| k.as_str())
+                .collect();
+            if !keys.contains(&c.by.as_str()) {
+                bail!(
+                    "{at}: probe.choice.by = \"{}\": not a key of the grid (allowed: {})",
+                    c.by,
+                    keys.join(", ")
+                );
+            }
         }
         plant(&decl.plant).map_err(|e| anyhow!("{at}: probe.plant: {e}"))?;
         if let Some(l) = &decl.learned

@@ -493,3 +493,6 @@ mod memory;
 
 /// Searches declared from another (`[search] from`), and the working-reading searches.
 mod derived;
+
+/// The memory chosen by probe and the learners that train on it.
+mod decoupling;

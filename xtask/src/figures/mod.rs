@@ -11,6 +11,7 @@ mod build;
 mod canvas;
 mod capacity;
 mod charts;
+mod choice;
 mod columns;
 mod forest;
 mod headline;
@@ -93,6 +94,7 @@ pub fn has_figure(name: &str) -> bool {
             | "nfq-reference"
             | "memory-capacity"
             | "probes"
+            | "probe-choice"
             | "sensitivity"
             | "literal-audit"
             | "literal-audit-confirm"
@@ -134,6 +136,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "headline" => headline::headline(&job)?,
         "memory-capacity" => reservoir::memory_capacity(&job)?,
         "probes" => reservoir::probes(&job)?,
+        "probe-choice" => choice::probe_choice(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
         "fig5.11" => build::fig5_11(&job)?,
         "fig5.9" => build::fig5_9(&job)?,
@@ -342,6 +345,14 @@ mod tests {
         )
         .unwrap();
         write(dir, "probe_summary", &mut probes).unwrap();
+        let mut choice = df!(
+            "member" => ["g@1", "g@2", "g@3"].map(String::from).to_vec(), "size" => [20.0, 50.0, 100.0],
+            "least_r2_d1" => [0.99, 0.99, 1.0], "least_r2_d2" => [0.6, 0.97, -0.2],
+            "least_r2" => [0.6, 0.97, -0.2], "min_r2" => [0.95; 3],
+            "qualifies" => [false, true, false], "chosen" => [false, true, false],
+        )
+        .unwrap();
+        write(dir, "probe_choice", &mut choice).unwrap();
     }
 
     #[test]
