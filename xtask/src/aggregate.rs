@@ -437,6 +437,16 @@ pub fn write_tables(
                 written.extend(write(dir, "sensitivity", &mut t)?);
             }
             Table::Headline => written.extend(crate::headline::write(dir, profile)?),
+            Table::Decoupling => written.extend(crate::decoupling::write(
+                dir,
+                &experiments
+                    .first()
+                    .and_then(|e| e.path.parent())
+                    .map_or_else(|| Path::new(".").to_path_buf(), Path::to_path_buf),
+                profile,
+                cells,
+                seeds.as_ref().expect("built"),
+            )?),
             Table::Ablation => written.extend(crate::ablation::write(
                 dir,
                 profile,

@@ -13,6 +13,7 @@ mod bench;
 mod cache;
 mod capacity;
 mod checkout;
+mod decoupling;
 mod experiment;
 mod figures;
 mod headline;

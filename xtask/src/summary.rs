@@ -272,6 +272,26 @@ const PROBES: Section = Section::of(
     &["memory", "behaviour", "delay", "target", "seeds", "mean_r2", "std_r2"],
 );
 const PROBE_CHOICE: Section = Section::of("probe_choice", &["member", "size", "least_r2", "qualifies", "chosen"]);
+const DECOUPLING: Section = Section::of(
+    "decoupling",
+    &[
+        "learner",
+        "delay",
+        "seeds",
+        "pairs",
+        "held_out_mean_pct",
+        "ci95_low",
+        "ci95_high",
+        "nfq_augmented_mean_pct",
+        "difference_to_nfq_augmented",
+        "difference_ci95_low",
+        "difference_ci95_high",
+        "default_feedback_mean_pct",
+        "difference_to_default_feedback",
+        "memory_capacity",
+        "in_flight_least_r2",
+    ],
+);
 const MEMORY_CAPACITY: Section = Section::of(
     "memory_capacity",
     &[
@@ -340,6 +360,7 @@ fn sections(name: &str) -> Vec<&'static Section> {
         "headline" => vec![&HEADLINE, &HEADLINE_BOUNDS],
         "probes" => vec![&PROBES],
         "probe-choice" => vec![&PROBE_CHOICE],
+        "probe-chosen" => vec![&DECOUPLING],
         "memory-capacity" => vec![&MEMORY_CAPACITY],
         "fig5.3" => vec![&MATRICES],
         _ => vec![&PER_SEED],

@@ -69,6 +69,11 @@ pub enum Table {
     /// under the reading the write-up answers with and the literal one, and their
     /// bounds (`crate::headline`; reads the two readings' tables).
     Headline,
+    /// The decoupling experiment: per learner on the reservoir chosen by probe and
+    /// delay, its held-out mean, the paired difference to working-reading's
+    /// augmented-state NFQ and the difference to its default feedback reservoir, with
+    /// intervals, and the reservoir's memory (`crate::decoupling`).
+    Decoupling,
     /// Per declared reservoir: its short-term memory capacity over draws, and MC_k
     /// per delay k (`crate::capacity`; measured when written, not cached).
     MemoryCapacity,
@@ -305,6 +310,13 @@ pub const TARGETS: &[Target] = &[
         experiments: &["working-reading"],
         tables: READING_TABLES,
         reads: &["fig5.7", "fig5.8"],
+    },
+    Target {
+        name: "probe-chosen",
+        description: "ESFQ on the reservoir chosen by probe vs augmented-state NFQ under the working reading, d = 0-5: memory-bound or learner-bound? (not in the thesis)",
+        experiments: &["probe-chosen"],
+        tables: &[PerSeed, MaxGoalReach, LearningCurves, Decoupling],
+        reads: &["fig5.7", "fig5.8", "working-reading"],
     },
     Target {
         name: "literal-audit-confirm",

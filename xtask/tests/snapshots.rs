@@ -81,4 +81,5 @@ snapshot_tests! {
     hpo_working => "hpo-working",
     hpo_working_extended => "hpo-working-extended",
     probe_choice => "probe-choice",
+    probe_chosen => "probe-chosen",
 }

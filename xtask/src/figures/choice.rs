@@ -127,3 +127,47 @@ pub(super) fn probe_choice(job: &Job) -> Result<Drawn> {
     };
     Ok((render(&f, job.stem)?, vec!["probe_choice"]))
 }
+
+/// `probe-chosen`: the learners on the chosen reservoir against augmented-state NFQ
+/// and the default feedback reservoir under the working reading, held-out means with
+/// intervals, from the `decoupling` table.
+pub(super) fn probe_chosen(job: &Job) -> Result<Drawn> {
+    let df = read_table(job.table_dir, "decoupling")?;
+    let mut f = by_delay(
+        &df,
+        "held_out_mean_pct",
+        Bars::Interval("ci95_low", "ci95_high"),
+        job.title(
+            "held-out goal reach of the best episodes' policies: the reservoir chosen by probe",
+            &seeds_label(&df)?,
+        ),
+        "held-out goal reach [%], mean and 95 % interval",
+    )?;
+    // The references, once per delay (every learner's row carries them).
+    let (delay, judge, feedback) = (
+        ints(&df, "delay")?,
+        floats(&df, "nfq_augmented_mean_pct")?,
+        floats(&df, "default_feedback_mean_pct")?,
+    );
+    for (name, v) in [
+        (format!("{} (working-reading)", crate::decoupling::JUDGE), &judge),
+        (
+            format!("{} (working-reading)", crate::decoupling::DEFAULT_FEEDBACK),
+            &feedback,
+        ),
+    ] {
+        let mut points: BTreeMap<i64, f64> = BTreeMap::new();
+        for (d, x) in delay.iter().zip(v) {
+            if let (Some(d), Some(x)) = (d, x)
+                && x.is_finite()
+            {
+                points.insert(*d, *x);
+            }
+        }
+        if !points.is_empty() {
+            f.series
+                .insert(name, points.into_iter().map(|(d, x)| (d as f64, x, None)).collect());
+        }
+    }
+    Ok((render(&f, job.stem)?, vec!["decoupling"]))
+}

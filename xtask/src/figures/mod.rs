@@ -95,6 +95,7 @@ pub fn has_figure(name: &str) -> bool {
             | "memory-capacity"
             | "probes"
             | "probe-choice"
+            | "probe-chosen"
             | "sensitivity"
             | "literal-audit"
             | "literal-audit-confirm"
@@ -137,6 +138,7 @@ pub fn draw(target: &Target, profile: &str, table_dir: &Path, out_dir: &Path) ->
         "memory-capacity" => reservoir::memory_capacity(&job)?,
         "probes" => reservoir::probes(&job)?,
         "probe-choice" => choice::probe_choice(&job)?,
+        "probe-chosen" => choice::probe_chosen(&job)?,
         "fig5.1" | "fig5.2" => build::test_run(&job)?,
         "fig5.11" => build::fig5_11(&job)?,
         "fig5.9" => build::fig5_9(&job)?,
@@ -353,6 +355,18 @@ mod tests {
         )
         .unwrap();
         write(dir, "probe_choice", &mut choice).unwrap();
+        let mut decoupling = df!(
+            "learner" => ["esfq-probe-chosen", "esfq-probe-chosen"].map(String::from).to_vec(),
+            "delay" => [1i64, 3], "seeds" => [10i64, 10], "pairs" => [10i64, 10],
+            "held_out_mean_pct" => [95.0, 40.0], "ci95_low" => [90.0, 30.0], "ci95_high" => [98.0, 50.0],
+            "nfq_augmented_mean_pct" => [99.0, 70.0], "difference_to_nfq_augmented" => [-4.0, -30.0],
+            "difference_ci95_low" => [-8.0, -40.0], "difference_ci95_high" => [-1.0, -20.0],
+            "default_feedback_mean_pct" => [75.0, 9.0], "difference_to_default_feedback" => [20.0, 31.0],
+            "feedback_difference_ci95_low" => [10.0, 20.0], "feedback_difference_ci95_high" => [30.0, 40.0],
+            "memory_capacity" => [10.0, 10.0], "in_flight_least_r2" => [0.96, 0.96],
+        )
+        .unwrap();
+        write(dir, "decoupling", &mut decoupling).unwrap();
     }
 
     #[test]
