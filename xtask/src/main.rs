@@ -100,6 +100,14 @@ enum Command {
         #[arg(long, value_delimiter = ',')]
         delays: Vec<usize>,
     },
+    /// Redraw a target's figures from its committed tables, computing nothing (after a
+    /// change to a figure alone; a memory experiment's tables cost minutes to remake).
+    Draw {
+        /// A target or `all`.
+        target: String,
+        #[arg(long, default_value = "default", value_parser = PROFILES)]
+        profile: String,
+    },
     /// Print the performance figures: micro benchmarks, whole runs, an 8-cell sweep.
     Bench,
     /// Regenerate the write-up in paper/ from paper/src/ and results/.
@@ -207,6 +215,7 @@ fn run_command() -> Result<()> {
             )
         }
         Command::List => list(&cli.experiments, &cli.results),
+        Command::Draw { target, profile } => draw(&cli.results, &cli.figures, &target, &profile),
         Command::Plan {
             target,
             profile,
@@ -406,6 +415,26 @@ fn reproduce(
         } else {
             eprintln!("{}: no drawing function yet (tables and summary only)", target.name);
         }
+    }
+    Ok(())
+}
+
+fn draw(results: &Path, figures_dir: &Path, target: &str, profile: &str) -> Result<()> {
+    for t in targets::resolve(target)? {
+        if !figures::has_figure(t.name) {
+            continue;
+        }
+        let dir = results.join(t.name).join(profile);
+        if !dir.exists() {
+            bail!(
+                "{}: no tables at {}: run `cargo xtask reproduce {} --profile {profile}` first",
+                t.name,
+                dir.display(),
+                t.name
+            );
+        }
+        let files = figures::draw(&t, profile, &dir, figures_dir).with_context(|| format!("drawing {}", t.name))?;
+        eprintln!("{} ({profile}): drew {}", t.name, files[0].display());
     }
     Ok(())
 }

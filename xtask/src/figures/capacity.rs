@@ -45,7 +45,7 @@ impl Figure for Capacity {
         chart
             .configure_mesh()
             .x_desc("delay k [steps]")
-            .y_desc("MC_k (squared correlation, summed over inputs)")
+            .y_desc("MC_k per input (squared correlation; mean over inputs)")
             .x_label_formatter(&|x| format!("{x:.0}"))
             .y_label_formatter(&|y| format!("{y:.1}"))
             .light_line_style(WHITE.mix(0.0))
@@ -73,7 +73,7 @@ impl Figure for Capacity {
         chart
             .configure_mesh()
             .x_desc("reservoir size N [units]")
-            .y_desc("MC = Σ_k MC_k, mean ± std over draws")
+            .y_desc("total MC = Σ over inputs and k, mean ± std over draws")
             .x_label_formatter(&|x| format!("{x:.0}"))
             .y_label_formatter(&|y| format!("{y:.0}"))
             .light_line_style(WHITE.mix(0.0))

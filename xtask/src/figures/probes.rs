@@ -6,6 +6,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::canvas::{Figure, colour};
+use super::looks::{Look, Mark, look};
 
 /// (memory, (delay, mean R², std)) series of one panel.
 pub(super) type ProbeSeries = (String, Vec<(f64, f64, f64)>);
@@ -14,6 +15,52 @@ pub(super) struct Probes {
     pub(super) title: String,
     /// (panel title, series), one panel per decoded quantity.
     pub(super) panels: Vec<(String, Vec<ProbeSeries>)>,
+    /// Lines under the key: what a panel left out showed (see [`drop_flat_panels`]).
+    pub(super) notes: Vec<String>,
+}
+
+/// A panel whose every value is at least this says only "every memory holds it":
+/// it is left out and said in a note, where its lines would hide one another.
+pub(super) const ALL_HELD: f64 = 0.98;
+
+/// Leave out the panels where every memory's R² is at least [`ALL_HELD`] at every
+/// delay; one note per panel left out, with its least value.
+pub(super) fn drop_flat_panels(
+    panels: Vec<(String, Vec<ProbeSeries>)>,
+) -> (Vec<(String, Vec<ProbeSeries>)>, Vec<String>) {
+    let mut notes = Vec::new();
+    let kept = panels
+        .into_iter()
+        .filter(|(title, series)| {
+            let least = series
+                .iter()
+                .flat_map(|s| s.1.iter().map(|p| p.1))
+                .fold(f64::INFINITY, f64::min);
+            let flat = !series.is_empty() && least >= ALL_HELD;
+            if flat {
+                notes.push(format!(
+                    "{title}: every memory's decoders reach R² ≥ {least:.3} at every delay (panel left out)"
+                ));
+            }
+            !flat
+        })
+        .collect();
+    (kept, notes)
+}
+
+/// The look of a memory: that of the learner built on it, so that the probes and the
+/// learning figures draw each memory alike.
+fn memory_look(memory: &str) -> Look {
+    look(match memory {
+        "reservoir" => "esfq",
+        "reservoir-searched" => "esfq-searched",
+        "reservoir-action-feedback" => "esfq-action-feedback",
+        "reservoir-extended" => "esfq-extended",
+        "reservoir-extended-action-feedback" => "esfq-extended-action-feedback",
+        "delay-line" => "nfq-delay-line",
+        "augmented-state" => "nfq-augmented",
+        other => other,
+    })
 }
 
 /// R² below this is drawn at it: a decoder worse than the mean is "nothing".
@@ -51,11 +98,21 @@ impl Figure for Probes {
                 .label_style(("sans-serif", 13))
                 .axis_desc_style(("sans-serif", 14))
                 .draw()?;
-            for (i, (_, pts)) in series.iter().enumerate() {
-                let c = colour(i);
+            for (i, (name, pts)) in series.iter().enumerate() {
+                let (c, l) = (colour(i), memory_look(name));
                 let at = |y: f64| y.max(FLOOR);
-                chart.draw_series(LineSeries::new(pts.iter().map(|p| (p.0, at(p.1))), c.stroke_width(2)))?;
-                chart.draw_series(pts.iter().map(|p| Circle::new((p.0, at(p.1)), 3, c.filled())))?;
+                let line = pts.iter().map(|p| (p.0, at(p.1)));
+                if l.dashed {
+                    chart.draw_series(DashedLineSeries::new(line, 8, 5, c.stroke_width(2)))?;
+                } else {
+                    chart.draw_series(LineSeries::new(line, c.stroke_width(2)))?;
+                }
+                chart.draw_series(pts.iter().map(|p| Mark {
+                    at: (p.0, at(p.1)),
+                    look: l,
+                    colour: c,
+                    line: false,
+                }))?;
                 chart.draw_series(pts.iter().filter(|p| p.2.is_finite()).map(|p| {
                     PathElement::new(
                         vec![(p.0, at(p.1 - p.2)), (p.0, at(p.1 + p.2).min(1.05))],
@@ -72,15 +129,22 @@ impl Figure for Probes {
         let cols = 3usize;
         for (i, name) in names.iter().enumerate() {
             let (x, y) = (40 + (i % cols) as i32 * 300, 20 + (i / cols) as i32 * 24);
-            let c = colour(i);
-            key.draw(&PathElement::new(vec![(x, y), (x + 30, y)], c.stroke_width(3)))?;
+            key.draw(&Mark {
+                at: (x + 14, y),
+                look: memory_look(name),
+                colour: colour(i),
+                line: true,
+            })?;
             key.draw(&Text::new(name.to_string(), (x + 38, y - 8), ("sans-serif", 15)))?;
         }
-        key.draw(&Text::new(
-            format!("R² below {FLOOR} (worse than predicting the mean) is drawn at {FLOOR}; bars: ± std over seeds"),
-            (40, 20 + names.len().div_ceil(cols) as i32 * 24),
-            ("sans-serif", 13),
-        ))?;
+        let below = 20 + names.len().div_ceil(cols) as i32 * 24;
+        let notes = std::iter::once(format!(
+            "R² below {FLOOR} (worse than predicting the mean) is drawn at {FLOOR}; bars: ± std over seeds"
+        ))
+        .chain(self.notes.iter().cloned());
+        for (j, note) in notes.enumerate() {
+            key.draw(&Text::new(note, (40, below + j as i32 * 18), ("sans-serif", 13)))?;
+        }
         Ok(())
     }
 }

@@ -99,6 +99,20 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
         ints(&k, "k")?,
         floats(&k, "mean_mc_k")?,
     );
+    // Each reservoir's number of inputs, so that a 4-input reservoir's MC_k (summed
+    // over its inputs in the table) is drawn per input, on the 1-input curves' scale.
+    let s = read_table(job.table_dir, "memory_capacity")?;
+    let inputs_of: BTreeMap<(String, String, u64), i64> = {
+        let (r, p, v, n) = (
+            strings(&s, "reservoir")?,
+            strings(&s, "parameter")?,
+            floats(&s, "value")?,
+            ints(&s, "inputs")?,
+        );
+        (0..r.len())
+            .filter_map(|i| Some(((r[i].clone(), p[i].clone(), v[i].unwrap_or(f64::NAN).to_bits()), n[i]?)))
+            .collect()
+    };
     let mut curves: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for i in 0..res.len() {
         let label = match (res[i].as_str(), param[i].as_str(), value[i]) {
@@ -115,13 +129,18 @@ pub(super) fn memory_capacity(job: &Job) -> Result<Drawn> {
         if (multi && input[i] != "all") || (!multi && input[i] != "0") {
             continue;
         }
-        let point = (kk[i].unwrap_or(0) as f64, mean[i].unwrap_or(f64::NAN));
+        let n = if multi {
+            let key = (res[i].clone(), param[i].clone(), value[i].unwrap_or(f64::NAN).to_bits());
+            inputs_of.get(&key).copied().unwrap_or(1).max(1) as f64
+        } else {
+            1.0
+        };
+        let point = (kk[i].unwrap_or(0) as f64, mean[i].unwrap_or(f64::NAN) / n);
         match curves.iter_mut().find(|c| c.0 == label) {
             Some(c) => c.1.push(point),
             None => curves.push((label, vec![point])),
         }
     }
-    let s = read_table(job.table_dir, "memory_capacity")?;
     let (sres, size, smean, sstd, draws) = (
         strings(&s, "reservoir")?,
         ints(&s, "size")?,
@@ -217,9 +236,11 @@ fn probes_of(
     } else {
         format!("linear decoders' R² per memory, under {behaviour}'s learned policy")
     };
+    let (panels, notes) = super::probes::drop_flat_panels(panels);
     let f = Probes {
         title: job.title(&what, &format!("{n} seeds per point")),
         panels,
+        notes,
     };
     render(&f, stem)
 }
