@@ -41,6 +41,15 @@ pub(super) fn look(label: &str) -> Look {
         "esfq-extended-action-feedback" => (true, Triangle),
         "nfq-augmented" => (true, Diamond),
         "nfq-memoryless" => (true, Cross),
+        // A user's learner (a name without spaces): a marker of its own, from its
+        // name, so that two new learners are told apart beyond their colours. Other
+        // series (a delay, a search) keep the filled circle.
+        other if !other.contains(' ') && !other.is_empty() => {
+            let h = other
+                .bytes()
+                .fold(0u32, |h, b| h.wrapping_mul(31).wrapping_add(u32::from(b)));
+            (false, [Circle, Square, Triangle, Diamond, Cross][(h % 5) as usize])
+        }
         _ => (false, Circle),
     };
     Look {
@@ -144,5 +153,14 @@ mod tests {
             }
         }
         assert_eq!(look("delay 27"), look("esfq"));
+    }
+
+    #[test]
+    fn a_users_learners_get_markers_of_their_own() {
+        // Two learners of a new experiment (`experiments/my-study.toml`, README).
+        let (a, b) = (look("my-esfq"), look("my-nfq"));
+        assert!(!a.dashed && a.filled);
+        assert_ne!(a.marker, b.marker, "{a:?} {b:?}");
+        assert_eq!(look("my-esfq"), a, "the same name, the same look");
     }
 }
