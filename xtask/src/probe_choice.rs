@@ -12,7 +12,7 @@
 
 use std::collections::BTreeMap;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use polars::prelude::*;
 use toml::{Table, Value};
 
@@ -106,7 +106,8 @@ pub fn members(probes: &DataFrame, memories: &[MemoryDecl], rule: &ChoiceDecl) -
             *e = e.min(mean);
         }
         if least.is_empty() {
-            bail!("probe choice: member `{}` has no `{}` probes", m.name, rule.target);
+            // Not probed at this profile (its `max_size`): not a candidate.
+            continue;
         }
         out.push(Member {
             name: m.name.clone(),

@@ -85,6 +85,8 @@ pub struct ProbeProfile {
     pub seeds: u64,
     /// Override the protocol's episode count.
     pub episodes: Option<usize>,
+    /// Probe only reservoirs of at most this many units (a quick profile's grid).
+    pub max_size: Option<usize>,
 }
 
 /// `[[memory]]`: one memory to probe.
@@ -276,6 +278,11 @@ impl Probes {
             .iter()
             .flat_map(|m| behaviours.iter().map(move |b| (m, b)))
         {
+            if let (Some(max), Some(n)) = (p.max_size, m.memory.get("size").and_then(Value::as_integer))
+                && n as usize > max
+            {
+                continue;
+            }
             let who = format!("{experiment}: memory `{}`", m.name);
             let searched = match &m.searched {
                 Some(search) => Some(Searched::adopted(dir, search, profile, &who)?),
