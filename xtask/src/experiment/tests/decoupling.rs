@@ -111,3 +111,34 @@ fn probe_chosen_runs_on_augmented_state_nfqs_working_reading_seeds() {
         }
     }
 }
+
+/// The adopted choice of every profile is the rule applied to that profile's
+/// committed probes: what the learners read is what the rule picks.
+#[test]
+fn each_adopted_choice_is_the_rule_applied_to_the_committed_probes() {
+    let e = repo("probe-choice");
+    let (rule, memories) = e.probe_choice().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for profile in ["default", "full"] {
+        let table = root.join("results/probe-choice").join(profile);
+        if !table.join("probes.parquet").exists() {
+            continue;
+        }
+        let probes = crate::figures::read_table(&table, "probes").unwrap();
+        let members = crate::probe_choice::members(&probes, memories, rule).unwrap();
+        let delays = e.probe_delays(profile);
+        let chosen = crate::probe_choice::choose(&members, &delays, rule).expect("a member qualifies");
+        let adopted = root.join(format!("experiments/searched/probe-choice-{profile}.toml"));
+        let text = std::fs::read_to_string(&adopted).unwrap();
+        let t: toml::Table = toml::from_str(&text).unwrap();
+        let entries = t["delay"].as_array().unwrap();
+        assert_eq!(entries.len(), delays.len(), "{profile}: one entry per probed delay");
+        for entry in entries {
+            assert_eq!(
+                entry["member"].as_str(),
+                Some(members[chosen].name.as_str()),
+                "{profile}"
+            );
+        }
+    }
+}
