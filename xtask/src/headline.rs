@@ -10,19 +10,21 @@ use anyhow::{Context, Result};
 use polars::prelude::*;
 use polars_lazy::prelude::*;
 
-/// The target whose tables the first page answers with. The declared working reading
-/// (`experiments/working-reading.toml`) once its full sweep is committed; until then
-/// the second reading, which the first page names as such.
-pub const READING: &str = "second-reading";
+/// The target whose tables the first page answers with: the declared working reading
+/// (`experiments/working-reading.toml`, issue 38), the reading whose factors a rule that
+/// survives multiplicity let in. The second reading stays beside it in its section.
+pub const READING: &str = "working-reading";
 /// The literal reading's tables: fig 5.8's (held-out means) and fig 5.7's bounds.
 pub const LITERAL: &str = "fig5.8";
 /// The learners the first page shows: the thesis' ESFQ (defaults, and washout 1), ESFQ
-/// with the chosen force fed back (ours), delay-line NFQ (the thesis' baseline) and
+/// with the chosen force fed back (ours: the reservoir state alone at the readout, and
+/// with the plant state beside it), delay-line NFQ (the thesis' baseline) and
 /// augmented-state NFQ (told d and the forces in flight).
-pub const LEARNERS: [&str; 5] = [
+pub const LEARNERS: [&str; 6] = [
     "esfq",
     "esfq-washout-1",
     "esfq-action-feedback",
+    "esfq-extended-action-feedback",
     "nfq-delay-line",
     "nfq-augmented",
 ];

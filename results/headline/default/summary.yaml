@@ -3,98 +3,26 @@ target: headline
 profile: default
 headline:
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 1
     seeds: 2
-    held_out_mean_pct: 5.75
-    ci95_low: 3.90
-    ci95_high: 7.60
-    best_seed_held_out_pct: 7.60
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 3
-    seeds: 2
-    held_out_mean_pct: 4.60
-    ci95_low: 2.90
-    ci95_high: 6.30
-    best_seed_held_out_pct: 6.30
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 5
-    seeds: 2
-    held_out_mean_pct: 3.65
-    ci95_low: 3.60
-    ci95_high: 3.70
-    best_seed_held_out_pct: 3.70
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 10
-    seeds: 2
-    held_out_mean_pct: 3.80
+    held_out_mean_pct: 9.95
     ci95_low: 3.70
-    ci95_high: 3.90
-    best_seed_held_out_pct: 3.90
+    ci95_high: 16.20
+    best_seed_held_out_pct: 16.20
   - reading: answer
-    source: second-reading
-    learner: esfq-washout-1
-    delay: 1
-    seeds: 2
-    held_out_mean_pct: 10.05
-    ci95_low: 8.10
-    ci95_high: 12.00
-    best_seed_held_out_pct: 12.00
-  - reading: answer
-    source: second-reading
-    learner: esfq-washout-1
+    source: working-reading
+    learner: esfq
     delay: 3
     seeds: 2
-    held_out_mean_pct: 8.15
-    ci95_low: 7.80
-    ci95_high: 8.50
-    best_seed_held_out_pct: 8.50
-  - reading: answer
-    source: second-reading
-    learner: esfq-washout-1
-    delay: 5
-    seeds: 2
-    held_out_mean_pct: 6.20
-    ci95_low: 5.90
-    ci95_high: 6.50
-    best_seed_held_out_pct: 6.50
-  - reading: answer
-    source: second-reading
-    learner: esfq-washout-1
-    delay: 10
-    seeds: 2
-    held_out_mean_pct: 5.40
+    held_out_mean_pct: 4.80
     ci95_low: 3.70
-    ci95_high: 7.10
-    best_seed_held_out_pct: 7.10
+    ci95_high: 5.90
+    best_seed_held_out_pct: 5.90
   - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
-    delay: 1
-    seeds: 2
-    held_out_mean_pct: 88.90
-    ci95_low: 78.40
-    ci95_high: 99.40
-    best_seed_held_out_pct: 99.40
-  - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
-    delay: 3
-    seeds: 2
-    held_out_mean_pct: 11.30
-    ci95_low: 8.20
-    ci95_high: 14.40
-    best_seed_held_out_pct: 14.40
-  - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
+    source: working-reading
+    learner: esfq
     delay: 5
     seeds: 2
     held_out_mean_pct: 3.70
@@ -102,86 +30,158 @@ headline:
     ci95_high: 3.70
     best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
+    learner: esfq
+    delay: 10
+    seeds: 2
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 16.45
+    ci95_low: 6.70
+    ci95_high: 26.20
+    best_seed_held_out_pct: 26.20
+  - reading: answer
+    source: working-reading
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 5.35
+    ci95_low: 3.80
+    ci95_high: 6.90
+    best_seed_held_out_pct: 6.90
+  - reading: answer
+    source: working-reading
+    learner: esfq-washout-1
+    delay: 5
+    seeds: 2
+    held_out_mean_pct: 6.95
+    ci95_low: 6.20
+    ci95_high: 7.70
+    best_seed_held_out_pct: 7.70
+  - reading: answer
+    source: working-reading
+    learner: esfq-washout-1
+    delay: 10
+    seeds: 2
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 33.80
+    ci95_low: 7.80
+    ci95_high: 59.80
+    best_seed_held_out_pct: 59.80
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 8.80
+    ci95_low: 8.40
+    ci95_high: 9.20
+    best_seed_held_out_pct: 9.20
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 5
+    seeds: 2
+    held_out_mean_pct: 4.15
+    ci95_low: 3.70
+    ci95_high: 4.60
+    best_seed_held_out_pct: 4.60
+  - reading: answer
+    source: working-reading
     learner: esfq-action-feedback
     delay: 10
     seeds: 2
-    held_out_mean_pct: 4.65
+    held_out_mean_pct: 3.70
     ci95_low: 3.70
-    ci95_high: 5.60
-    best_seed_held_out_pct: 5.60
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-delay-line
     delay: 1
     seeds: 2
-    held_out_mean_pct: 32.55
-    ci95_low: 21.40
-    ci95_high: 43.70
-    best_seed_held_out_pct: 43.70
+    held_out_mean_pct: 45.50
+    ci95_low: 44.80
+    ci95_high: 46.20
+    best_seed_held_out_pct: 46.20
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-delay-line
     delay: 3
     seeds: 2
-    held_out_mean_pct: 8.05
-    ci95_low: 7.40
-    ci95_high: 8.70
-    best_seed_held_out_pct: 8.70
+    held_out_mean_pct: 7.35
+    ci95_low: 7.00
+    ci95_high: 7.70
+    best_seed_held_out_pct: 7.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-delay-line
     delay: 5
     seeds: 2
-    held_out_mean_pct: 6.35
-    ci95_low: 5.30
-    ci95_high: 7.40
-    best_seed_held_out_pct: 7.40
+    held_out_mean_pct: 5.60
+    ci95_low: 3.70
+    ci95_high: 7.50
+    best_seed_held_out_pct: 7.50
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-delay-line
     delay: 10
     seeds: 2
-    held_out_mean_pct: 3.35
-    ci95_low: 2.80
-    ci95_high: 3.90
-    best_seed_held_out_pct: 3.90
+    held_out_mean_pct: 4.20
+    ci95_low: 3.70
+    ci95_high: 4.70
+    best_seed_held_out_pct: 4.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-augmented
     delay: 1
     seeds: 2
-    held_out_mean_pct: 97.50
-    ci95_low: 95.10
-    ci95_high: 99.90
-    best_seed_held_out_pct: 99.90
+    held_out_mean_pct: 99.55
+    ci95_low: 99.10
+    ci95_high: 100.00
+    best_seed_held_out_pct: 100.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-augmented
     delay: 3
     seeds: 2
-    held_out_mean_pct: 70.95
-    ci95_low: 70.20
-    ci95_high: 71.70
-    best_seed_held_out_pct: 71.70
+    held_out_mean_pct: 70.05
+    ci95_low: 68.10
+    ci95_high: 72.00
+    best_seed_held_out_pct: 72.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-augmented
     delay: 5
     seeds: 2
-    held_out_mean_pct: 14.35
-    ci95_low: 9.10
-    ci95_high: 19.60
-    best_seed_held_out_pct: 19.60
+    held_out_mean_pct: 9.30
+    ci95_low: 8.90
+    ci95_high: 9.70
+    best_seed_held_out_pct: 9.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: nfq-augmented
     delay: 10
     seeds: 2
-    held_out_mean_pct: 7.15
-    ci95_low: 6.90
-    ci95_high: 7.40
-    best_seed_held_out_pct: 7.40
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
   - reading: literal
     source: fig5.8
     learner: esfq
@@ -364,61 +364,61 @@ headline:
     best_seed_held_out_pct: 0.50
 headline_bounds:
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 1
     reachable_pct: 100.00
     oracle_beam_pct: 100.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 2
     reachable_pct: 100.00
     oracle_beam_pct: 100.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 3
     reachable_pct: 100.00
     oracle_beam_pct: 72.00
     floor_held_out_pct: 4.20
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 4
     reachable_pct: 100.00
     oracle_beam_pct: 47.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 5
     reachable_pct: 99.00
     oracle_beam_pct: 26.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 6
     reachable_pct: 72.00
     oracle_beam_pct: 16.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 7
     reachable_pct: 47.00
     oracle_beam_pct: 7.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 8
     reachable_pct: 26.00
     oracle_beam_pct: 7.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 9
     reachable_pct: 16.00
     oracle_beam_pct: 7.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 10
     reachable_pct: 7.00
     oracle_beam_pct: 7.00

@@ -3,187 +3,187 @@ target: headline
 profile: full
 headline:
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 0
     seeds: 10
-    held_out_mean_pct: 71.41
-    ci95_low: 30.32
-    ci95_high: 87.78
-    best_seed_held_out_pct: 99.40
+    held_out_mean_pct: 35.66
+    ci95_low: 12.67
+    ci95_high: 81.16
+    best_seed_held_out_pct: 96.80
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 1
     seeds: 10
-    held_out_mean_pct: 6.46
-    ci95_low: 5.36
-    ci95_high: 8.76
-    best_seed_held_out_pct: 11.40
+    held_out_mean_pct: 9.24
+    ci95_low: 4.62
+    ci95_high: 21.59
+    best_seed_held_out_pct: 31.20
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 2
     seeds: 10
-    held_out_mean_pct: 5.61
-    ci95_low: 4.68
-    ci95_high: 7.15
-    best_seed_held_out_pct: 8.50
+    held_out_mean_pct: 4.66
+    ci95_low: 3.79
+    ci95_high: 8.80
+    best_seed_held_out_pct: 8.80
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 3
     seeds: 10
-    held_out_mean_pct: 5.81
-    ci95_low: 4.25
-    ci95_high: 7.20
+    held_out_mean_pct: 5.09
+    ci95_low: 4.03
+    ci95_high: 6.84
     best_seed_held_out_pct: 8.30
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 4
     seeds: 10
-    held_out_mean_pct: 4.57
-    ci95_low: 3.83
-    ci95_high: 7.50
-    best_seed_held_out_pct: 7.50
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 5
-    seeds: 10
-    held_out_mean_pct: 4.22
-    ci95_low: 3.75
-    ci95_high: 6.10
-    best_seed_held_out_pct: 6.10
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 6
-    seeds: 10
-    held_out_mean_pct: 4.03
+    held_out_mean_pct: 3.70
     ci95_low: 3.70
-    ci95_high: 6.90
-    best_seed_held_out_pct: 6.90
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 7
-    seeds: 10
-    held_out_mean_pct: 3.90
-    ci95_low: 3.64
-    ci95_high: 5.50
-    best_seed_held_out_pct: 5.50
-  - reading: answer
-    source: second-reading
-    learner: esfq
-    delay: 8
-    seeds: 10
-    held_out_mean_pct: 3.64
-    ci95_low: 3.20
     ci95_high: 3.70
     best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
+    learner: esfq
+    delay: 5
+    seeds: 10
+    held_out_mean_pct: 4.12
+    ci95_low: 3.70
+    ci95_high: 7.90
+    best_seed_held_out_pct: 7.90
+  - reading: answer
+    source: working-reading
+    learner: esfq
+    delay: 6
+    seeds: 10
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
+    learner: esfq
+    delay: 7
+    seeds: 10
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
+    learner: esfq
+    delay: 8
+    seeds: 10
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
     learner: esfq
     delay: 9
     seeds: 10
-    held_out_mean_pct: 3.97
-    ci95_low: 3.57
-    ci95_high: 6.60
-    best_seed_held_out_pct: 6.60
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq
     delay: 10
     seeds: 10
-    held_out_mean_pct: 3.73
-    ci95_low: 3.68
-    ci95_high: 3.90
-    best_seed_held_out_pct: 3.90
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 0
-    seeds: 10
-    held_out_mean_pct: 99.01
-    ci95_low: 92.40
-    ci95_high: 100.00
+    seeds: 20
+    held_out_mean_pct: 86.38
+    ci95_low: 71.36
+    ci95_high: 93.33
     best_seed_held_out_pct: 100.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 1
-    seeds: 10
-    held_out_mean_pct: 13.15
-    ci95_low: 10.06
-    ci95_high: 18.05
-    best_seed_held_out_pct: 25.60
+    seeds: 20
+    held_out_mean_pct: 19.46
+    ci95_low: 15.12
+    ci95_high: 24.89
+    best_seed_held_out_pct: 44.60
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 2
-    seeds: 10
-    held_out_mean_pct: 6.47
-    ci95_low: 5.00
-    ci95_high: 8.32
-    best_seed_held_out_pct: 10.30
+    seeds: 20
+    held_out_mean_pct: 8.48
+    ci95_low: 6.98
+    ci95_high: 9.82
+    best_seed_held_out_pct: 13.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 3
-    seeds: 10
-    held_out_mean_pct: 7.44
-    ci95_low: 5.57
-    ci95_high: 8.40
-    best_seed_held_out_pct: 9.30
+    seeds: 20
+    held_out_mean_pct: 6.47
+    ci95_low: 5.44
+    ci95_high: 7.33
+    best_seed_held_out_pct: 9.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 4
     seeds: 10
-    held_out_mean_pct: 4.53
-    ci95_low: 3.80
-    ci95_high: 6.46
-    best_seed_held_out_pct: 7.30
+    held_out_mean_pct: 4.54
+    ci95_low: 3.74
+    ci95_high: 7.00
+    best_seed_held_out_pct: 7.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 5
     seeds: 10
-    held_out_mean_pct: 4.23
+    held_out_mean_pct: 4.36
     ci95_low: 3.70
-    ci95_high: 6.50
-    best_seed_held_out_pct: 6.50
+    ci95_high: 7.70
+    best_seed_held_out_pct: 7.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 6
     seeds: 10
-    held_out_mean_pct: 4.15
-    ci95_low: 3.71
-    ci95_high: 6.30
-    best_seed_held_out_pct: 6.30
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 7
     seeds: 10
-    held_out_mean_pct: 4.44
-    ci95_low: 3.74
-    ci95_high: 7.60
-    best_seed_held_out_pct: 7.60
+    held_out_mean_pct: 3.92
+    ci95_low: 3.70
+    ci95_high: 5.90
+    best_seed_held_out_pct: 5.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 8
     seeds: 10
-    held_out_mean_pct: 3.98
-    ci95_low: 3.70
-    ci95_high: 6.50
-    best_seed_held_out_pct: 6.50
+    held_out_mean_pct: 4.51
+    ci95_low: 3.83
+    ci95_high: 7.05
+    best_seed_held_out_pct: 7.40
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 9
     seeds: 10
@@ -192,310 +192,409 @@ headline:
     ci95_high: 3.70
     best_seed_held_out_pct: 3.70
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-washout-1
     delay: 10
     seeds: 10
-    held_out_mean_pct: 4.41
+    held_out_mean_pct: 3.99
     ci95_low: 3.70
-    ci95_high: 7.40
-    best_seed_held_out_pct: 7.40
+    ci95_high: 6.60
+    best_seed_held_out_pct: 6.60
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 0
-    seeds: 10
-    held_out_mean_pct: 99.06
-    ci95_low: 98.12
-    ci95_high: 99.60
+    seeds: 20
+    held_out_mean_pct: 81.08
+    ci95_low: 70.78
+    ci95_high: 88.27
     best_seed_held_out_pct: 100.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 1
-    seeds: 10
-    held_out_mean_pct: 96.38
-    ci95_low: 78.40
-    ci95_high: 99.24
-    best_seed_held_out_pct: 99.80
+    seeds: 20
+    held_out_mean_pct: 74.69
+    ci95_low: 60.08
+    ci95_high: 83.15
+    best_seed_held_out_pct: 98.30
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 2
-    seeds: 10
-    held_out_mean_pct: 67.70
-    ci95_low: 50.53
-    ci95_high: 73.71
-    best_seed_held_out_pct: 79.50
+    seeds: 20
+    held_out_mean_pct: 26.51
+    ci95_low: 18.22
+    ci95_high: 39.28
+    best_seed_held_out_pct: 81.80
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 3
-    seeds: 10
-    held_out_mean_pct: 14.13
-    ci95_low: 9.81
-    ci95_high: 32.24
-    best_seed_held_out_pct: 38.40
+    seeds: 20
+    held_out_mean_pct: 8.69
+    ci95_low: 7.27
+    ci95_high: 9.69
+    best_seed_held_out_pct: 11.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 4
     seeds: 10
-    held_out_mean_pct: 5.89
-    ci95_low: 4.51
-    ci95_high: 7.08
-    best_seed_held_out_pct: 8.00
+    held_out_mean_pct: 4.62
+    ci95_low: 3.86
+    ci95_high: 6.73
+    best_seed_held_out_pct: 7.60
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 5
     seeds: 10
-    held_out_mean_pct: 3.86
-    ci95_low: 3.70
-    ci95_high: 4.50
-    best_seed_held_out_pct: 4.50
+    held_out_mean_pct: 4.11
+    ci95_low: 3.73
+    ci95_high: 6.20
+    best_seed_held_out_pct: 6.20
   - reading: answer
-    source: second-reading
+    source: working-reading
     learner: esfq-action-feedback
     delay: 6
     seeds: 10
-    held_out_mean_pct: 4.06
+    held_out_mean_pct: 4.09
+    ci95_low: 3.70
+    ci95_high: 7.20
+    best_seed_held_out_pct: 7.20
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 7
+    seeds: 10
+    held_out_mean_pct: 3.85
+    ci95_low: 3.61
+    ci95_high: 5.40
+    best_seed_held_out_pct: 5.40
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 8
+    seeds: 10
+    held_out_mean_pct: 3.70
+    ci95_low: 3.70
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 9
+    seeds: 10
+    held_out_mean_pct: 4.09
+    ci95_low: 3.72
+    ci95_high: 5.80
+    best_seed_held_out_pct: 5.80
+  - reading: answer
+    source: working-reading
+    learner: esfq-action-feedback
+    delay: 10
+    seeds: 10
+    held_out_mean_pct: 3.87
+    ci95_low: 3.70
+    ci95_high: 5.40
+    best_seed_held_out_pct: 5.40
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 0
+    seeds: 20
+    held_out_mean_pct: 99.28
+    ci95_low: 98.65
+    ci95_high: 99.64
+    best_seed_held_out_pct: 100.00
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 1
+    seeds: 20
+    held_out_mean_pct: 99.00
+    ci95_low: 98.39
+    ci95_high: 99.39
+    best_seed_held_out_pct: 100.00
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 2
+    seeds: 20
+    held_out_mean_pct: 82.57
+    ci95_low: 77.10
+    ci95_high: 85.84
+    best_seed_held_out_pct: 95.10
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 3
+    seeds: 20
+    held_out_mean_pct: 11.65
+    ci95_low: 10.24
+    ci95_high: 14.48
+    best_seed_held_out_pct: 25.10
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 4
+    seeds: 10
+    held_out_mean_pct: 6.15
+    ci95_low: 5.43
+    ci95_high: 7.09
+    best_seed_held_out_pct: 8.20
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 5
+    seeds: 10
+    held_out_mean_pct: 5.16
+    ci95_low: 3.95
+    ci95_high: 6.51
+    best_seed_held_out_pct: 7.50
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 6
+    seeds: 10
+    held_out_mean_pct: 4.65
+    ci95_low: 3.70
+    ci95_high: 7.60
+    best_seed_held_out_pct: 7.60
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 7
+    seeds: 10
+    held_out_mean_pct: 4.12
+    ci95_low: 3.70
+    ci95_high: 6.60
+    best_seed_held_out_pct: 6.60
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 8
+    seeds: 10
+    held_out_mean_pct: 4.01
+    ci95_low: 3.70
+    ci95_high: 5.40
+    best_seed_held_out_pct: 5.40
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 9
+    seeds: 10
+    held_out_mean_pct: 4.43
+    ci95_low: 3.74
+    ci95_high: 6.60
+    best_seed_held_out_pct: 6.60
+  - reading: answer
+    source: working-reading
+    learner: esfq-extended-action-feedback
+    delay: 10
+    seeds: 10
+    held_out_mean_pct: 3.96
     ci95_low: 3.70
     ci95_high: 5.90
     best_seed_held_out_pct: 5.90
   - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 0
+    seeds: 10
+    held_out_mean_pct: 99.09
+    ci95_low: 98.31
+    ci95_high: 99.56
+    best_seed_held_out_pct: 100.00
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 1
+    seeds: 10
+    held_out_mean_pct: 43.63
+    ci95_low: 37.29
+    ci95_high: 52.19
+    best_seed_held_out_pct: 62.50
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 2
+    seeds: 10
+    held_out_mean_pct: 9.56
+    ci95_low: 7.09
+    ci95_high: 10.83
+    best_seed_held_out_pct: 12.80
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 3
+    seeds: 10
+    held_out_mean_pct: 7.93
+    ci95_low: 7.55
+    ci95_high: 8.55
+    best_seed_held_out_pct: 9.20
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 4
+    seeds: 10
+    held_out_mean_pct: 7.06
+    ci95_low: 4.20
+    ci95_high: 7.59
+    best_seed_held_out_pct: 7.90
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 5
+    seeds: 10
+    held_out_mean_pct: 5.15
+    ci95_low: 4.00
+    ci95_high: 6.62
+    best_seed_held_out_pct: 7.50
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 6
+    seeds: 10
+    held_out_mean_pct: 5.16
+    ci95_low: 3.98
+    ci95_high: 6.86
+    best_seed_held_out_pct: 7.50
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
     delay: 7
     seeds: 10
-    held_out_mean_pct: 4.00
-    ci95_low: 3.70
-    ci95_high: 6.00
-    best_seed_held_out_pct: 6.00
+    held_out_mean_pct: 4.43
+    ci95_low: 3.76
+    ci95_high: 7.00
+    best_seed_held_out_pct: 7.00
   - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
+    source: working-reading
+    learner: nfq-delay-line
     delay: 8
+    seeds: 10
+    held_out_mean_pct: 4.32
+    ci95_low: 3.74
+    ci95_high: 7.10
+    best_seed_held_out_pct: 7.10
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 9
+    seeds: 10
+    held_out_mean_pct: 4.23
+    ci95_low: 3.70
+    ci95_high: 6.50
+    best_seed_held_out_pct: 6.50
+  - reading: answer
+    source: working-reading
+    learner: nfq-delay-line
+    delay: 10
+    seeds: 10
+    held_out_mean_pct: 4.18
+    ci95_low: 3.72
+    ci95_high: 6.30
+    best_seed_held_out_pct: 6.30
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 0
+    seeds: 20
+    held_out_mean_pct: 99.66
+    ci95_low: 99.28
+    ci95_high: 99.83
+    best_seed_held_out_pct: 100.00
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 1
+    seeds: 20
+    held_out_mean_pct: 99.39
+    ci95_low: 98.84
+    ci95_high: 99.70
+    best_seed_held_out_pct: 100.00
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 2
+    seeds: 20
+    held_out_mean_pct: 95.14
+    ci95_low: 94.20
+    ci95_high: 96.13
+    best_seed_held_out_pct: 99.30
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 3
+    seeds: 20
+    held_out_mean_pct: 70.72
+    ci95_low: 68.47
+    ci95_high: 72.18
+    best_seed_held_out_pct: 74.60
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 4
+    seeds: 10
+    held_out_mean_pct: 30.18
+    ci95_low: 26.29
+    ci95_high: 37.84
+    best_seed_held_out_pct: 42.60
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 5
+    seeds: 10
+    held_out_mean_pct: 9.53
+    ci95_low: 8.45
+    ci95_high: 11.60
+    best_seed_held_out_pct: 14.30
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 6
+    seeds: 10
+    held_out_mean_pct: 6.60
+    ci95_low: 3.70
+    ci95_high: 7.41
+    best_seed_held_out_pct: 7.60
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 7
+    seeds: 10
+    held_out_mean_pct: 4.20
+    ci95_low: 3.68
+    ci95_high: 6.20
+    best_seed_held_out_pct: 6.20
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 8
+    seeds: 10
+    held_out_mean_pct: 3.87
+    ci95_low: 3.67
+    ci95_high: 5.10
+    best_seed_held_out_pct: 5.10
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 9
+    seeds: 10
+    held_out_mean_pct: 3.66
+    ci95_low: 3.40
+    ci95_high: 3.70
+    best_seed_held_out_pct: 3.70
+  - reading: answer
+    source: working-reading
+    learner: nfq-augmented
+    delay: 10
     seeds: 10
     held_out_mean_pct: 4.08
     ci95_low: 3.70
     ci95_high: 7.50
-    best_seed_held_out_pct: 7.50
-  - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
-    delay: 9
-    seeds: 10
-    held_out_mean_pct: 4.31
-    ci95_low: 3.70
-    ci95_high: 7.40
-    best_seed_held_out_pct: 7.40
-  - reading: answer
-    source: second-reading
-    learner: esfq-action-feedback
-    delay: 10
-    seeds: 10
-    held_out_mean_pct: 4.21
-    ci95_low: 3.75
-    ci95_high: 5.90
-    best_seed_held_out_pct: 5.90
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 0
-    seeds: 10
-    held_out_mean_pct: 99.04
-    ci95_low: 98.04
-    ci95_high: 99.66
-    best_seed_held_out_pct: 100.00
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 1
-    seeds: 10
-    held_out_mean_pct: 42.55
-    ci95_low: 33.64
-    ci95_high: 49.97
-    best_seed_held_out_pct: 60.60
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 2
-    seeds: 10
-    held_out_mean_pct: 9.27
-    ci95_low: 7.92
-    ci95_high: 10.75
-    best_seed_held_out_pct: 12.30
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 3
-    seeds: 10
-    held_out_mean_pct: 7.85
-    ci95_low: 6.83
-    ci95_high: 8.86
-    best_seed_held_out_pct: 9.80
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 4
-    seeds: 10
-    held_out_mean_pct: 7.01
-    ci95_low: 6.64
-    ci95_high: 7.37
-    best_seed_held_out_pct: 7.90
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 5
-    seeds: 10
-    held_out_mean_pct: 6.11
-    ci95_low: 4.14
-    ci95_high: 6.98
-    best_seed_held_out_pct: 7.60
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 6
-    seeds: 10
-    held_out_mean_pct: 5.94
-    ci95_low: 4.43
-    ci95_high: 7.00
-    best_seed_held_out_pct: 7.60
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 7
-    seeds: 10
-    held_out_mean_pct: 5.14
-    ci95_low: 4.17
-    ci95_high: 6.43
-    best_seed_held_out_pct: 7.50
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 8
-    seeds: 10
-    held_out_mean_pct: 5.09
-    ci95_low: 4.17
-    ci95_high: 6.49
-    best_seed_held_out_pct: 7.30
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 9
-    seeds: 10
-    held_out_mean_pct: 5.40
-    ci95_low: 4.34
-    ci95_high: 6.30
-    best_seed_held_out_pct: 7.30
-  - reading: answer
-    source: second-reading
-    learner: nfq-delay-line
-    delay: 10
-    seeds: 10
-    held_out_mean_pct: 4.88
-    ci95_low: 3.84
-    ci95_high: 6.79
-    best_seed_held_out_pct: 7.40
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 0
-    seeds: 10
-    held_out_mean_pct: 99.19
-    ci95_low: 98.55
-    ci95_high: 99.55
-    best_seed_held_out_pct: 99.90
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 1
-    seeds: 10
-    held_out_mean_pct: 98.99
-    ci95_low: 95.10
-    ci95_high: 99.76
-    best_seed_held_out_pct: 100.00
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 2
-    seeds: 10
-    held_out_mean_pct: 91.20
-    ci95_low: 87.20
-    ci95_high: 94.36
-    best_seed_held_out_pct: 96.70
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 3
-    seeds: 10
-    held_out_mean_pct: 63.42
-    ci95_low: 50.31
-    ci95_high: 68.39
-    best_seed_held_out_pct: 71.70
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 4
-    seeds: 10
-    held_out_mean_pct: 34.07
-    ci95_low: 29.13
-    ci95_high: 39.66
-    best_seed_held_out_pct: 46.70
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 5
-    seeds: 10
-    held_out_mean_pct: 12.32
-    ci95_low: 9.66
-    ci95_high: 17.04
-    best_seed_held_out_pct: 19.60
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 6
-    seeds: 10
-    held_out_mean_pct: 6.50
-    ci95_low: 3.70
-    ci95_high: 7.44
-    best_seed_held_out_pct: 7.80
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 7
-    seeds: 10
-    held_out_mean_pct: 5.14
-    ci95_low: 4.29
-    ci95_high: 6.36
-    best_seed_held_out_pct: 7.30
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 8
-    seeds: 10
-    held_out_mean_pct: 4.72
-    ci95_low: 3.89
-    ci95_high: 5.99
-    best_seed_held_out_pct: 6.60
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 9
-    seeds: 10
-    held_out_mean_pct: 5.59
-    ci95_low: 4.10
-    ci95_high: 6.46
-    best_seed_held_out_pct: 7.50
-  - reading: answer
-    source: second-reading
-    learner: nfq-augmented
-    delay: 10
-    seeds: 10
-    held_out_mean_pct: 5.76
-    ci95_low: 4.36
-    ci95_high: 6.82
     best_seed_held_out_pct: 7.50
   - reading: literal
     source: fig5.8
@@ -796,6 +895,105 @@ headline:
     best_seed_held_out_pct: 0.50
   - reading: literal
     source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 0
+    seeds: 10
+    held_out_mean_pct: 43.20
+    ci95_low: 29.69
+    ci95_high: 64.96
+    best_seed_held_out_pct: 84.90
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 1
+    seeds: 10
+    held_out_mean_pct: 38.02
+    ci95_low: 19.53
+    ci95_high: 73.81
+    best_seed_held_out_pct: 94.40
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 2
+    seeds: 10
+    held_out_mean_pct: 9.83
+    ci95_low: 5.62
+    ci95_high: 20.37
+    best_seed_held_out_pct: 22.70
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 3
+    seeds: 10
+    held_out_mean_pct: 4.60
+    ci95_low: 3.95
+    ci95_high: 5.45
+    best_seed_held_out_pct: 6.30
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 4
+    seeds: 10
+    held_out_mean_pct: 2.55
+    ci95_low: 2.14
+    ci95_high: 2.94
+    best_seed_held_out_pct: 3.50
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 5
+    seeds: 10
+    held_out_mean_pct: 2.78
+    ci95_low: 2.09
+    ci95_high: 3.40
+    best_seed_held_out_pct: 4.30
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 6
+    seeds: 10
+    held_out_mean_pct: 1.80
+    ci95_low: 1.51
+    ci95_high: 2.31
+    best_seed_held_out_pct: 2.90
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 7
+    seeds: 10
+    held_out_mean_pct: 1.61
+    ci95_low: 1.43
+    ci95_high: 1.79
+    best_seed_held_out_pct: 2.10
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 8
+    seeds: 10
+    held_out_mean_pct: 0.91
+    ci95_low: 0.68
+    ci95_high: 1.21
+    best_seed_held_out_pct: 1.60
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 9
+    seeds: 10
+    held_out_mean_pct: 0.37
+    ci95_low: 0.21
+    ci95_high: 0.63
+    best_seed_held_out_pct: 0.90
+  - reading: literal
+    source: fig5.8
+    learner: esfq-extended-action-feedback
+    delay: 10
+    seeds: 10
+    held_out_mean_pct: 0.32
+    ci95_low: 0.21
+    ci95_high: 0.46
+    best_seed_held_out_pct: 0.60
+  - reading: literal
+    source: fig5.8
     learner: nfq-delay-line
     delay: 0
     seeds: 10
@@ -994,67 +1192,67 @@ headline:
     best_seed_held_out_pct: 0.50
 headline_bounds:
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 0
     reachable_pct: 100.00
     oracle_beam_pct: 100.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 1
     reachable_pct: 100.00
     oracle_beam_pct: 100.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 2
     reachable_pct: 100.00
     oracle_beam_pct: 100.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 3
     reachable_pct: 100.00
     oracle_beam_pct: 72.00
     floor_held_out_pct: 4.20
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 4
     reachable_pct: 100.00
     oracle_beam_pct: 47.00
     floor_held_out_pct: 3.90
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 5
     reachable_pct: 99.00
     oracle_beam_pct: 26.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 6
     reachable_pct: 72.00
     oracle_beam_pct: 16.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 7
     reachable_pct: 47.00
     oracle_beam_pct: 7.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 8
     reachable_pct: 26.00
     oracle_beam_pct: 7.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 9
     reachable_pct: 16.00
     oracle_beam_pct: 7.00
     floor_held_out_pct: 4.00
   - reading: answer
-    source: second-reading
+    source: working-reading
     delay: 10
     reachable_pct: 7.00
     oracle_beam_pct: 7.00
