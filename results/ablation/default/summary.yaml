@@ -1,0 +1,532 @@
+# ablation (default profile): the numbers its figure shows; floats to 2 decimals
+target: ablation
+profile: default
+ablation:
+  - arm: literal
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 2.40
+    ci95_low: 2.10
+    ci95_high: 2.70
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -7.65
+    difference_ci95_low: -9.90
+    difference_ci95_high: -5.40
+  - arm: mlp-reinit
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 16.10
+    ci95_low: 14.20
+    ci95_high: 18.00
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: 6.05
+    difference_ci95_low: 2.20
+    difference_ci95_high: 9.90
+  - arm: reinit-autoscale
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 10.35
+    ci95_low: 8.20
+    ci95_high: 12.50
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: 0.30
+    difference_ci95_low: -3.80
+    difference_ci95_high: 4.40
+  - arm: second-without-hint-to-goal
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 8.25
+    ci95_low: 6.70
+    ci95_high: 9.80
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: -1.80
+    difference_ci95_low: -5.30
+    difference_ci95_high: 1.70
+  - arm: second-without-mlp-autoscale
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 11.20
+    ci95_low: 9.70
+    ci95_high: 12.70
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: 1.15
+    difference_ci95_low: -2.30
+    difference_ci95_high: 4.60
+  - arm: second-without-mlp-reinit
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 6.40
+    ci95_low: 5.50
+    ci95_high: 7.30
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: -3.65
+    difference_ci95_low: -4.70
+    difference_ci95_high: -2.60
+  - arm: second-without-queue-first-choice
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 11.95
+    ci95_low: 10.70
+    ci95_high: 13.20
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: 1.90
+    difference_ci95_low: 1.20
+    difference_ci95_high: 2.60
+  - arm: second
+    learner: esfq-washout-1
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 10.05
+    ci95_low: 8.10
+    ci95_high: 12.00
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: null
+    difference_ci95_low: null
+    difference_ci95_high: null
+  - arm: literal
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 3.35
+    ci95_low: 2.80
+    ci95_high: 3.90
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -4.80
+    difference_ci95_low: -5.70
+    difference_ci95_high: -3.90
+  - arm: mlp-reinit
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 4.45
+    ci95_low: 4.00
+    ci95_high: 4.90
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -3.70
+    difference_ci95_low: -4.50
+    difference_ci95_high: -2.90
+  - arm: reinit-autoscale
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 3.80
+    ci95_low: 3.30
+    ci95_high: 4.30
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -4.35
+    difference_ci95_low: -4.50
+    difference_ci95_high: -4.20
+  - arm: second-without-hint-to-goal
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 5.80
+    ci95_low: 4.20
+    ci95_high: 7.40
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -2.35
+    difference_ci95_low: -3.60
+    difference_ci95_high: -1.10
+  - arm: second-without-mlp-autoscale
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 5.30
+    ci95_low: 3.90
+    ci95_high: 6.70
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -2.85
+    difference_ci95_low: -3.90
+    difference_ci95_high: -1.80
+  - arm: second-without-mlp-reinit
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 4.65
+    ci95_low: 3.70
+    ci95_high: 5.60
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -3.50
+    difference_ci95_low: -4.80
+    difference_ci95_high: -2.20
+  - arm: second-without-queue-first-choice
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 4.50
+    ci95_low: 4.00
+    ci95_high: 5.00
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -3.65
+    difference_ci95_low: -3.80
+    difference_ci95_high: -3.50
+  - arm: second
+    learner: esfq-washout-1
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 8.15
+    ci95_low: 7.80
+    ci95_high: 8.50
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: null
+    difference_ci95_low: null
+    difference_ci95_high: null
+  - arm: literal
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 2.90
+    ci95_low: 2.10
+    ci95_high: 3.70
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -86.00
+    difference_ci95_low: -97.30
+    difference_ci95_high: -74.70
+  - arm: mlp-reinit
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 32.55
+    ci95_low: 19.40
+    ci95_high: 45.70
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -56.35
+    difference_ci95_low: -80.00
+    difference_ci95_high: -32.70
+  - arm: reinit-autoscale
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 98.35
+    ci95_low: 98.00
+    ci95_high: 98.70
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: 9.45
+    difference_ci95_low: -1.40
+    difference_ci95_high: 20.30
+  - arm: second-without-hint-to-goal
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 99.75
+    ci95_low: 99.60
+    ci95_high: 99.90
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: 10.85
+    difference_ci95_low: 0.50
+    difference_ci95_high: 21.20
+  - arm: second-without-mlp-autoscale
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 51.75
+    ci95_low: 33.20
+    ci95_high: 70.30
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: -37.15
+    difference_ci95_low: -45.20
+    difference_ci95_high: -29.10
+  - arm: second-without-mlp-reinit
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 7.45
+    ci95_low: 7.10
+    ci95_high: 7.80
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: -81.45
+    difference_ci95_low: -91.60
+    difference_ci95_high: -71.30
+  - arm: second-without-queue-first-choice
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 86.90
+    ci95_low: 78.60
+    ci95_high: 95.20
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -2.00
+    difference_ci95_low: -4.20
+    difference_ci95_high: 0.20
+  - arm: second
+    learner: esfq-action-feedback
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 88.90
+    ci95_low: 78.40
+    ci95_high: 99.40
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: null
+    difference_ci95_low: null
+    difference_ci95_high: null
+  - arm: literal
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 3.00
+    ci95_low: 1.20
+    ci95_high: 4.80
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -8.30
+    difference_ci95_low: -13.20
+    difference_ci95_high: -3.40
+  - arm: mlp-reinit
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 6.85
+    ci95_low: 5.30
+    ci95_high: 8.40
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -4.45
+    difference_ci95_low: -6.00
+    difference_ci95_high: -2.90
+  - arm: reinit-autoscale
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 35.00
+    ci95_low: 14.00
+    ci95_high: 56.00
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: 23.70
+    difference_ci95_low: 5.80
+    difference_ci95_high: 41.60
+  - arm: second-without-hint-to-goal
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 18.35
+    ci95_low: 11.10
+    ci95_high: 25.60
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: 7.05
+    difference_ci95_low: 2.90
+    difference_ci95_high: 11.20
+  - arm: second-without-mlp-autoscale
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 8.90
+    ci95_low: 8.10
+    ci95_high: 9.70
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -2.40
+    difference_ci95_low: -4.70
+    difference_ci95_high: -0.10
+  - arm: second-without-mlp-reinit
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 6.60
+    ci95_low: 6.00
+    ci95_high: 7.20
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -4.70
+    difference_ci95_low: -8.40
+    difference_ci95_high: -1.00
+  - arm: second-without-queue-first-choice
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 30.85
+    ci95_low: 19.40
+    ci95_high: 42.30
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: 19.55
+    difference_ci95_low: 11.20
+    difference_ci95_high: 27.90
+  - arm: second
+    learner: esfq-action-feedback
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 11.30
+    ci95_low: 8.20
+    ci95_high: 14.40
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: null
+    difference_ci95_low: null
+    difference_ci95_high: null
+  - arm: literal
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 38.35
+    ci95_low: 16.90
+    ci95_high: 59.80
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -59.15
+    difference_ci95_low: -83.00
+    difference_ci95_high: -35.30
+  - arm: mlp-reinit
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 97.00
+    ci95_low: 96.40
+    ci95_high: 97.60
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -0.50
+    difference_ci95_low: -3.50
+    difference_ci95_high: 2.50
+  - arm: reinit-autoscale
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 96.65
+    ci95_low: 96.00
+    ci95_high: 97.30
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -0.85
+    difference_ci95_low: -2.60
+    difference_ci95_high: 0.90
+  - arm: second-without-hint-to-goal
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 99.15
+    ci95_low: 98.70
+    ci95_high: 99.60
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: 1.65
+    difference_ci95_low: -0.30
+    difference_ci95_high: 3.60
+  - arm: second-without-mlp-autoscale
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 99.05
+    ci95_low: 98.60
+    ci95_high: 99.50
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: 1.55
+    difference_ci95_low: -1.30
+    difference_ci95_high: 4.40
+  - arm: second-without-mlp-reinit
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 10.95
+    ci95_low: 10.60
+    ci95_high: 11.30
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: -86.55
+    difference_ci95_low: -88.60
+    difference_ci95_high: -84.50
+  - arm: second-without-queue-first-choice
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 95.95
+    ci95_low: 94.60
+    ci95_high: 97.30
+    floor_held_out_pct: 2.80
+    difference_to_second_pct: -1.55
+    difference_ci95_low: -2.60
+    difference_ci95_high: -0.50
+  - arm: second
+    learner: nfq-augmented
+    delay: 1
+    seeds: 2
+    held_out_mean_pct: 97.50
+    ci95_low: 95.10
+    ci95_high: 99.90
+    floor_held_out_pct: 3.90
+    difference_to_second_pct: null
+    difference_ci95_low: null
+    difference_ci95_high: null
+  - arm: literal
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 4.15
+    ci95_low: 3.50
+    ci95_high: 4.80
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -66.80
+    difference_ci95_low: -68.20
+    difference_ci95_high: -65.40
+  - arm: mlp-reinit
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 64.65
+    ci95_low: 63.90
+    ci95_high: 65.40
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -6.30
+    difference_ci95_low: -6.30
+    difference_ci95_high: -6.30
+  - arm: reinit-autoscale
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 66.60
+    ci95_low: 66.30
+    ci95_high: 66.90
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -4.35
+    difference_ci95_low: -5.40
+    difference_ci95_high: -3.30
+  - arm: second-without-hint-to-goal
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 71.65
+    ci95_low: 69.50
+    ci95_high: 73.80
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: 0.70
+    difference_ci95_low: -2.20
+    difference_ci95_high: 3.60
+  - arm: second-without-mlp-autoscale
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 60.05
+    ci95_low: 53.30
+    ci95_high: 66.80
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -10.90
+    difference_ci95_low: -16.90
+    difference_ci95_high: -4.90
+  - arm: second-without-mlp-reinit
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 7.90
+    ci95_low: 7.80
+    ci95_high: 8.00
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: -63.05
+    difference_ci95_low: -63.90
+    difference_ci95_high: -62.20
+  - arm: second-without-queue-first-choice
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 59.65
+    ci95_low: 55.70
+    ci95_high: 63.60
+    floor_held_out_pct: 3.40
+    difference_to_second_pct: -11.30
+    difference_ci95_low: -16.00
+    difference_ci95_high: -6.60
+  - arm: second
+    learner: nfq-augmented
+    delay: 3
+    seeds: 2
+    held_out_mean_pct: 70.95
+    ci95_low: 70.20
+    ci95_high: 71.70
+    floor_held_out_pct: 4.20
+    difference_to_second_pct: null
+    difference_ci95_low: null
+    difference_ci95_high: null
