@@ -11,7 +11,10 @@
 //!   below `min_state_r2` on any state variable.
 //!
 //! The measurements are recorded either way, so that a search's incumbent can be set
-//! beside its memory. The probe reads the reservoir's own state: a readout that also
+//! beside its memory. The probe runs the plant as `esfq::probe` does, with the delay
+//! queue holding the null force at a start (the literal reading), whatever the run's
+//! queue reading: under random forces that changes only the forces pending in the
+//! first d cycles of each probe episode. The probe reads the reservoir's own state: a readout that also
 //! sees the plant state (`state_to_readout`) would decode it trivially.
 
 use serde::{Deserialize, Serialize};
@@ -110,18 +113,25 @@ pub fn screen(config: &RunConfig, s: &ScreenConfig) -> Result<ScreenRecord> {
             seed: config.seed,
         },
     )?;
+    // An undefined measurement (a constant target, a decoder that failed) rejects,
+    // and is recorded as 0: a cell holds finite numbers only.
+    let undefined = probed.state.iter().position(|r| !r.is_finite());
     let worst = probed
         .state
         .iter()
         .enumerate()
         .min_by(|a, b| a.1.total_cmp(b.1))
         .map(|(i, r)| (i, *r));
-    let rejected = if capacity < s.min_memory_capacity {
+    let rejected = if !capacity.is_finite() {
+        Some("memory capacity undefined (screen.min_memory_capacity)".to_string())
+    } else if capacity < s.min_memory_capacity {
         Some(format!(
             "memory capacity {capacity:.3} < {} (screen.min_memory_capacity)",
             s.min_memory_capacity
         ))
-    } else if let Some((i, r2)) = worst.filter(|(_, r)| r.is_nan() || *r < s.min_state_r2) {
+    } else if let Some(i) = undefined {
+        Some(format!("state variable {i}: R² undefined (screen.min_state_r2)"))
+    } else if let Some((i, r2)) = worst.filter(|(_, r)| *r < s.min_state_r2) {
         Some(format!(
             "state variable {i} decoded with R² {r2:.3} < {} (screen.min_state_r2)",
             s.min_state_r2
@@ -129,10 +139,11 @@ pub fn screen(config: &RunConfig, s: &ScreenConfig) -> Result<ScreenRecord> {
     } else {
         None
     };
+    let finite = |v: Vec<f64>| v.into_iter().map(|r| if r.is_finite() { r } else { 0.0 }).collect();
     Ok(ScreenRecord {
-        memory_capacity: capacity,
-        state_r2: probed.state,
-        in_flight_r2: probed.in_flight,
+        memory_capacity: if capacity.is_finite() { capacity } else { 0.0 },
+        state_r2: finite(probed.state),
+        in_flight_r2: finite(probed.in_flight),
         rejected,
     })
 }

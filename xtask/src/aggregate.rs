@@ -474,7 +474,7 @@ pub fn write_tables(
                 for e in experiments {
                     if let Some((rule, memories)) = e.probe_choice() {
                         let delays = e.probe_delays(profile);
-                        let members = crate::probe_choice::members(&long, memories, rule)?;
+                        let members = crate::probe_choice::members(&long, memories, rule, e.probe_max_size(profile))?;
                         let (mut table, adoptable) = crate::probe_choice::write(&members, &delays, rule, profile)?;
                         written.extend(write(dir, "probe_choice", &mut table)?);
                         // The table first: it says why, when the rule chooses nothing.

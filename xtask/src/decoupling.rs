@@ -139,24 +139,31 @@ pub fn table(ours: &DataFrame, working: &DataFrame, memory: &BTreeMap<(String, i
     Ok(DataFrame::new_infer_height(columns)?)
 }
 
-/// Memory capacity of the reservoir of the first cell of each (learner, delay), and
-/// the least in-flight R² its choice read (probe-choice's committed table).
+/// The mean memory capacity of the reservoirs the cells of each (learner, delay) ran
+/// (each drawn from its cell's seed, measured with that seed's input sequence, as the
+/// screen measures a run's reservoir), and the least in-flight R² the choice read.
 fn memory(cells: &[(Cell, RunRecord)], least_r2: f64) -> Result<BTreeMap<(String, i64), (f64, f64)>> {
-    let mut out = BTreeMap::new();
+    let mut sums: BTreeMap<(String, i64), (f64, usize)> = BTreeMap::new();
     for (c, _) in cells {
-        let at = (c.identity.learner.clone(), c.identity.delay as i64);
-        if out.contains_key(&at) {
-            continue;
-        }
         let esfq::memory::MemoryConfig::Reservoir(p) = &c.config.memory else {
             continue;
         };
         let inputs = c.config.plant.state_dim() + usize::from(p.action_feedback);
         let (r, _) = esfq::esn::Reservoir::generate_redrawing(p, inputs, c.config.seed)?;
-        let mc = esfq::capacity::memory_capacity(&r, &esfq::capacity::CapacityConfig::default())?.total();
-        out.insert(at, (mc, least_r2));
+        let capacity = esfq::capacity::CapacityConfig {
+            seed: c.config.seed,
+            ..esfq::capacity::CapacityConfig::default()
+        };
+        let mc = esfq::capacity::memory_capacity(&r, &capacity)?.total();
+        let e = sums
+            .entry((c.identity.learner.clone(), c.identity.delay as i64))
+            .or_insert((0.0, 0));
+        *e = (e.0 + mc, e.1 + 1);
     }
-    Ok(out)
+    Ok(sums
+        .into_iter()
+        .map(|(at, (sum, n))| (at, (sum / n as f64, least_r2)))
+        .collect())
 }
 
 /// The least in-flight R² the adopted choice of `profile` records (what the learners

@@ -12,7 +12,7 @@
 
 use std::collections::BTreeMap;
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use polars::prelude::*;
 use toml::{Table, Value};
 
@@ -29,9 +29,9 @@ pub struct Member {
 }
 
 impl Member {
-    /// Its least R² over every delay.
+    /// Its least R² over every delay (NaN if any is undefined).
     pub fn worst(&self) -> f64 {
-        self.least_r2.values().copied().fold(f64::INFINITY, f64::min)
+        self.least_r2.values().copied().fold(f64::INFINITY, nan_min)
     }
 
     /// Whether it clears `min_r2` at every one of `delays`.
@@ -51,6 +51,11 @@ impl Member {
     }
 }
 
+/// The smaller of two values, NaN if either is: an undefined R² must not pass.
+fn nan_min(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() { f64::NAN } else { a.min(b) }
+}
+
 /// The rule: the index into `members` of the chosen one, or None when none qualifies.
 pub fn choose(members: &[Member], delays: &[i64], rule: &ChoiceDecl) -> Option<usize> {
     (0..members.len())
@@ -65,8 +70,15 @@ pub fn choose(members: &[Member], delays: &[i64], rule: &ChoiceDecl) -> Option<u
 }
 
 /// The grid members of `rule.memory` with their least R² per delay, from the long
-/// `probes` table (random forces only: the choice is made before any learning).
-pub fn members(probes: &DataFrame, memories: &[MemoryDecl], rule: &ChoiceDecl) -> Result<Vec<Member>> {
+/// `probes` table (random forces only: the choice is made before any learning). A
+/// member above the profile's `max_size` is not probed and not a candidate; any other
+/// member without probes is an error.
+pub fn members(
+    probes: &DataFrame,
+    memories: &[MemoryDecl],
+    rule: &ChoiceDecl,
+    max_size: Option<usize>,
+) -> Result<Vec<Member>> {
     let col = |n: &str| probes.column(n);
     let (name, behaviour, delay, seed, target, index, r2) = (
         col("memory")?.str()?,
@@ -103,11 +115,14 @@ pub fn members(probes: &DataFrame, memories: &[MemoryDecl], rule: &ChoiceDecl) -
             }
             let mean = v.iter().sum::<f64>() / v.len() as f64;
             let e = least.entry(*d).or_insert(f64::INFINITY);
-            *e = e.min(mean);
+            *e = nan_min(*e, mean);
         }
         if least.is_empty() {
-            // Not probed at this profile (its `max_size`): not a candidate.
-            continue;
+            let size = m.memory.get("size").and_then(toml::Value::as_integer).unwrap_or(0);
+            if max_size.is_some_and(|max| size as usize > max) {
+                continue; // not probed at this profile
+            }
+            bail!("probe choice: member `{}` has no `{}` probes", m.name, rule.target);
         }
         out.push(Member {
             name: m.name.clone(),
@@ -255,6 +270,13 @@ mod tests {
         // A member probed at fewer delays than the rule reads does not qualify.
         let short = [member("f", 10, &[0.99, 0.99])];
         assert_eq!(choose(&short, &D, &rule()), None);
+        // An undefined R² does not pass, at any delay.
+        let undefined = [
+            member("n", 10, &[0.99, f64::NAN, 0.99]),
+            member("m", 20, &[0.96, 0.96, 0.96]),
+        ];
+        assert_eq!(choose(&undefined, &D, &rule()), Some(1));
+        assert!(undefined[0].worst().is_nan());
         // Exact ties go to the first declared.
         let tie = [
             member("g", 50, &[0.97, 0.97, 0.97]),

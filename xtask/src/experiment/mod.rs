@@ -222,6 +222,14 @@ impl Experiment {
         }
     }
 
+    /// The largest reservoir a probe experiment's profile probes, if it caps them.
+    pub fn probe_max_size(&self, profile: &str) -> Option<usize> {
+        match &self.body {
+            Body::Probes(p) => p.decl.profile.get(profile).and_then(|q| q.max_size),
+            _ => None,
+        }
+    }
+
     /// The delays a probe experiment's profile probes.
     pub fn probe_delays(&self, profile: &str) -> Vec<i64> {
         match &self.body {

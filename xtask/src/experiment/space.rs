@@ -174,9 +174,13 @@ pub(super) fn search(path: &Path, resolved: Resolved) -> Result<Body> {
             );
         }
         for (k, v) in p.requires.iter().flatten() {
-            let Some(q) = out.iter().find(|q| &q.key == k) else {
+            let Some(q) = out
+                .iter()
+                .find(|q| &q.key == k && q.is_optimized() && q.when.is_none() && q.requires.is_none())
+            else {
                 bail!(
-                    "{at}: parameter `{}`: `requires` names `{k}`, which no parameter declared before it sets",
+                    "{at}: parameter `{}`: `requires` names `{k}`, which no parameter declared before it sets \
+                     (allowed: a searched parameter without `when` or `requires` of its own)",
                     p.name
                 );
             };

@@ -248,6 +248,14 @@ fn search_figure(job: &Job, fig: &str) -> Result<Drawn> {
 /// The search's progress: best so far against proposals, and each search's incumbent per delay.
 pub(super) fn hpo(job: &Job) -> Result<Drawn> {
     let df = read_table(job.table_dir, "evaluations")?;
+    // Progress is over trained configurations: one screened out before training
+    // (`excluded`) does not count against the budget.
+    let df = if df.schema().contains("status") {
+        use polars_lazy::prelude::{IntoLazy, col, lit};
+        df.lazy().filter(col("status").neq(lit("excluded"))).collect()?
+    } else {
+        df
+    };
     let rows = ProgressRows {
         strategy: strings(&df, "strategy")?,
         delay: ints(&df, "delay")?.into_iter().map(|d| d.unwrap_or(0)).collect(),

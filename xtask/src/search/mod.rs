@@ -81,7 +81,8 @@ pub struct Settings {
     /// Trees of the surrogate.
     pub trees: usize,
     /// Most configurations excluded before training (they do not count against
-    /// `evaluations`); a search that excludes more ends there.
+    /// `evaluations`): once a search has excluded this many it proposes nothing new
+    /// (the round that reaches the bound may pass it by up to `batch` − 1).
     pub max_excluded: usize,
 }
 
@@ -231,7 +232,9 @@ impl Search {
         let mut asks = Vec::new();
         let excluded = self.trials.iter().filter(|t| t.status == Status::Excluded).count();
         let left = (self.settings.evaluations + excluded).saturating_sub(self.trials.len());
-        let budget_left = if excluded >= self.settings.max_excluded {
+        // Once `max_excluded` configurations have been excluded, nothing new is proposed
+        // (0: the first exclusion ends the search).
+        let budget_left = if excluded > 0 && excluded >= self.settings.max_excluded {
             0
         } else {
             left

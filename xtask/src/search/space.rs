@@ -104,8 +104,23 @@ impl Space {
     }
 
     /// The canonical form of a point: clamped into [0, 1], open ends kept off,
-    /// discrete coordinates at their bin centres.
+    /// discrete coordinates at their bin centres, coordinates that do not apply at
+    /// their canonical value.
     pub fn snap(&self, u: &[f64]) -> Vec<f64> {
+        let mut v = self.snap_each(u);
+        // A coordinate whose `requires` fail sets nothing: it takes one canonical value,
+        // so that two points of the same configuration are equal (and not two trials).
+        let canonical = self.snap_each(&vec![0.5; self.coords.len()]);
+        for (i, on) in self.active(&v).into_iter().enumerate() {
+            if !on {
+                v[i] = canonical[i];
+            }
+        }
+        v
+    }
+
+    /// Each coordinate snapped on its own.
+    fn snap_each(&self, u: &[f64]) -> Vec<f64> {
         self.coords
             .iter()
             .zip(u)

@@ -245,6 +245,12 @@ fn a_search_whose_first_design_is_all_excluded_goes_on_and_one_that_excludes_eve
     assert!(none.incumbent().is_none());
     assert_eq!(none.trials().len(), 12);
     assert!(none.trials().iter().all(|t| t.status == Status::Excluded));
+    // max_excluded = 0: a search that excludes nothing runs its whole budget.
+    let strict = Settings {
+        max_excluded: 0,
+        ..settings()
+    };
+    assert_eq!(run_screened(2, &strict, |_| false).trials().len(), 30);
 }
 
 #[test]

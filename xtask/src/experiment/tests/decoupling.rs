@@ -125,7 +125,7 @@ fn each_adopted_choice_is_the_rule_applied_to_the_committed_probes() {
             continue;
         }
         let probes = crate::figures::read_table(&table, "probes").unwrap();
-        let members = crate::probe_choice::members(&probes, memories, rule).unwrap();
+        let members = crate::probe_choice::members(&probes, memories, rule, e.probe_max_size(profile)).unwrap();
         let delays = e.probe_delays(profile);
         let chosen = crate::probe_choice::choose(&members, &delays, rule).expect("a member qualifies");
         let adopted = root.join(format!("experiments/searched/probe-choice-{profile}.toml"));

@@ -124,6 +124,22 @@ fn a_parameter_that_requires_another_is_left_out_where_the_requirement_fails() {
     let s = space.settings(&on);
     assert_eq!(s["memory.action_feedback"], toml::Value::Boolean(true));
     assert!((s["memory.feedback_scaling"].as_float().unwrap() - 1.0).abs() < 1e-9);
+    // Where it does not apply, its coordinate takes one canonical value: two points of
+    // the same configuration are one point (one trial), not two.
+    assert_eq!(space.snap(&[0.5, 0.5, 0.25, 0.1]), space.snap(&[0.5, 0.5, 0.25, 0.9]));
+    assert_ne!(space.snap(&[0.5, 0.5, 0.75, 0.1]), space.snap(&[0.5, 0.5, 0.75, 0.9]));
+}
+
+#[test]
+fn requires_names_a_searched_parameter_only() {
+    // A fixed parameter's `choices` are descriptive: it sets nothing a point can test.
+    let child = CHILD.replace(
+        "name = \"action feedback\"\nkey = \"memory.action_feedback\"\nkind = \"categorical\"\nchoices = [false, true]",
+        "name = \"action feedback\"\nkey = \"memory.action_feedback\"\nkind = \"fixed\"\nchoices = [false, true]\noptimized = false\nvalue = true",
+    );
+    assert_ne!(child, CHILD);
+    let e = load_child("derived-requires-fixed", &child).unwrap_err().to_string();
+    assert!(e.contains("a searched parameter"), "{e}");
 }
 
 #[test]
