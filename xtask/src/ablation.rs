@@ -29,7 +29,7 @@ pub const SECOND: &str = "second";
 pub const MEASURE: &str = "held_out_best_pct";
 
 /// (learner, delay, seed index) → the measure.
-type BySeed = BTreeMap<(String, i64, i64), f64>;
+pub(crate) type BySeed = BTreeMap<(String, i64, i64), f64>;
 
 /// One reading's per-seed table and its floors.
 pub struct Reading<'a> {
@@ -48,7 +48,7 @@ pub struct Inputs<'a> {
     pub second: Reading<'a>,
 }
 
-fn by_seed(per_seed: &DataFrame) -> Result<BySeed> {
+pub(crate) fn by_seed(per_seed: &DataFrame) -> Result<BySeed> {
     let learner = per_seed.column("learner")?.str()?.clone();
     let delay = per_seed.column("delay")?.i64()?.clone();
     let seed = per_seed.column("seed")?.i64()?.clone();

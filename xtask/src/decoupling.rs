@@ -33,15 +33,9 @@ pub const DEFAULT_FEEDBACK: &str = "esfq-action-feedback";
 type BySeed = BTreeMap<(String, i64), BTreeMap<i64, f64>>;
 
 fn by_seed(per_seed: &DataFrame) -> Result<BySeed> {
-    let learner = per_seed.column("learner")?.str()?.clone();
-    let delay = per_seed.column("delay")?.i64()?.clone();
-    let seed = per_seed.column("seed")?.i64()?.clone();
-    let value = per_seed.column(MEASURE)?.f64()?.clone();
     let mut out: BySeed = BTreeMap::new();
-    for i in 0..per_seed.height() {
-        if let (Some(l), Some(d), Some(s), Some(v)) = (learner.get(i), delay.get(i), seed.get(i), value.get(i)) {
-            out.entry((l.to_string(), d)).or_default().insert(s, v);
-        }
+    for ((l, d, s), v) in crate::ablation::by_seed(per_seed)? {
+        out.entry((l, d)).or_default().insert(s, v);
     }
     Ok(out)
 }
@@ -145,16 +139,22 @@ pub fn table(ours: &DataFrame, working: &DataFrame, memory: &BTreeMap<(String, i
 fn memory(cells: &[(Cell, RunRecord)], least_r2: f64) -> Result<BTreeMap<(String, i64), (f64, f64)>> {
     let mut sums: BTreeMap<(String, i64), (f64, usize)> = BTreeMap::new();
     for (c, _) in cells {
-        let esfq::memory::MemoryConfig::Reservoir(p) = &c.config.memory else {
+        // The reservoir the run drew (the library's own construction, draws and all).
+        let memory = esfq::memory::Memory::new(
+            &c.config.memory,
+            c.config.plant.state_dim(),
+            c.config.delay,
+            0.0,
+            c.config.seed,
+        )?;
+        let Some(r) = memory.reservoir() else {
             continue;
         };
-        let inputs = c.config.plant.state_dim() + usize::from(p.action_feedback);
-        let (r, _) = esfq::esn::Reservoir::generate_redrawing(p, inputs, c.config.seed)?;
         let capacity = esfq::capacity::CapacityConfig {
             seed: c.config.seed,
             ..esfq::capacity::CapacityConfig::default()
         };
-        let mc = esfq::capacity::memory_capacity(&r, &capacity)?.total();
+        let mc = esfq::capacity::memory_capacity(r, &capacity)?.total();
         let e = sums
             .entry((c.identity.learner.clone(), c.identity.delay as i64))
             .or_insert((0.0, 0));
